@@ -1,0 +1,15 @@
+# Cross toolchain for the flight target: a PowerPC 750 (the RAD750's core) running Linux.
+# Static, hard float; -mcpu=750 keeps GCC to the instructions the 750 has (no AltiVec, no fsqrt).
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR powerpc)
+set(CMAKE_C_COMPILER powerpc-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER powerpc-linux-gnu-g++)
+set(CMAKE_C_FLAGS_INIT "-mcpu=750 -mhard-float")
+set(CMAKE_CXX_FLAGS_INIT "-mcpu=750 -mhard-float")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "-static")
+set(CMAKE_FIND_ROOT_PATH /usr/powerpc-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+set(ROVERPIL_FLIGHT_TARGET ON)

@@ -1,0 +1,7 @@
+# The ground simulator: terrain, (later) rover model, dynamics, sensors, referee, scenario runner.
+file(GLOB RP_GROUND_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/terrain/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp)
+add_library(rp_ground STATIC ${RP_GROUND_SOURCES})
+target_include_directories(rp_ground PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rp_ground PUBLIC rp_codec rp_eigen opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,0 +1,34 @@
+#pragma once
+// The roverpil CLI: each subcommand lives in its own tools/cmd_*.cpp and registers itself here.
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rp::tools {
+
+// Exit codes shared by every subcommand (docs/architecture.md, "Bad input and faults").
+enum Exit : int { kOk = 0, kExpectationFailed = 1, kBadInput = 2, kInfrastructure = 3 };
+
+using CommandFn = int (*)(int argc, char** argv);
+
+struct Command {
+  const char* name;
+  const char* summary;
+  CommandFn run;
+};
+
+const std::vector<Command>& commands();
+
+struct Registrar {
+  Registrar(const char* name, const char* summary, CommandFn run);
+};
+
+// A command-line mistake: reported as "roverpil CMD: what" with exit code kBadInput.
+struct UsageError {
+  std::string what;
+};
+
+} // namespace rp::tools
+
+#define RP_REGISTER_COMMAND(NAME, SUMMARY, FN) \
+  static const ::rp::tools::Registrar rp_registrar_##FN{NAME, SUMMARY, FN}
