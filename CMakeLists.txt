@@ -35,10 +35,12 @@ endif()
 
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+include(cmake/OpenCVModules.cmake)
+rp_import_opencv(core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 
 find_program(QEMU_PPC qemu-ppc REQUIRED)
+set(ROVERPIL_PPC_DIR ${CMAKE_BINARY_DIR}/ppc)  # the PowerPC build tree (ExternalProject below)
 
 add_subdirectory(interfaces)
 add_subdirectory(flight)
@@ -59,4 +61,3 @@ ExternalProject_Add(flight_ppc
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   USES_TERMINAL_BUILD ON)
-set(ROVERPIL_PPC_DIR ${CMAKE_BINARY_DIR}/ppc CACHE INTERNAL "PowerPC build tree")

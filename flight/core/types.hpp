@@ -1,0 +1,60 @@
+#pragma once
+// Small value types of the planning cycle.
+#include <cstdint>
+
+namespace rp::flight {
+
+// A planar pose in the world frame: x, y [m]; heading [rad], counter-clockwise from +x.
+struct Pose2 {
+  double x = 0, y = 0, heading = 0;
+};
+
+// One stereo point in the rover frame (x forward, y left, z up from the ground under the middle
+// axle) [m]. Floats, as stereo pipelines deliver them.
+struct Point3f {
+  float x, y, z;
+};
+
+struct Goal {
+  double x = 0, y = 0;      // [m] world
+  double tolerance_m = 1.0; // reached when closer than this
+};
+
+// The first maneuver of the selected path: what the rover drives before the next cycle.
+struct Maneuver {
+  enum class Kind : std::uint8_t { kNone = 0, kTurn = 1, kArc = 2 };
+  Kind kind = Kind::kNone;
+  double turn_rad = 0;     // kTurn: signed turn in place, counter-clockwise positive
+  double curvature = 0;    // kArc: [1/m], counter-clockwise positive; 0 = straight
+  double length_m = 0;     // kArc: distance along the arc
+};
+
+// Keep-out zones given by the operators: convex or concave polygons in the world frame.
+constexpr int kMaxKeepOut = 8;
+constexpr int kMaxPolygonVertices = 16;
+struct Polygon {
+  int n = 0;
+  double x[kMaxPolygonVertices] = {0};
+  double y[kMaxPolygonVertices] = {0};
+};
+struct KeepOutZones {
+  int n = 0;
+  Polygon zone[kMaxKeepOut];
+};
+
+bool point_in_polygon(const Polygon& p, double x, double y);
+
+// The planner's only view of time: a port, so the same cycle runs under the host's clock, the
+// emulator's emulated clock or a test's fake. Seconds since an arbitrary epoch.
+class Clock {
+public:
+  virtual ~Clock() = default;
+  virtual double now_s() = 0;
+};
+
+class NullClock final : public Clock {
+public:
+  double now_s() override { return 0.0; }
+};
+
+} // namespace rp::flight

@@ -1,0 +1,191 @@
+#include "flight/planner/planner.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "flight/math/fmath.hpp"
+
+namespace rp::flight {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+bool validate(PlannerParams& params, ParamError& error) {
+  bool ok = true;
+  params.each([&](const char* name, auto& sub) { ok = ok && validate_params(name, sub, error); });
+  return ok;
+}
+
+const char* to_string(CycleOutcome o) {
+  switch (o) {
+    case CycleOutcome::kPathFound: return "path_found";
+    case CycleOutcome::kNoFeasiblePath: return "no_feasible_path";
+    case CycleOutcome::kGoalReached: return "goal_reached";
+  }
+  return "?";
+}
+
+const char* phase_name(int phase) {
+  static const char* const kNames[kPhaseCount] = {"map", "terrain_analysis", "ranking", "ace"};
+  return kNames[phase];
+}
+
+Planner::Planner(const PlannerParams& params)
+    : p_(params),
+      map_(params.map),
+      gradient_(params.gradient, params.rover, params.map),
+      costmap_(params.terrain),
+      ctg_(params.terrain.size_cells),
+      tree_(params.tree, params.ace.step_m, params.ace.turn_step_deg, params.ranking.sample_m),
+      ranking_(params.ranking, tree_),
+      ace_(params.ace, params.rover) {
+  const int T = tree_.turns(), A = tree_.arcs();
+  memo_turn_.reset(new Memo[T]);
+  memo_arc1_.reset(new Memo[T * A]);
+  memo_arc2_.reset(new Memo[T * A * A]);
+  memo_arc3_.reset(new Memo[T * A * A]);
+}
+
+void Planner::reset_memo() {
+  const int T = tree_.turns(), A = tree_.arcs();
+  for (int i = 0; i < T; ++i) memo_turn_[i] = Memo{};
+  for (int i = 0; i < T * A; ++i) memo_arc1_[i] = Memo{};
+  for (int i = 0; i < T * A * A; ++i) memo_arc2_[i] = memo_arc3_[i] = Memo{};
+}
+
+bool Planner::evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats& stats) {
+  if (memo.state != 0) return memo.state > 0;
+  memo.cost = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const AceResult r = ace_.evaluate(map_, poses[k]);
+    ++stats.ace_evaluations;
+    ++stats.verdicts[static_cast<int>(r.verdict)];
+    if (!r.feasible()) {
+      memo.state = -1;
+      memo.cost = kInf;
+      return false;
+    }
+    memo.cost += r.cost;
+  }
+  memo.state = 1;
+  return true;
+}
+
+// Walks the path's segments, evaluating each (shared prefixes once: their results are memoised
+// per tree node), and stops at the first infeasible pose.
+bool Planner::evaluate_path(const PathId& id, const Pose2& start, double* ace_cost, CycleStats& stats) {
+  const int A = tree_.arcs();
+  Pose2 poses[kMaxArcSteps > 64 ? kMaxArcSteps : 64];
+  double total = 0.0;
+  int n = tree_.turn_ace_poses(id.turn, start, poses);
+  if (!evaluate_segment(memo_turn_[id.turn], poses, n, stats)) return false;
+  total += memo_turn_[id.turn].cost;
+  Pose2 at = tree_.turn_end(id.turn, start);
+  const int id1 = id.turn * A + id.arc[0];
+  Memo* memos[3] = {&memo_arc1_[id1], &memo_arc2_[id1 * A + id.arc[1]], nullptr};
+  if (tree_.depth() == 3) memos[2] = &memo_arc3_[id1 * A + id.arc[2]];
+  for (int level = 0; level < tree_.depth(); ++level) {
+    const int a = id.arc[level];
+    n = tree_.arc_poses(a, at, 0, poses);
+    if (!evaluate_segment(*memos[level], poses, n, stats)) return false;
+    total += memos[level]->cost;
+    at = tree_.arc_end(a, at);
+  }
+  *ace_cost = total;
+  return true;
+}
+
+Maneuver Planner::first_maneuver(const PathId& id) const {
+  Maneuver m;
+  const double turn = tree_.turn_rad(id.turn);
+  if (turn != 0.0) {
+    const double limit = fm::deg2rad(p_.search.executed_turn_deg);
+    m.kind = Maneuver::Kind::kTurn;
+    m.turn_rad = std::fabs(turn) > limit ? (turn < 0 ? -limit : limit) : turn;
+    return m;
+  }
+  m.kind = Maneuver::Kind::kArc;
+  m.curvature = tree_.curvature(id.arc[0]);
+  m.length_m = std::fmin(p_.search.executed_arc_m, tree_.arc_length());
+  return m;
+}
+
+CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
+  CycleResult out;
+  CycleStats& st = out.stats;
+  double t0 = clock.now_s();
+  auto lap = [&](int phase) {
+    const double t = clock.now_s();
+    st.phase_s[phase] = t - t0;
+    t0 = t;
+  };
+
+  map_.recentre(in.pose.x, in.pose.y);
+  st.map = map_.fold(in.points, in.point_count, in.pose);
+  lap(kPhaseMap);
+
+  costmap_.recentre(in.pose.x, in.pose.y);
+  const GradientLayer* gradient = nullptr;
+  if (p_.gradient.enabled) {
+    gradient_.compute_gsq(map_);
+    gradient = &gradient_;
+  }
+  st.costmap = costmap_.update(map_, gradient, in.keep_out);
+  lap(kPhaseTerrain);
+
+  const double dx = in.goal.x - in.pose.x, dy = in.goal.y - in.pose.y;
+  if (std::sqrt(dx * dx + dy * dy) <= in.goal.tolerance_m) {
+    out.outcome = CycleOutcome::kGoalReached;
+    return out;
+  }
+  st.dijkstra_expanded = ctg_.compute(costmap_, in.goal, p_.ranking.base_s_per_m());
+  st.ranking = ranking_.rank(costmap_, ctg_, in.pose, in.current_curvature);
+  lap(kPhaseRanking);
+
+  reset_memo();
+  double best = kInf;
+  for (int i = 0; i < ranking_.count(); ++i) {
+    const RankedPath& rp = ranking_.at(i);
+    if (std::isinf(rp.cost)) break;  // the rest sample lethal costmap cells
+    if (st.ace_evaluations >= p_.search.max_evaluations) break;
+    const PathId id = ranking_.path(rp.index);
+    double ace_cost = 0.0;
+    ++st.paths_evaluated;
+    if (evaluate_path(id, in.pose, &ace_cost, st)) {
+      ++st.paths_feasible;
+      if (rp.cost + ace_cost < best) {
+        best = rp.cost + ace_cost;
+        out.path = id;
+        out.selected_rank = i;
+        out.rank_cost = rp.cost;
+        out.ace_cost = ace_cost;
+      }
+    }
+    const bool have = out.selected_rank >= 0;
+    if (have && (p_.search.first_feasible || st.ace_evaluations >= p_.search.min_evaluations)) break;
+  }
+  if (out.selected_rank >= 0) {
+    out.outcome = CycleOutcome::kPathFound;
+    out.maneuver = first_maneuver(out.path);
+  }
+  lap(kPhaseAce);
+  return out;
+}
+
+int Planner::path_poses(const PathId& id, const Pose2& start, Pose2* out, int max) const {
+  Pose2 buf[kMaxArcSteps > 64 ? kMaxArcSteps : 64];
+  int count = 0;
+  auto append = [&](const Pose2* p, int n) {
+    for (int k = 0; k < n && count < max; ++k) out[count++] = p[k];
+  };
+  append(buf, tree_.turn_ace_poses(id.turn, start, buf));
+  Pose2 at = tree_.turn_end(id.turn, start);
+  for (int level = 0; level < tree_.depth(); ++level) {
+    append(buf, tree_.arc_poses(id.arc[level], at, 0, buf));
+    at = tree_.arc_end(id.arc[level], at);
+  }
+  return count;
+}
+
+} // namespace rp::flight

@@ -1,0 +1,42 @@
+# roverpil plan: the flight issue's "done means" checks, and bad input.
+function(run_json out)
+  execute_process(COMMAND ${CLI} plan ${ARGN} --json OUTPUT_VARIABLE json RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "roverpil plan ${ARGN} exited ${rc}")
+  endif()
+  set(${out} "${json}" PARENT_SCOPE)
+endfunction()
+
+run_json(flat --terrain flat --goal 20,0)
+string(JSON ranked GET "${flat}" paths_ranked)
+string(JSON feasible GET "${flat}" feasible)
+string(JSON kind GET "${flat}" selected kind)
+string(JSON curv GET "${flat}" selected curvature_1pm)
+string(JSON len GET "${flat}" selected length_m)
+string(JSON ace_t GET "${flat}" phase_seconds ace)
+if(NOT ranked EQUAL 1694 OR NOT feasible OR NOT kind STREQUAL "arc" OR NOT curv EQUAL 0 OR NOT len EQUAL 1)
+  message(FATAL_ERROR "flat: ranked=${ranked} feasible=${feasible} ${kind} k=${curv} len=${len}")
+endif()
+run_json(broad --terrain flat --goal 20,0 --tree broad)
+string(JSON ranked GET "${broad}" paths_ranked)
+if(NOT ranked EQUAL 4050)
+  message(FATAL_ERROR "broad: ranked=${ranked}")
+endif()
+
+file(REMOVE_RECURSE ${WORK}/fig)
+execute_process(COMMAND ${CLI} plan --terrain random:cfa=0.1,slope=5,seed=2 --goal 20,0 --figures ${WORK}/fig
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+foreach(png heightmap gradient_map rover_kernel gradient_costmap costmap_paths)
+  if(NOT EXISTS ${WORK}/fig/${png}.png)
+    message(FATAL_ERROR "--figures did not write ${png}.png")
+  endif()
+endforeach()
+
+# Bad input: exit 2 and a message naming what is wrong.
+foreach(bad "--terrain;plane:abc;--goal;20,0" "--terrain;flat;--goal;20" "--terrain;flat;--goal;1,1;--tree;wide"
+            "--terrain;flat;--goal;1,1;--bogus")
+  execute_process(COMMAND ${CLI} plan ${bad} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "roverpil plan: ")
+    message(FATAL_ERROR "plan ${bad}: expected exit 2 with a message, got ${rc}: ${err}")
+  endif()
+endforeach()

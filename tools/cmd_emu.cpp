@@ -1,0 +1,110 @@
+// `roverpil emu`: run a static PowerPC program under the RAD750 emulator (docs/emulator.md).
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <string>
+
+#include "emulator/core/emulator.hpp"
+#include "emulator/core/stats_json.hpp"
+#include "tools/command.hpp"
+
+namespace {
+
+using rp::tools::UsageError;
+
+constexpr const char* kUsage =
+    "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
+    "                    [--env NAME=VALUE]... PROGRAM [ARGS...]\n"
+    "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
+    "and exit status are passed through. The guest's environment holds only the --env entries.\n";
+
+struct EmuArgs {
+  rp::emu::EmulatorOptions options;
+  std::string profile = "rad750-200";
+  std::string stats_path;
+};
+
+EmuArgs parse(int argc, char** argv) {
+  EmuArgs a;
+  int i = 1;
+  auto value = [&](const char* flag) -> std::string {
+    if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
+    return argv[++i];
+  };
+  for (; i < argc && argv[i][0] == '-'; ++i) {
+    const std::string f = argv[i];
+    if (f == "--profile") a.profile = value("--profile");
+    else if (f == "--stats") a.stats_path = value("--stats");
+    else if (f == "--trace") a.options.trace_path = value("--trace");
+    else if (f == "--env") a.options.process.env.push_back(value("--env"));
+    else if (f == "--timing") {
+      const std::string t = value("--timing");
+      if (t != "rad750" && t != "off") throw UsageError{"--timing must be rad750 or off"};
+      a.options.timing = t == "rad750";
+    } else if (f == "--help" || f == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (f == "--") {
+      ++i;
+      break;
+    } else {
+      throw UsageError{"unknown option " + f};
+    }
+  }
+  if (i >= argc) throw UsageError{"no PROGRAM given"};
+  a.options.process.program_path = argv[i++];
+  for (; i < argc; ++i) a.options.process.args.push_back(argv[i]);
+  return a;
+}
+
+bool write_stats(const std::string& path, const rp::emu::RunResult& r) {
+  if (path.empty()) return true;
+  std::ofstream out(path);
+  out << rp::emu::stats_json(r);
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+static int cmd_emu(int argc, char** argv) {
+  EmuArgs args;
+  try {
+    args = parse(argc, argv);
+    args.options.profile = rp::emu::timing::load_profile(args.profile);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "roverpil emu: %s\n%s", e.what.c_str(), kUsage);
+    return rp::tools::kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "roverpil emu: %s\n", e.what());
+    return rp::tools::kBadInput;
+  }
+  rp::emu::RunResult result;
+  try {
+    rp::emu::Emulator emulator(args.options);
+    result = emulator.run();
+  } catch (const rp::emu::BadProgram& e) {
+    std::fprintf(stderr, "roverpil emu: %s\n", e.what());
+    return rp::tools::kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "roverpil emu: %s\n", e.what());
+    return rp::tools::kInfrastructure;
+  }
+  std::fflush(stdout);
+  if (!write_stats(args.stats_path, result)) {
+    std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.stats_path.c_str());
+    return rp::tools::kInfrastructure;
+  }
+  switch (result.reason) {
+    case rp::emu::StopReason::Exited:
+    case rp::emu::StopReason::Signalled:
+      return result.exit_status;
+    case rp::emu::StopReason::Unimplemented:
+    case rp::emu::StopReason::Trap:
+      std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());
+      return rp::tools::kInfrastructure;
+  }
+  return rp::tools::kInfrastructure;
+}
+
+RP_REGISTER_COMMAND("emu", "run a PowerPC program under the RAD750 emulator", cmd_emu);

@@ -1,0 +1,14 @@
+#pragma once
+// The paper's Figure 2, made by the tool from one planning cycle: heightmap, squared-gradient
+// map, rover kernel, gradient cost map, and the costmap with the top-ranked paths.
+#include <string>
+
+#include "flight/planner/planner.hpp"
+
+namespace rp::tools {
+
+// Writes the PNGs into `dir` (created if missing). Returns "" or an error naming the file.
+std::string write_plan_figures(const std::string& dir, const flight::Planner& planner,
+                               const flight::Pose2& start, const flight::Goal& goal, int top_paths);
+
+} // namespace rp::tools
