@@ -93,29 +93,36 @@ BoxHeights box_heights(const Heightmap& map, double cx, double cy, double c, dou
   // The inner box takes only cells lying wholly inside it, the others any overlapping cell.
   const double h = map.cell_m();
   const double grow = 0.5 * h * (std::fabs(c) + std::fabs(s));
-  const double hx = shape.half_x, hy = shape.half_y;
-  const double ex = std::fabs(c) * hx + std::fabs(s) * hy, ey = std::fabs(s) * hx + std::fabs(c) * hy;
+  const double hx = shape.half_x + grow, hy = shape.half_y + grow;
+  const double fx = shape.foot_half_x + grow, fy = shape.foot_half_y + grow;
+  const double ix_in = shape.inner_half_x - grow, iy_in = shape.inner_half_y - grow;
+  const double ex = std::fabs(c) * shape.half_x + std::fabs(s) * shape.half_y;
+  const double ey = std::fabs(s) * shape.half_x + std::fabs(c) * shape.half_y;
   const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
   const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
   const float inf = std::numeric_limits<float>::infinity();
   BoxHeights b{inf, -inf, inf, -inf, -inf, 0, 0};
+  const int n = map.size();
   for (int iy = y0; iy <= y1; ++iy) {
     const double dy = map.cell_y(iy) - cy;
+    const bool row_inside = iy >= 0 && iy < n;
+    const float* row = map.data() + (row_inside ? iy * n : 0);
     for (int ix = x0; ix <= x1; ++ix) {
       const double dx = map.cell_x(ix) - cx;
-      const double lx = std::fabs(c * dx + s * dy), ly = std::fabs(-s * dx + c * dy);
-      if (lx > hx + grow || ly > hy + grow) continue;
+      const double lx = std::fabs(c * dx + s * dy), ly = std::fabs(c * dy - s * dx);
+      if (lx > hx || ly > hy) continue;
       ++b.total;
-      const float z = map.height(ix, iy);
-      if (std::isnan(z)) continue;
+      if (!row_inside || ix < 0 || ix >= n) continue;
+      const float z = row[ix];
+      if (z != z) continue;  // unknown
       ++b.known;
-      b.lo = std::fmin(b.lo, z);
-      b.hi = std::fmax(b.hi, z);
-      if (lx <= shape.foot_half_x + grow && ly <= shape.foot_half_y + grow) {
-        b.foot_lo = std::fmin(b.foot_lo, z);
-        b.foot_hi = std::fmax(b.foot_hi, z);
+      b.lo = lesser(b.lo, z);
+      b.hi = greater(b.hi, z);
+      if (lx <= fx && ly <= fy) {
+        b.foot_lo = lesser(b.foot_lo, z);
+        b.foot_hi = greater(b.foot_hi, z);
       }
-      if (lx <= shape.inner_half_x - grow && ly <= shape.inner_half_y - grow) b.inner_hi = std::fmax(b.inner_hi, z);
+      if (lx <= ix_in && ly <= iy_in) b.inner_hi = greater(b.inner_hi, z);
     }
   }
   return b;
@@ -143,6 +150,47 @@ Ace::Ace(const AceParams& params, const RoverGeometry& rover)
   track_m_ = 2.0 * (2.0 * rover.front_rear_y_m + rover.middle_y_m) / 3.0;
 }
 
+// One pass over the cells under the pan: each cell raises the maximum of every patch it overlaps
+// (a cell's half-projection on the rover axes is 0.5h(|c|+|s|)). Unknown cells count against
+// max_unknown_fraction; patches with no known cell stay at -inf and cannot limit clearance.
+bool Ace::belly_patches(const Heightmap& map, const Pose2& pose, double c, double s, float* patch_h) const {
+  const int nu = patch_nu_, nv = patch_nv_;
+  for (int k = 0; k < nu * nv; ++k) patch_h[k] = -std::numeric_limits<float>::infinity();
+  const double h = map.cell_m(), grow = 0.5 * h * (std::fabs(c) + std::fabs(s));
+  const double u0 = patch_u_[0], v0 = patch_v_[0];
+  const double du = patch_u_[1] - patch_u_[0], dv = patch_v_[1] - patch_v_[0];
+  const double uc = 0.5 * (patch_u_[0] + patch_u_[nu]), vc = 0.5 * (patch_v_[0] + patch_v_[nv]);
+  const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]), hv = 0.5 * (patch_v_[nv] - patch_v_[0]);
+  const double cx = pose.x + c * uc - s * vc, cy = pose.y + s * uc + c * vc;
+  const double ex = std::fabs(c) * hu + std::fabs(s) * hv, ey = std::fabs(s) * hu + std::fabs(c) * hv;
+  const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
+  const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
+  const int n = map.size();
+  int total = 0, known = 0;
+  for (int iy = y0; iy <= y1; ++iy) {
+    const double dy = map.cell_y(iy) - pose.y;
+    const bool row_inside = iy >= 0 && iy < n;
+    const float* row = map.data() + (row_inside ? iy * n : 0);
+    for (int ix = x0; ix <= x1; ++ix) {
+      const double dx = map.cell_x(ix) - pose.x;
+      const double u = c * dx + s * dy, v = c * dy - s * dx;  // rover frame
+      if (std::fabs(u - uc) > hu + grow || std::fabs(v - vc) > hv + grow) continue;
+      ++total;
+      if (!row_inside || ix < 0 || ix >= n) continue;
+      const float z = row[ix];
+      if (z != z) continue;
+      ++known;
+      const int i0 = greater(0, static_cast<int>(std::floor((u - grow - u0) / du)));
+      const int i1 = lesser(nu - 1, static_cast<int>(std::floor((u + grow - u0) / du)));
+      const int j0 = greater(0, static_cast<int>(std::floor((v - grow - v0) / dv)));
+      const int j1 = lesser(nv - 1, static_cast<int>(std::floor((v + grow - v0) / dv)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) patch_h[i + j * nu] = greater(patch_h[i + j * nu], z);
+    }
+  }
+  return known > 0 && total - known <= p_.max_unknown_fraction * total;
+}
+
 AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
   AceResult r;
   double s, c;
@@ -161,7 +209,7 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
       const BoxHeights b = box_heights(map, pose.x + c * lx - s * ly, pose.y + s * lx + c * ly, c, s, wheel);
       if (b.known == 0 || b.total - b.known > p_.max_unknown_fraction * b.total)
         return infeasible(r, AceVerdict::kUnknownTerrain);
-      const float rest_lo = std::fmax(b.lo, b.inner_hi);
+      const float rest_lo = greater(b.lo, b.inner_hi);
       lo[side * 3 + w] = rest_lo - m + rad;
       hi[side * 3 + w] = b.hi + m + rad;
       if (b.foot_hi >= b.foot_lo)
@@ -184,21 +232,8 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
 
   // 5 (setup). Highest ground (+ margin) in each patch under the pan.
   float patch_h[kMaxPatches * kMaxPatches];
-  int belly_known = 0, belly_total = 0;
-  const double pu = 0.5 * (patch_u_[1] - patch_u_[0]), pv = 0.5 * (patch_v_[1] - patch_v_[0]);
-  const BoxShape patch{pu, pv, 0, 0, -1, -1};
-  for (int j = 0; j < patch_nv_; ++j) {
-    const double v = 0.5 * (patch_v_[j] + patch_v_[j + 1]);
-    for (int i = 0; i < patch_nu_; ++i) {
-      const double u = 0.5 * (patch_u_[i] + patch_u_[i + 1]);
-      const BoxHeights b = box_heights(map, pose.x + c * u - s * v, pose.y + s * u + c * v, c, s, patch);
-      belly_known += b.known;
-      belly_total += b.total;
-      patch_h[i + j * patch_nu_] = b.known ? float(b.hi + m) : -std::numeric_limits<float>::infinity();
-    }
-  }
-  if (belly_total - belly_known > p_.max_unknown_fraction * belly_total)
-    return infeasible(r, AceVerdict::kUnknownTerrain);
+  if (!belly_patches(map, pose, c, s, patch_h)) return infeasible(r, AceVerdict::kUnknownTerrain);
+  for (int k = 0; k < patch_nu_ * patch_nv_; ++k) patch_h[k] += static_cast<float>(m);
 
   // 4-5. The 64 joint combinations.
   // Each side's pivot height comes from its own wheels' plane, so the pivots' height difference
@@ -216,19 +251,19 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
       const double X = L.cos_rocker + R.cos_rocker, Y = L.sin_rocker + R.sin_rocker;
       const double nrm = std::sqrt(X * X + Y * Y);
       const double sp = Y / nrm, cp = X / nrm;
-      max_sin_roll = std::fmax(max_sin_roll, std::fabs(sr));
-      max_sin_pitch = std::fmax(max_sin_pitch, std::fabs(sp));
-      max_diff = std::fmax(max_diff, 0.5 * std::fabs(L.rocker_rad - R.rocker_rad));
+      max_sin_roll = greater(max_sin_roll, std::fabs(sr));
+      max_sin_pitch = greater(max_sin_pitch, std::fabs(sp));
+      max_diff = greater(max_diff, 0.5 * std::fabs(L.rocker_rad - R.rocker_rad));
       // Pan bottom height at rover-frame (u, v): oz − d·cp·cr + (u − ox)·sp + v·sr·cp.
       const double ox = 0.5 * (L.pivot_x_m + R.pivot_x_m);
       const double base = 0.5 * (L.pivot_z_m + R.pivot_z_m) - pan_depth_m_ * cp * cr - ox * sp;
       const double sv = sr * cp;
       double col_low[kMaxPatches], row_low[kMaxPatches];
-      for (int i = 0; i < patch_nu_; ++i) col_low[i] = std::fmin(patch_u_[i] * sp, patch_u_[i + 1] * sp);
-      for (int j = 0; j < patch_nv_; ++j) row_low[j] = std::fmin(patch_v_[j] * sv, patch_v_[j + 1] * sv);
+      for (int i = 0; i < patch_nu_; ++i) col_low[i] = lesser(patch_u_[i] * sp, patch_u_[i + 1] * sp);
+      for (int j = 0; j < patch_nv_; ++j) row_low[j] = lesser(patch_v_[j] * sv, patch_v_[j + 1] * sv);
       for (int j = 0; j < patch_nv_; ++j)
         for (int i = 0; i < patch_nu_; ++i)
-          min_clear = std::fmin(min_clear, base + col_low[i] + row_low[j] - patch_h[i + j * patch_nu_]);
+          min_clear = lesser(min_clear, base + col_low[i] + row_low[j] - patch_h[i + j * patch_nu_]);
     }
   }
   r.roll_max_deg = fm::rad2deg(fm::asin(max_sin_roll));

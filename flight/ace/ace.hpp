@@ -129,6 +129,7 @@ public:
 
 private:
   static constexpr int kMaxPatches = 32;
+  bool belly_patches(const Heightmap& map, const Pose2& pose, double c, double s, float* patch_h) const;
   AceParams p_;
   RoverGeometry g_;
   SideKinematics side_;

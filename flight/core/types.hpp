@@ -58,3 +58,16 @@ public:
 };
 
 } // namespace rp::flight
+
+namespace rp::flight {
+// Plain comparisons for hot loops: std::fmin/fmax honour NaN rules that cost a library call on
+// both targets; these inputs are never NaN.
+template <class T>
+constexpr T lesser(T a, T b) {
+  return b < a ? b : a;
+}
+template <class T>
+constexpr T greater(T a, T b) {
+  return a < b ? b : a;
+}
+} // namespace rp::flight
