@@ -1,10 +1,6 @@
 # The flight software: portable C++17 + Eigen, no OS, no DDS, no heap inside a cycle.
 # Built twice from the same sources: for the host and (cmake/powerpc-750.cmake) for the PowerPC 750.
-if(RP_DEV_FMATH_SHIM)
-  add_subdirectory(${RP_DEV_FMATH_SHIM} fmath_shim)
-else()
-  add_subdirectory(math)
-endif()
+add_subdirectory(math)
 
 file(GLOB RP_FLIGHT_SOURCES CONFIGURE_DEPENDS
   core/*.cpp map/*.cpp terrain/*.cpp paths/*.cpp ranking/*.cpp ace/*.cpp planner/*.cpp)

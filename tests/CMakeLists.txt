@@ -1,4 +1,9 @@
-# unit/ (per component), property/, differential/ (emulator vs qemu-ppc), integration/, regression/.
+# unit/ (per component), property/, differential/ (emulator vs qemu-ppc), integration/, regression/,
+# benchmark/. The PowerPC cross build carries only the flight's portable unit tests.
+if(ROVERPIL_FLIGHT_TARGET)
+  add_subdirectory(unit/flight)
+  return()
+endif()
 foreach(dir unit/flight unit/ground differential property integration regression benchmark)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -26,7 +26,10 @@ public:
 flight::PlannerParams params_from(const PlanOptions& o) {
   flight::PlannerParams p;
   if (o.tree == "broad") p.tree = flight::PathTreeParams::broad();
-  else if (o.tree == "deep") p.tree = flight::PathTreeParams::deep();
+  else if (o.tree == "deep") {
+    p.tree = flight::PathTreeParams::deep();
+    p.map.size_cells = 240;  // 9 m horizon + wheel boxes: a 24 m heightmap (FACTS §1 [A])
+  }
   else if (o.tree != "baseline") throw UsageError{"--tree: '" + o.tree + "' is not baseline, broad or deep"};
   if (o.heuristic == "gradient") p.gradient.enabled = true;
   else if (o.heuristic != "none") throw UsageError{"--heuristic: '" + o.heuristic + "' is not none or gradient"};
@@ -84,7 +87,9 @@ int run_plan(const PlanOptions& o, const char* cmd) {
   }
   rec.pose = {0.0, 0.0, fm::deg2rad(o.heading_deg)};
   rec.goal = {o.goal_x, o.goal_y, 1.0};
-  const auto cloud = ground::truth_scan(terrain, rec.pose.x, rec.pose.y, rec.pose.heading);
+  ground::TruthScanParams scan;
+  scan.range_m = 0.5 * rec.params.map.size_cells * rec.params.map.cell_m - 0.1;  // fill the heightmap
+  const auto cloud = ground::truth_scan(terrain, rec.pose.x, rec.pose.y, rec.pose.heading, scan);
   rec.points.reserve(cloud.size());
   for (const auto& p : cloud) rec.points.push_back({p.x, p.y, p.z});
 

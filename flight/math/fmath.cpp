@@ -12,6 +12,14 @@
 #include <cstring>
 #include <limits>
 
+// Belt and braces for -ffp-contract=off (set by flight/math/CMakeLists.txt): a build that forgets
+// the flag, e.g. GCC in gnu++17 mode, would fuse a*b+c into fmadd on the PowerPC and change bits.
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 #if defined(__FAST_MATH__)
 #error "fmath needs strict IEEE evaluation: do not build it with -ffast-math"
 #endif
@@ -40,16 +48,22 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A fixed quiet NaN for invalid operations. Computing one (inf - inf, 0/0) is not portable:
 // x86 SSE gives the negative default NaN, PowerPC the positive one.
-double invalid() { return from_bits(0x7FF8000000000000ULL); }
+double invalid() {
+  return from_bits(0x7FF8000000000000ULL);
+}
 
 // NaN in, the same NaN (quieted) out, by bits so that the payload survives on every target.
-double propagate(double nan) { return from_bits(to_bits(nan) | kQuietBit); }
+double propagate(double nan) {
+  return from_bits(to_bits(nan) | kQuietBit);
+}
 
 double with_sign_of(double magnitude, double sign_source) {
   return from_bits((to_bits(magnitude) & ~kSignMask) | (to_bits(sign_source) & kSignMask));
 }
 
-bool sign_bit(double x) { return (to_bits(x) & kSignMask) != 0; }
+bool sign_bit(double x) {
+  return (to_bits(x) & kSignMask) != 0;
+}
 
 // pi/2, pi as a sum of two doubles (hi = nearest double, lo = nearest double to the rest).
 constexpr double kPio2Hi = 0x1.921fb54442d18p+0;
@@ -128,7 +142,9 @@ constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
 constexpr double kCodyWaiteLimit = 0x1p19;
 
 Reduced reduce_cody_waite(double ax) {
-  const double fk = std::floor(ax * kTwoOverPi + 0.5);
+  // Nearest k by truncation of a positive value (no std::floor: glibc's PowerPC floor switches
+  // rounding modes); k < 2^19 fits an int exactly.
+  const double fk = static_cast<double>(static_cast<int>(ax * kTwoOverPi + 0.5));
   // ax - k*P1 is exact: both are multiples of 2^-53 and the difference is below 1.
   const double a = ax - fk * kPio2P1;
   const DD s1 = two_sum(a, -(fk * kPio2P2));
@@ -141,12 +157,11 @@ Reduced reduce_cody_waite(double ax) {
 // Bits of 2/pi after the binary point, 32 per word, most significant first (mpmath, 400 digits).
 // 40 words cover the largest exponent (bit 970) plus the 192-bit window used below.
 constexpr std::uint32_t kTwoOverPiBits[40] = {
-    0xA2F9836E, 0x4E441529, 0xFC2757D1, 0xF534DDC0, 0xDB629599, 0x3C439041, 0xFE5163AB,
-    0xDEBBC561, 0xB7246E3A, 0x424DD2E0, 0x06492EEA, 0x09D1921C, 0xFE1DEB1C, 0xB129A73E,
-    0xE88235F5, 0x2EBB4484, 0xE99C7026, 0xB45F7E41, 0x3991D639, 0x835339F4, 0x9C845F8B,
-    0xBDF9283B, 0x1FF897FF, 0xDE05980F, 0xEF2F118B, 0x5A0A6D1F, 0x6D367ECF, 0x27CB09B7,
-    0x4F463F66, 0x9E5FEA2D, 0x7527BAC7, 0xEBE5F17B, 0x3D0739F7, 0x8A5292EA, 0x6BFB5FB1,
-    0x1F8D5D08, 0x56033046, 0xFC7B6BAB, 0xF0CFBC20, 0x9AF4361D};
+    0xA2F9836E, 0x4E441529, 0xFC2757D1, 0xF534DDC0, 0xDB629599, 0x3C439041, 0xFE5163AB, 0xDEBBC561,
+    0xB7246E3A, 0x424DD2E0, 0x06492EEA, 0x09D1921C, 0xFE1DEB1C, 0xB129A73E, 0xE88235F5, 0x2EBB4484,
+    0xE99C7026, 0xB45F7E41, 0x3991D639, 0x835339F4, 0x9C845F8B, 0xBDF9283B, 0x1FF897FF, 0xDE05980F,
+    0xEF2F118B, 0x5A0A6D1F, 0x6D367ECF, 0x27CB09B7, 0x4F463F66, 0x9E5FEA2D, 0x7527BAC7, 0xEBE5F17B,
+    0x3D0739F7, 0x8A5292EA, 0x6BFB5FB1, 0x1F8D5D08, 0x56033046, 0xFC7B6BAB, 0xF0CFBC20, 0x9AF4361D};
 
 // Word j (from the top) of the 2/pi bits starting at bit offset `off` (0 = first bit after the
 // point).
@@ -160,12 +175,11 @@ std::uint32_t two_over_pi_word(int off, int j) {
 
 // 32 bits [pos, pos+32) of a little-endian multi-word integer; bits outside it read as zero.
 std::uint32_t bits32(const std::uint32_t* v, int nwords, int pos) {
-  std::uint32_t out = 0;
-  for (int i = 0; i < 32; ++i) {
-    const int p = pos + i;
-    if (p >= 0 && p < 32 * nwords && ((v[p / 32] >> (p % 32)) & 1u)) out |= 1u << i;
-  }
-  return out;
+  const int w = (pos >= 0) ? pos / 32 : -((31 - pos) / 32);  // floor(pos / 32)
+  const int s = pos - 32 * w;
+  const std::uint32_t lo = (w >= 0 && w < nwords) ? v[w] : 0u;
+  const std::uint32_t hi = (w + 1 >= 0 && w + 1 < nwords) ? v[w + 1] : 0u;
+  return (s == 0) ? lo : (lo >> s) | (hi << (32 - s));
 }
 
 std::uint64_t bits64(const std::uint32_t* v, int nwords, int pos) {
@@ -173,7 +187,16 @@ std::uint64_t bits64(const std::uint32_t* v, int nwords, int pos) {
 }
 
 // 2^e for -1022 <= e <= 1023, exactly.
-double pow2(int e) { return from_bits(static_cast<std::uint64_t>(e + 1023) << 52); }
+double pow2(int e) {
+  return from_bits(static_cast<std::uint64_t>(e + 1023) << 52);
+}
+
+// n < 2^53 to double, exactly, from two 32-bit halves (avoids libgcc's 64-bit conversion on the
+// 32-bit target, which is written with fmadd).
+double u53_to_double(std::uint64_t n) {
+  return static_cast<double>(static_cast<std::uint32_t>(n >> 32)) * 0x1p32 +
+         static_cast<double>(static_cast<std::uint32_t>(n));
+}
 
 // Payne-Hanek: ax = m * 2^e (m a 53-bit integer). ax * 2/pi mod 4 only needs the 2/pi bits from
 // weight 2^(1-e) down: earlier bits make m * bit a multiple of 4. A 192-bit window of those bits
@@ -218,15 +241,17 @@ Reduced reduce_payne_hanek(double ax) {
     }
   }
 
-  int top = 192;  // one above the leading set bit of frac
-  while (top > 0 && ((frac[(top - 1) / 32] >> ((top - 1) % 32)) & 1u) == 0) --top;
-  if (top == 0) return {quadrant, 0.0, 0.0};  // cannot happen for finite doubles (pi irrational)
+  int lead = 5;  // most significant non-zero word, then one above its leading set bit
+  while (lead >= 0 && frac[lead] == 0) --lead;
+  if (lead < 0) return {quadrant, 0.0, 0.0};  // cannot happen for finite doubles (pi irrational)
+  int top = 32 * lead + 32;
+  for (std::uint32_t w = frac[lead]; (w & 0x80000000u) == 0; w <<= 1) --top;
 
   // 106 leading bits as hi (53) + lo (53); the truncation is below 2^-106 relative.
   const std::uint64_t w0 = bits64(frac, 6, top - 64);
   const std::uint64_t w1 = bits64(frac, 6, top - 128);
-  const double fhi = static_cast<double>(w0 >> 11) * pow2(top - 53 - 192);
-  const double flo = static_cast<double>(((w0 & 0x7FFULL) << 42) | (w1 >> 22)) * pow2(top - 106 - 192);
+  const double fhi = u53_to_double(w0 >> 11) * pow2(top - 53 - 192);
+  const double flo = u53_to_double(((w0 & 0x7FFULL) << 42) | (w1 >> 22)) * pow2(top - 106 - 192);
 
   const DD p = two_prod(fhi, kPio2Hi);
   const double lo = p.lo + (fhi * kPio2Lo + flo * kPio2Hi);
@@ -248,16 +273,18 @@ Reduced reduce(double ax) {
 // relative error on z in [0, (pi/4 + 2^-20)^2], degree 6 and 5 (Remez exchange in mpmath); with
 // the coefficients rounded to double their relative error is below 2^-54, which the small
 // weight of the correction terms (<= 0.1 and <= 0.02) shrinks to below 2^-57 in the result.
+// (kS0's own rounding, 2^-55 relative, is likewise weighted by z/6.)
 
-double poly_sin(double z) {
-  constexpr double s0 = -0x1.5555555555555p-3;
+constexpr double kS0 = -0x1.5555555555555p-3;  // leading coefficient of S, ~ -1/6
+
+double poly_sin_tail(double z) {  // (S(z) - kS0) / z
   constexpr double s1 = 0x1.1111111111110p-7;
   constexpr double s2 = -0x1.a01a01a01992ap-13;
   constexpr double s3 = 0x1.71de3a545f19ap-19;
   constexpr double s4 = -0x1.ae64541073d77p-26;
   constexpr double s5 = 0x1.61217d6031f85p-33;
   constexpr double s6 = -0x1.ab16ed41c2463p-41;
-  return s0 + z * (s1 + z * (s2 + z * (s3 + z * (s4 + z * (s5 + z * s6)))));
+  return s1 + z * (s2 + z * (s3 + z * (s4 + z * (s5 + z * s6))));
 }
 
 double poly_cos(double z) {
@@ -271,11 +298,17 @@ double poly_cos(double z) {
 }
 
 // sin(hi + lo) = sin(hi) + lo cos(hi) to first order; cos(hi) ~ 1 - z/2 is needed because lo
-// may be half an ulp of hi.
+// may be half an ulp of hi. The cubic term -r^3/6 is up to a tenth of the result, so it is
+// formed exactly (r^2, r^3 and the product with kS0 by two_prod): rounding it as one double
+// would add ~0.3 ulp. The higher terms are under 0.3% of the result and need no care.
 DD sin_kernel(double r, double rr) {
-  const double z = r * r;
-  const double t = (r * z) * poly_sin(z) + rr * (1.0 - 0.5 * z);
-  return fast_two_sum(r, t);
+  const DD z = two_prod(r, r);
+  const DD r3 = two_prod(r, z.hi);  // r^3 = r3.hi + r3.lo + r z.lo
+  const DD lead = two_prod(r3.hi, kS0);
+  const double rest = (r3.hi * z.hi) * poly_sin_tail(z.hi) + ((r3.lo + r * z.lo) * kS0 + lead.lo);
+  const double corr = rr * (1.0 - 0.5 * z.hi);
+  const DD s = fast_two_sum(r, lead.hi);
+  return fast_two_sum(s.hi, s.lo + (rest + corr));
 }
 
 // cos(hi + lo) = cos(hi) - lo sin(hi). r^2 is taken exactly so that 1 - r^2/2, the dominant
@@ -366,10 +399,13 @@ DD ratio(double num, double den) {
 
 // ---------------------------------------------------------------------------------------------
 // asin kernel: asin w = w + w z R(z), z = w^2 <= 1/4. R is a minimax polynomial for relative
-// error on [0, 1/4] (Remez exchange in mpmath), degree 12.
+// error on [0, 1/4] (Remez exchange in mpmath), degree 12; rounded to double its relative error
+// is 2^-53, weighted by z R <= 0.05 in the result. As in sin_kernel, the leading w^3 kA0 term
+// (up to 8% of the result after the half-angle doubling) is formed exactly.
 
-double poly_asin(double z) {
-  constexpr double a0 = 0x1.5555555555556p-3;
+constexpr double kA0 = 0x1.5555555555556p-3;  // R(0) ~ 1/6
+
+double poly_asin_tail(double z) {  // (R(z) - kA0) / z
   constexpr double a1 = 0x1.3333333332e84p-4;
   constexpr double a2 = 0x1.6db6db6e387efp-5;
   constexpr double a3 = 0x1.f1c71c19d687cp-6;
@@ -382,15 +418,31 @@ double poly_asin(double z) {
   constexpr double a10 = 0x1.1f190b13f9c2fp-6;
   constexpr double a11 = -0x1.ecc904c0ef52cp-7;
   constexpr double a12 = 0x1.d936aeadef148p-6;
-  return a0 +
-         z * (a1 +
-              z * (a2 +
-                   z * (a3 +
-                        z * (a4 +
-                             z * (a5 +
-                                  z * (a6 +
-                                       z * (a7 +
-                                            z * (a8 + z * (a9 + z * (a10 + z * (a11 + z * a12)))))))))));
+  return a1 +
+         z * (a2 +
+              z * (a3 +
+                   z * (a4 +
+                        z * (a5 +
+                             z * (a6 +
+                                  z * (a7 +
+                                       z * (a8 + z * (a9 + z * (a10 + z * (a11 + z * a12))))))))));
+}
+
+// asin(w.hi + w.lo) - w.hi = lead + rest, |w| <= 1/2. lead is the exact double nearest
+// w.hi^3 kA0; rest holds everything else, including w.lo (1 + w^2/2) (first order).
+struct AsinTail {
+  double lead;
+  double rest;
+};
+
+AsinTail asin_tail(DD w) {
+  const DD z = two_prod(w.hi, w.hi);
+  const DD w3 = two_prod(w.hi, z.hi);  // w^3 = w3.hi + w3.lo + w z.lo
+  const DD lead = two_prod(w3.hi, kA0);
+  const double higher = (w3.hi * z.hi) * poly_asin_tail(z.hi);
+  const double rest =
+      (higher + ((w3.lo + w.hi * z.lo) * kA0 + lead.lo)) + w.lo * (1.0 + 0.5 * z.hi);
+  return {lead.hi, rest};
 }
 
 // sqrt(v) as double-double, 0 <= v <= 1/4 (v - hi^2 is exact by Sterbenz).
@@ -401,26 +453,30 @@ DD sqrt_dd(double v) {
   return {hi, ((v - sq.hi) - sq.lo) / (2.0 * hi)};
 }
 
-// For 1/2 < |x| <= 1: asin|x| = pi/2 - 2 asin w and acos|x| = 2 asin w with w = sqrt((1-|x|)/2).
+// For 1/2 < |x| <= 1: asin|x| = pi/2 - 2 asin w and acos|x| = 2 asin w with w = sqrt((1-|x|)/2);
+// asin w = w.hi + lead + rest.
 struct HalfAngle {
-  DD w;      // w as double-double
-  double p;  // w z R(z): asin w = w.hi + w.lo + p
+  double w;
+  double lead;
+  double rest;
 };
 
 HalfAngle half_angle(double ax) {
   const DD w = sqrt_dd(0.5 * (1.0 - ax));  // 1 - ax exact (Sterbenz), halving exact
-  const double z = w.hi * w.hi;
-  return {w, (w.hi * z) * poly_asin(z)};
+  const AsinTail t = asin_tail(w);
+  return {w.hi, t.lead, t.rest};
 }
 
-// c - 2 (w + p), for c = pi/2 (asin) or pi (acos of negative x).
+// c - 2 asin w, for c = pi/2 (asin) or pi (acos of negative x).
 double minus_twice(DD c, const HalfAngle& h) {
-  const DD s1 = two_sum(c.hi, -2.0 * h.w.hi);
-  const DD s2 = two_sum(s1.hi, -2.0 * h.p);
-  return s2.hi + ((s1.lo + s2.lo) + (c.lo - 2.0 * h.w.lo));
+  const DD s1 = two_sum(c.hi, -2.0 * h.w);
+  const DD s2 = two_sum(s1.hi, -2.0 * h.lead);
+  return s2.hi + ((s1.lo + s2.lo) + (c.lo - 2.0 * h.rest));
 }
 
-bool is_nan(double x) { return x != x; }
+bool is_nan(double x) {
+  return x != x;
+}
 
 }  // namespace
 
@@ -532,8 +588,9 @@ double asin(double x) {
   if (ax < kTiny) return x;
   double a;
   if (ax <= 0.5) {
-    const double z = ax * ax;
-    a = ax + (ax * z) * poly_asin(z);
+    const AsinTail t = asin_tail({ax, 0.0});
+    const DD s = fast_two_sum(ax, t.lead);
+    a = s.hi + (s.lo + t.rest);
   } else {
     a = minus_twice({kPio2Hi, kPio2Lo}, half_angle(ax));
   }
@@ -544,16 +601,17 @@ double acos(double x) {
   const double ax = std::fabs(x);
   if (is_nan(x)) return propagate(x);
   if (ax > 1.0) return invalid();
-  if (ax <= 0.5) {  // pi/2 - asin x
+  if (ax <= 0.5) {  // pi/2 - asin x; the result is >= pi/3, so asin's tail needs no extra care
     const double z = x * x;
-    const double p = (x * z) * poly_asin(z);
+    const double p = (x * z) * (kA0 + z * poly_asin_tail(z));
     const DD s1 = two_sum(kPio2Hi, -x);
     const DD s2 = two_sum(s1.hi, -p);
     return s2.hi + ((s1.lo + s2.lo) + kPio2Lo);
   }
   const HalfAngle h = half_angle(ax);
   if (sign_bit(x)) return minus_twice({kPiHi, kPiLo}, h);
-  return 2.0 * (h.w.hi + (h.w.lo + h.p));
+  const DD s = fast_two_sum(h.w, h.lead);
+  return 2.0 * (s.hi + (s.lo + h.rest));
 }
 
 }  // namespace rp::fm

@@ -15,8 +15,12 @@ namespace rp::fm {
 
 constexpr double kPi = 0x1.921fb54442d18p+1;  // pi rounded to nearest double
 
-constexpr double deg2rad(double deg) { return deg * (kPi / 180.0); }
-constexpr double rad2deg(double rad) { return rad * (180.0 / kPi); }
+constexpr double deg2rad(double deg) {
+  return deg * (kPi / 180.0);
+}
+constexpr double rad2deg(double rad) {
+  return rad * (180.0 / kPi);
+}
 
 double sin(double x);
 double cos(double x);

@@ -5,15 +5,15 @@ endif()
 
 # The same recorded cycles planned by the host build and by the PowerPC build under qemu-ppc:
 # the JSON reports (clock off) must be byte-identical, so both targets made the same decisions.
+# terrain | goal | tree | heuristic
 set(RP_RECORDED_TERRAINS
-  "flat;20,0;baseline;none"
-  "random:cfa=0.10,slope=5,seed=3;20,0;baseline;none"
-  "random:cfa=0.15,slope=12,seed=11;15,10;baseline;gradient"
-  "rock:1.0@3,0;20,0;broad;none"
-  "step:0.3@2.5;10,-5;deep;gradient")
+  "flat|20,0|baseline|none"
+  "random:cfa=0.10,slope=5,seed=3|20,0|baseline|none"
+  "random:cfa=0.15,slope=12,seed=11|15,10|baseline|gradient"
+  "rock:1.0@3,0|20,0|broad|none"
+  "step:0.3@2.5|10,-5|deep|gradient")
 set(i 0)
-foreach(case IN LISTS RP_RECORDED_TERRAINS)
-  string(REPLACE ";" "|" case_arg "${case}")
+foreach(case_arg IN LISTS RP_RECORDED_TERRAINS)
   add_test(NAME integration.targets_agree_${i}
            COMMAND ${CMAKE_COMMAND}
              -DCLI=$<TARGET_FILE:roverpil-cli>

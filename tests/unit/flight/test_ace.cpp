@@ -1,6 +1,8 @@
 // ACE against hand-computed cases (FACTS §2-3 geometry).
 #include <gtest/gtest.h>
 
+#include "flight/math/fmath.hpp"
+
 #include <cmath>
 
 #include "flight/ace/ace.hpp"
@@ -9,7 +11,7 @@
 namespace rp::flight {
 
 namespace {
-const double kDeg = std::acos(-1.0) / 180.0;
+const double kDeg = fm::kPi / 180.0;
 const RoverGeometry kRover;
 
 AceResult ace_on(const test::HeightFn& h, AceParams p = {}, Pose2 pose = {}) {
@@ -35,13 +37,13 @@ TEST(SideKinematics, RigidlyRotatedHeightsGiveThatPitch) {
   // undeflected and pitched by exactly 12 deg.
   const SideKinematics k(kRover);
   const double th = 12 * kDeg, r = kRover.wheel_radius_m;
-  auto z = [&](double x) { return x * std::sin(th) + r * std::cos(th); };
+  auto z = [&](double x) { return x * fm::sin(th) + r * fm::cos(th); };
   const SideState s = k.solve(z(kRover.front_x_m), z(kRover.middle_x_m), z(kRover.rear_x_m));
   ASSERT_TRUE(s.valid);
   EXPECT_NEAR(s.rocker_rad, th, 1e-12);
   EXPECT_NEAR(s.bogie_rad, 0.0, 1e-12);
   const double px = kRover.rocker_pivot_x_m, pz = kRover.rocker_pivot_z_m;
-  EXPECT_NEAR(s.pivot_z_m, px * std::sin(th) + pz * std::cos(th), 1e-12);
+  EXPECT_NEAR(s.pivot_z_m, px * fm::sin(th) + pz * fm::cos(th), 1e-12);
 }
 
 TEST(SideKinematics, MiddleWheelOnAStepByHand) {
@@ -51,12 +53,12 @@ TEST(SideKinematics, MiddleWheelOnAStepByHand) {
   const SideState s = k.solve(r, r + h, r);
   ASSERT_TRUE(s.valid);
   // Bogie: rear → middle axle is 1.075 m long; it tips up by asin(h / 1.075).
-  const double beta = std::asin(h / 1.075);
+  const double beta = fm::asin(h / 1.075);
   // Its pivot (0.625 m ahead of, 0.4005 m above the rear axle) rotates with it.
-  const double bz = r + 0.625 * std::sin(beta) + 0.4005 * std::cos(beta);
+  const double bz = r + 0.625 * fm::sin(beta) + 0.4005 * fm::cos(beta);
   // Rocker: bogie pivot → front axle, 1.6833 m nominally at atan2(-0.4005, 1.635).
-  const double lr = std::hypot(1.635, 0.4005);
-  const double rocker = std::asin((r - bz) / lr) - std::atan2(-0.4005, 1.635);
+  const double lr = std::sqrt((1.635) * (1.635) + (0.4005) * (0.4005));
+  const double rocker = fm::asin((r - bz) / lr) - fm::atan2(-0.4005, 1.635);
   EXPECT_NEAR(beta / kDeg, 10.7222, 1e-3);  // the numbers, for a reader checking by hand
   EXPECT_NEAR(rocker / kDeg, -3.8646, 1e-3);
   EXPECT_NEAR(s.rocker_rad, rocker, 1e-12);
@@ -94,7 +96,7 @@ TEST(Ace, PlaneOfKnownSlopeBoundsTiltFromAbove) {
   for (double deg : {5.0, 10.0, 20.0}) {
     AceParams p;
     p.perception_margin_m = 0.0;
-    const double g = std::tan(deg * kDeg);
+    const double g = fm::tan(deg * kDeg);
     const AceResult pitch = ace_on([&](double x, double) { return g * x; }, p);
     ASSERT_TRUE(pitch.feasible()) << deg;
     // Conservative: at least the slope; the boxes' height spread adds a little, never much.
@@ -120,7 +122,7 @@ TEST(Ace, UniformlyRaisedSideGivesTheRollComputedByHand) {
   ASSERT_TRUE(r.feasible());
   // Heights are stored as floats: 0.1f differs from 0.1 by 1.5e-9 m.
   const double track = 2.0 * (2 * 1.0625 + 1.1845) / 3.0;
-  EXPECT_NEAR(r.roll_max_deg, std::atan(0.1 / track) / kDeg, 1e-6);
+  EXPECT_NEAR(r.roll_max_deg, fm::atan(0.1 / track) / kDeg, 1e-6);
   EXPECT_NEAR(r.roll_max_deg, 2.5951, 1e-3);
   EXPECT_NEAR(r.pitch_max_deg, 0.0, 1e-9);
   EXPECT_NEAR(r.rocker_max_deg, 0.0, 1e-9);
@@ -173,13 +175,13 @@ TEST(Ace, UnmappedGroundUnderTheWheelsIsInfeasible) {
 }
 
 TEST(Ace, SteepSlopeViolatesTheTiltLimit) {
-  const double g = std::tan(31 * kDeg);  // footprint drop 0.525·tan 31° = 0.32 m: under the limit
+  const double g = fm::tan(31 * kDeg);  // footprint drop 0.525·tan 31° = 0.32 m: under the limit
   EXPECT_EQ(ace_on([&](double x, double) { return g * x; }).verdict, AceVerdict::kTilt);
 }
 
 TEST(Ace, CostGrowsTowardTheLimits) {
   const AceResult flat = ace_on([](double, double) { return 0.0; });
-  const double g = std::tan(15 * kDeg);
+  const double g = fm::tan(15 * kDeg);
   const AceResult slope = ace_on([&](double x, double) { return g * x; });
   ASSERT_TRUE(flat.feasible() && slope.feasible());
   EXPECT_GT(slope.cost, flat.cost);

@@ -65,7 +65,12 @@ TEST(GradientLayer, AnnulusConvolutionMatchesFilter2D) {
   const int n = mp.size_cells, kr = layer.kernel_radius_cells(), kw = 2 * kr + 1;
   cv::Mat gsq(n, n, CV_64F);
   for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix) gsq.at<double>(iy, ix) = layer.gsq()[ix + iy * n];
+    for (int ix = 0; ix < n; ++ix) {
+      // The 1-cell border has no Sobel value (NaN). filter2D convolves large kernels through the
+      // DFT, which would smear a NaN everywhere; the compared cells never reach the border anyway.
+      const float v = layer.gsq()[ix + iy * n];
+      gsq.at<double>(iy, ix) = std::isnan(v) ? 0.0 : v;
+    }
   const auto dense = layer.dense_kernel();
   cv::Mat kernel(kw, kw, CV_64F);
   double sum = 0;

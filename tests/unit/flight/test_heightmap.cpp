@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "flight/math/fmath.hpp"
+
 #include <cmath>
 
 #include "flight/map/heightmap.hpp"
@@ -36,7 +38,7 @@ TEST(Heightmap, PointsAreRotatedByThePose) {
   const Point3f p[] = {{1.05f, 0.0f, 0.7f}};
   Pose2 pose;
   pose.x = 0.5;
-  pose.heading = std::acos(-1.0) / 2;  // facing +y: rover-frame +x lands on world +y
+  pose.heading = fm::kPi / 2;  // facing +y: rover-frame +x lands on world +y
   map.fold(p, 1, pose);
   EXPECT_FLOAT_EQ(map.height(map.index_x(0.55), map.index_y(1.0)), 0.7f);
 }

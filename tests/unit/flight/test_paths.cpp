@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "flight/math/fmath.hpp"
+
 #include <cmath>
 
 #include "flight/paths/path_tree.hpp"
@@ -7,7 +9,7 @@
 namespace rp::flight {
 
 namespace {
-const double kDeg = std::acos(-1.0) / 180.0;
+const double kDeg = fm::kPi / 180.0;
 }
 
 TEST(PathTree, TreeSizesMatchThePaper) {
@@ -50,10 +52,10 @@ TEST(PathTree, ArcEndsAtTheAnalyticPose) {
   Pose2 start{1.0, -2.0, 30 * kDeg};
   const Pose2 e = t.arc_end(a, start);
   // Centre of the turning circle is 1/k to the left of the start.
-  const double cx = start.x - std::sin(start.heading) / k, cy = start.y + std::cos(start.heading) / k;
+  const double cx = start.x - fm::sin(start.heading) / k, cy = start.y + fm::cos(start.heading) / k;
   EXPECT_NEAR(e.heading, 90 * kDeg, 1e-12);
-  EXPECT_NEAR(e.x, cx + std::sin(e.heading) / k, 1e-9);
-  EXPECT_NEAR(e.y, cy - std::cos(e.heading) / k, 1e-9);
+  EXPECT_NEAR(e.x, cx + fm::sin(e.heading) / k, 1e-9);
+  EXPECT_NEAR(e.y, cy - fm::cos(e.heading) / k, 1e-9);
   EXPECT_NEAR(t.curvature(a), k, 1e-15);
 }
 

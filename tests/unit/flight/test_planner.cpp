@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "flight/math/fmath.hpp"
+
 #include <cmath>
 
 #include "flight/app/cycle_record.hpp"
@@ -9,7 +11,7 @@
 namespace rp::flight {
 
 namespace {
-const double kDeg = std::acos(-1.0) / 180.0;
+const double kDeg = fm::kPi / 180.0;
 
 CycleResult plan_on(const test::HeightFn& h, PlannerParams p, double gx, double gy,
                     Planner** keep = nullptr) {
@@ -90,7 +92,7 @@ TEST(Planner, GoalBehindTurnsInPlaceFirst) {
 TEST(Planner, WallAheadLeavesNoFeasiblePath) {
   // A 1 m wall all around beyond 1.5 m: every path crosses it.
   const CycleResult r = plan_on(
-      [](double x, double y) { return std::hypot(x, y) > 2.8 && std::hypot(x, y) < 3.6 ? 1.0 : 0.0; },
+      [](double x, double y) { return std::sqrt((x) * (x) + (y) * (y)) > 2.8 && std::sqrt((x) * (x) + (y) * (y)) < 3.6 ? 1.0 : 0.0; },
       PlannerParams{}, 20, 0);
   EXPECT_EQ(r.outcome, CycleOutcome::kNoFeasiblePath);
   EXPECT_EQ(r.maneuver.kind, Maneuver::Kind::kNone);
@@ -115,7 +117,7 @@ TEST(Planner, GoalWithinToleranceIsReached) {
 TEST(Planner, GradientHeuristicRunsAndKeepsTheTreeSize) {
   PlannerParams p;
   p.gradient.enabled = true;
-  const auto bumpy = [](double x, double y) { return 0.05 * std::sin(3 * x) * std::cos(2 * y); };
+  const auto bumpy = [](double x, double y) { return 0.05 * fm::sin(3 * x) * fm::cos(2 * y); };
   const CycleResult r = plan_on(bumpy, p, 20, 0);
   EXPECT_EQ(r.stats.ranking.paths_ranked, 1694);
   EXPECT_EQ(r.outcome, CycleOutcome::kPathFound);

@@ -1,0 +1,42 @@
+// roverpil bench flight [BENCHMARK_ARGS...]: runs the flight planner benchmarks (Google Benchmark)
+// built beside this CLI. Figures go to docs/performance.md by hand, with the machine and date.
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "tools/command.hpp"
+
+namespace {
+
+std::string build_dir() {
+  char self[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return ".";
+  self[n] = '\0';
+  std::string p(self);
+  p = p.substr(0, p.rfind('/'));  // .../tools
+  return p.substr(0, p.rfind('/'));
+}
+
+int cmd_bench(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "flight") != 0) {
+    std::fprintf(stderr, "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...]\n");
+    return rp::tools::kBadInput;
+  }
+  const std::string exe = build_dir() + "/tests/benchmark/flight_bench";
+  std::vector<char*> args{const_cast<char*>(exe.c_str())};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(exe.c_str(), args.data());
+  std::fprintf(stderr, "roverpil bench: cannot run %s: %s\n", exe.c_str(), std::strerror(errno));
+  return rp::tools::kInfrastructure;
+}
+
+} // namespace
+
+RP_REGISTER_COMMAND("bench", "run benchmarks: flight", cmd_bench);
