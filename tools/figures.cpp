@@ -63,7 +63,8 @@ std::vector<float> costmap_on_heightmap(const flight::Planner& p) {
   return out;
 }
 
-void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start, int top) {
+void draw_path(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start, const flight::PathId& id,
+               const cv::Scalar& colour, int thickness) {
   const flight::Heightmap& hm = p.heightmap();
   const int n = hm.size();
   auto pixel = [&](double x, double y) {
@@ -71,25 +72,31 @@ void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& sta
     return cv::Point(static_cast<int>(fx * kScale), static_cast<int>((n - fy) * kScale));
   };
   flight::Pose2 poses[256];
-  const int count = std::min(top, p.ranking().count());
-  for (int r = count - 1; r >= 0; --r) {
-    const flight::PathId id = p.ranking().path(p.ranking().at(r).index);
-    const int k = p.path_poses(id, start, poses, 256);
-    const cv::Scalar colour = r == 0 ? cv::Scalar(255, 255, 255) : cv::Scalar(255, 200, 0);
-    cv::Point prev = pixel(start.x, start.y);
-    for (int i = 0; i < k; ++i) {
-      const cv::Point q = pixel(poses[i].x, poses[i].y);
-      cv::line(img, prev, q, colour, r == 0 ? 2 : 1, cv::LINE_AA);
-      prev = q;
-    }
+  const int k = p.path_poses(id, start, poses, 256);
+  cv::Point prev = pixel(start.x, start.y);
+  for (int i = 0; i < k; ++i) {
+    const cv::Point q = pixel(poses[i].x, poses[i].y);
+    cv::line(img, prev, q, colour, thickness, cv::LINE_AA);
+    prev = q;
   }
-  cv::circle(img, pixel(start.x, start.y), 5, cv::Scalar(0, 0, 255), -1);
+}
+
+void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start,
+                const flight::CycleResult& result, int top) {
+  const int count = std::min(top, p.ranking().count());
+  for (int r = count - 1; r >= 0; --r)
+    draw_path(img, p, start, p.ranking().path(p.ranking().at(r).index), cv::Scalar(255, 200, 0), 1);
+  if (result.selected_rank >= 0) draw_path(img, p, start, result.path, cv::Scalar(255, 255, 255), 2);
+  const flight::Heightmap& hm = p.heightmap();
+  const double fx = (start.x - hm.min_x()) / hm.cell_m(), fy = (start.y - hm.min_y()) / hm.cell_m();
+  cv::circle(img, cv::Point(int(fx * kScale), int((hm.size() - fy) * kScale)), 5, cv::Scalar(0, 0, 255), -1);
 }
 
 } // namespace
 
 std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
-                               const flight::Pose2& start, const flight::Goal&, int top_paths) {
+                               const flight::Pose2& start, const flight::CycleResult& result,
+                               int top_paths) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create " + dir + ": " + ec.message();
@@ -118,7 +125,7 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
   out("rover_kernel.png", colour_grid(kernel.data(), kw, 8, cv::COLORMAP_BONE));
   out("gradient_costmap.png", colour_grid(gc.data(), n, kScale, cv::COLORMAP_INFERNO));
   cv::Mat cost = colour_grid(costmap_on_heightmap(p).data(), n, kScale, cv::COLORMAP_TURBO);
-  draw_paths(cost, p, start, top_paths);
+  draw_paths(cost, p, start, result, top_paths);
   out("costmap_paths.png", cost);
   return err;
 }

@@ -36,8 +36,10 @@ const Scene& scene() {
 void BM_HeightmapFold100k(benchmark::State& state) {
   Heightmap map(MapParams{});
   map.recentre(0, 0);
-  const auto& pts = scene().points;
-  const int n = std::min<int>(100000, static_cast<int>(pts.size()));
+  // Exactly 100k points: the scene's cloud, repeated as needed (a stereo frame's order of size).
+  std::vector<Point3f> pts;
+  while (pts.size() < 100000) pts.push_back(scene().points[pts.size() % scene().points.size()]);
+  const int n = static_cast<int>(pts.size());
   for (auto _ : state) benchmark::DoNotOptimize(map.fold(pts.data(), n, Pose2{}));
   state.counters["points"] = n;
 }
