@@ -1,0 +1,36 @@
+# The RAD750 emulator (docs/emulator.md): PowerPC 750 ISS, timing model, ELF loader, Linux layer.
+# Host build only. Include root is the repository root: #include "emulator/isa/decode.hpp".
+set(RP_REPO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+find_package(PkgConfig QUIET)
+find_path(CAPSTONE_INCLUDE_DIR capstone/capstone.h REQUIRED)
+find_library(CAPSTONE_LIBRARY capstone REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(rp_emulator STATIC
+  mem/memory.cpp
+  isa/decode.cpp
+  isa/sem_integer.cpp
+  isa/sem_loadstore.cpp
+  isa/sem_fp.cpp
+  isa/sem_branch.cpp
+  isa/sem_system.cpp
+  os/elf_loader.cpp
+  os/linux.cpp
+  timing/latency_table.cpp
+  timing/profile.cpp
+  timing/model.cpp
+  core/emulator.cpp
+  core/stats_json.cpp
+  bench/bench.cpp)
+target_include_directories(rp_emulator PUBLIC ${RP_REPO_ROOT})
+target_include_directories(rp_emulator SYSTEM PRIVATE ${CAPSTONE_INCLUDE_DIR})
+target_link_libraries(rp_emulator PRIVATE ${CAPSTONE_LIBRARY} PUBLIC nlohmann_json::nlohmann_json)
+# The emulator's own arithmetic must not be contracted into FMAs: guest FP results depend on it.
+target_compile_options(rp_emulator PRIVATE -ffp-contract=off -fno-strict-aliasing)
+target_compile_definitions(rp_emulator PRIVATE
+  RP_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/timing/profiles"
+  RP_QEMU_PPC="${QEMU_PPC}")
+# The hot loop is the product: optimise it even in a debug configuration of the rest.
+set_source_files_properties(core/emulator.cpp isa/sem_integer.cpp isa/sem_loadstore.cpp
+  isa/sem_fp.cpp isa/sem_branch.cpp timing/model.cpp PROPERTIES COMPILE_OPTIONS "-O2")

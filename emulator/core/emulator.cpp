@@ -1,0 +1,309 @@
+#include "emulator/core/emulator.hpp"
+
+#include <capstone/capstone.h>
+#include <xmmintrin.h>
+
+#include <time.h>
+
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "emulator/isa/decode.hpp"
+#include "emulator/isa/fpu.hpp"
+#include "emulator/timing/model.hpp"
+
+namespace rp::emu {
+
+namespace {
+
+constexpr size_t kMaxBlockOps = 128;
+constexpr size_t kLookupSlots = 1 << 14;  // direct-mapped front of the block map
+
+bool is_branch(Insn id) {
+  return id == Insn::b || id == Insn::bc || id == Insn::bclr || id == Insn::bcctr;
+}
+
+bool reads_time_base(const DecodedOp& op) {
+  const uint32_t spr = op.w.spr();
+  return (op.id == Insn::mftb || op.id == Insn::mfspr) && (spr == 268 || spr == 269);
+}
+
+}  // namespace
+
+std::string disassemble(uint32_t word, uint32_t pc) {
+  csh handle;
+  if (cs_open(CS_ARCH_PPC, static_cast<cs_mode>(CS_MODE_32 | CS_MODE_BIG_ENDIAN), &handle) != CS_ERR_OK) {
+    return "?";
+  }
+  const uint8_t bytes[4] = {static_cast<uint8_t>(word >> 24), static_cast<uint8_t>(word >> 16),
+                            static_cast<uint8_t>(word >> 8), static_cast<uint8_t>(word)};
+  cs_insn* insn = nullptr;
+  std::string text = "?";
+  if (cs_disasm(handle, bytes, 4, pc, 1, &insn) == 1) {
+    text = std::string(insn->mnemonic) + (insn->op_str[0] ? " " : "") + insn->op_str;
+    cs_free(insn, 1);
+  }
+  cs_close(&handle);
+  return text;
+}
+
+class Emulator::Impl final : public CpuEnvironment {
+ public:
+  explicit Impl(EmulatorOptions options)
+      : options_(std::move(options)),
+        process_(memory_, [this] { return now_ns(); }) {
+    program_ = load_elf(options_.process.program_path, memory_, &symbols_);
+    cpu_.mem = &memory_;
+    cpu_.env = this;
+    if (options_.timing) model_ = std::make_unique<timing::TimingModel>(options_.profile);
+    if (!options_.trace_path.empty()) {
+      trace_ = std::fopen(options_.trace_path.c_str(), "w");
+      if (!trace_) throw std::runtime_error("cannot write trace file " + options_.trace_path);
+    }
+    lookup_.assign(kLookupSlots, {1, nullptr});
+    process_.start(cpu_, program_, options_.process);
+  }
+
+  ~Impl() override {
+    if (trace_) std::fclose(trace_);
+  }
+
+  RunResult run() {
+    // Host timing first: its own floating point must not leave flags for the guest's FPSCR.
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = process_cpu_seconds();
+    const uint32_t host_csr = _mm_getcsr();
+    _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
+    if (trace_) {
+      model_ ? loop<true, true>() : loop<false, true>();
+    } else {
+      model_ ? loop<true, false>() : loop<false, false>();
+    }
+    fpscr::fold_host_flags(cpu_);
+    _mm_setcsr(host_csr);
+    const double host_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_seconds = process_cpu_seconds() - cpu0;
+    return result(host_seconds, cpu_seconds);
+  }
+
+  // ---- CpuEnvironment ----
+  void system_call() override {
+    fpscr::fold_host_flags(cpu_);  // the guest's flags, before our own code touches the FPU
+    process_.system_call(cpu_);
+    if (model_) model_->system_call();
+    _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
+    if (process_.exited()) {
+      cpu_.stop = true;
+      reason_ = process_.fatal_signal() ? StopReason::Signalled : StopReason::Exited;
+    }
+  }
+  uint64_t time_base() override {
+    return cycles_now() / options_.profile.cycles_per_timebase_tick();
+  }
+  void trap(uint32_t pc) override {
+    stop_with(StopReason::Trap, pc, memory_.read32(pc), "trap (tw/twi condition true: SIGTRAP)");
+  }
+  void unimplemented(uint32_t pc, uint32_t word) override {
+    stop_with(StopReason::Unimplemented, pc, word, "unimplemented instruction");
+  }
+
+ private:
+  struct LookupSlot {
+    uint32_t pc;
+    Block* block;
+  };
+
+  uint64_t cycles_now() const {
+    // Without the model, time advances one cycle per instruction (docs/emulator.md).
+    return model_ ? model_->cycles() : instructions_;
+  }
+  uint64_t now_ns() const {
+    const unsigned __int128 ns = static_cast<unsigned __int128>(cycles_now()) * 1000000000u;
+    return static_cast<uint64_t>(ns / static_cast<uint64_t>(options_.profile.clock_hz));
+  }
+
+  void stop_with(StopReason reason, uint32_t pc, uint32_t word, const char* what) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%s at 0x%08" PRIx32 ": word 0x%08" PRIx32 " (%s) in %s", what,
+                  pc, word, disassemble(word, pc).c_str(), symbols_.describe(pc).c_str());
+    message_ = buf;
+    reason_ = reason;
+    cpu_.stop = true;
+    stopped_in_block_ = true;
+  }
+
+  Block* decode_block(uint32_t pc) {
+    auto block = std::make_unique<Block>();
+    block->start = pc;
+    uint32_t a = pc;
+    while (block->ops.size() < kMaxBlockOps) {
+      DecodedOp op = decode(memory_.read32(a), a);
+      op.timing = timing::pack(op.id);
+      block->ops.push_back(op);
+      a += 4;
+      // Reading the time base ends a block too, so that it sees the model's exact cycle count.
+      if (ends_block(op.id) || reads_time_base(op)) break;
+    }
+    block->end = a;
+    Block* raw = block.get();
+    blocks_[pc] = std::move(block);
+    ++blocks_decoded_;
+    return raw;
+  }
+
+  Block* find_block(uint32_t pc) {
+    LookupSlot& slot = lookup_[(pc >> 2) & (kLookupSlots - 1)];
+    if (slot.pc == pc) return slot.block;
+    auto it = blocks_.find(pc);
+    Block* b = it != blocks_.end() ? it->second.get() : decode_block(pc);
+    slot = {pc, b};
+    return b;
+  }
+
+  // Successor through the block's own two-entry link cache, then the lookup table.
+  Block* next_block(Block* from, uint32_t pc) {
+    for (auto& link : from->links) {
+      if (link.pc == pc) return link.block;
+    }
+    Block* b = find_block(pc);
+    from->links[1] = from->links[0];
+    from->links[0] = {pc, b};
+    return b;
+  }
+
+  // icbi: everything decoded may be stale. Rare (glibc never does it after start-up).
+  void flush_code() {
+    blocks_.clear();
+    lookup_.assign(kLookupSlots, {1, nullptr});
+    cpu_.code_flush = false;
+  }
+
+  // The hot loop. With timing, every instruction but the last executes first (its model input
+  // captured just before), then the model times the whole block, then the last instruction runs:
+  // a system call or time-base read at the end of a block sees the exact cycle count.
+  template <bool kTiming, bool kTrace>
+  void loop() {
+    uint32_t inputs[kMaxBlockOps];
+    Block* b = find_block(cpu_.pc);
+    for (;;) {
+      const DecodedOp* ops = b->ops.data();
+      const size_t n = b->ops.size();
+      cpu_.next_pc = b->end;
+      instructions_ += n;
+      for (size_t i = 0; i + 1 < n; ++i) {
+        if (kTiming) inputs[i] = timing::TimingModel::capture(ops[i], cpu_);
+        ops[i].exec(cpu_, ops[i]);
+        if (kTrace) trace(ops[i]);
+      }
+      const DecodedOp& last = ops[n - 1];
+      if (kTiming) {
+        inputs[n - 1] = timing::TimingModel::capture(last, cpu_);
+        model_->enter_block(*b);
+        model_->run_block(ops, inputs, n, cpu_);
+      }
+      last.exec(cpu_, last);
+      if (kTrace) trace(last);
+      if (kTiming && is_branch(last.id)) {
+        model_->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
+      }
+      if (__builtin_expect(cpu_.stop, 0)) {
+        if (stopped_in_block_) instructions_ -= 1;  // the faulting instruction did not retire
+        return;
+      }
+      if (__builtin_expect(cpu_.code_flush, 0)) {
+        flush_code();
+        b = find_block(cpu_.next_pc);
+      } else {
+        b = next_block(b, cpu_.next_pc);
+      }
+      cpu_.pc = b->start;
+    }
+  }
+
+  void trace(const DecodedOp& op) {
+    std::fprintf(trace_, "%08" PRIx32 " %08" PRIx32 " %-8s", op.pc, op.w.raw, mnemonic(op.id));
+    for (uint8_t r : op.use.dst) {
+      if (r >= kGprBase && r < kGprBase + 32) {
+        std::fprintf(trace_, " r%d=%08" PRIx32, r - kGprBase, cpu_.gpr[r - kGprBase]);
+      } else if (r >= kFprBase && r < kFprBase + 32) {
+        std::fprintf(trace_, " f%d=%016" PRIx64, r - kFprBase, cpu_.fpr[r - kFprBase]);
+      } else if (r >= kCrBase && r < kCrBase + 8) {
+        std::fprintf(trace_, " cr=%08" PRIx32, cpu_.cr);
+      } else if (r == kLr) {
+        std::fprintf(trace_, " lr=%08" PRIx32, cpu_.lr);
+      } else if (r == kCtr) {
+        std::fprintf(trace_, " ctr=%08" PRIx32, cpu_.ctr);
+      } else if (r == kXer) {
+        std::fprintf(trace_, " xer=%08" PRIx32, cpu_.xer());
+      } else if (r == kFpscr) {
+        std::fprintf(trace_, " fpscr=%08" PRIx32, cpu_.fpscr);
+      }
+    }
+    std::fputc('\n', trace_);
+  }
+
+  static double process_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+
+  RunResult result(double host_seconds, double cpu_seconds) const {
+    RunResult r;
+    r.reason = reason_;
+    r.message = message_;
+    r.exit_status = process_.exit_status();
+    RunStats& s = r.stats;
+    s.instructions = instructions_;
+    s.cycles = cycles_now();
+    s.emulated_seconds = static_cast<double>(now_ns()) * 1e-9;
+    s.host_seconds = host_seconds;
+    s.host_cpu_seconds = cpu_seconds;
+    s.mips_cpu = cpu_seconds > 0 ? static_cast<double>(instructions_) / cpu_seconds / 1e6 : 0;
+    s.mips = host_seconds > 0 ? static_cast<double>(instructions_) / host_seconds / 1e6 : 0;
+    s.realtime_factor = host_seconds > 0 ? s.emulated_seconds / host_seconds : 0;
+    if (model_) {
+      const timing::TimingStats& t = model_->stats();
+      s.icache_misses = t.icache_misses;
+      s.dcache_misses = t.dcache_misses;
+      s.l2_misses = t.l2_misses;
+      s.branches = t.branches;
+      s.branch_mispredicts = t.branch_mispredicts;
+    }
+    s.blocks_decoded = blocks_decoded_;
+    s.unimplemented_syscalls = process_.unimplemented_syscalls();
+    for (const auto& [nr, n] : process_.unimplemented_by_number()) {
+      s.unimplemented_syscall_numbers.emplace_back(nr, n);
+    }
+    s.timing = model_ != nullptr;
+    s.profile = options_.profile.name;
+    s.clock_hz = options_.profile.clock_hz;
+    return r;
+  }
+
+  EmulatorOptions options_;
+  GuestMemory memory_;
+  Cpu cpu_;
+  SymbolTable symbols_;
+  LoadedProgram program_;
+  LinuxProcess process_;
+  std::unique_ptr<timing::TimingModel> model_;
+  std::unordered_map<uint32_t, std::unique_ptr<Block>> blocks_;
+  std::vector<LookupSlot> lookup_;
+  uint64_t instructions_ = 0;
+  uint64_t blocks_decoded_ = 0;
+  FILE* trace_ = nullptr;
+  StopReason reason_ = StopReason::Exited;
+  bool stopped_in_block_ = false;
+  std::string message_;
+};
+
+Emulator::Emulator(EmulatorOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+Emulator::~Emulator() = default;
+RunResult Emulator::run() { return impl_->run(); }
+
+}  // namespace rp::emu

@@ -1,0 +1,69 @@
+#pragma once
+// One emulated RAD750 running one static powerpc-linux-gnu program: the public face of
+// emulator/ (the CLI, the benchmark and the tests use only this header).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "emulator/os/elf_loader.hpp"
+#include "emulator/os/linux.hpp"
+#include "emulator/timing/profile.hpp"
+
+namespace rp::emu {
+
+struct EmulatorOptions {
+  ProcessImage process;
+  bool timing = true;                   // --timing rad750 (true) or off
+  timing::TimingProfile profile;        // used when timing is on; also gives the clock when off
+  std::string trace_path;               // --trace FILE: one line per instruction
+};
+
+enum class StopReason { Exited, Signalled, Unimplemented, Trap };
+
+struct RunStats {
+  uint64_t instructions = 0;
+  uint64_t cycles = 0;
+  double emulated_seconds = 0;
+  double host_seconds = 0;     // wall clock
+  double host_cpu_seconds = 0; // CPU time of this process during the run (robust to a busy host)
+  double mips = 0;             // instructions / host second / 1e6
+  double mips_cpu = 0;         // instructions / host CPU second / 1e6
+  double realtime_factor = 0;  // emulated seconds per host second
+  uint64_t icache_misses = 0, dcache_misses = 0, l2_misses = 0;
+  uint64_t branches = 0, branch_mispredicts = 0;
+  uint64_t blocks_decoded = 0;
+  uint64_t unimplemented_syscalls = 0;
+  std::vector<std::pair<uint32_t, uint64_t>> unimplemented_syscall_numbers;
+  bool timing = true;
+  std::string profile;
+  double clock_hz = 0;
+};
+
+struct RunResult {
+  StopReason reason = StopReason::Exited;
+  int exit_status = 0;        // the guest's status (128 + signal when it killed itself)
+  std::string message;        // for Unimplemented / Trap: address, word, disassembly, symbol
+  RunStats stats;
+};
+
+class Emulator {
+ public:
+  // Loads the program. Throws BadProgram for files that are not static big-endian PowerPC ELFs.
+  explicit Emulator(EmulatorOptions options);
+  ~Emulator();
+  Emulator(const Emulator&) = delete;
+  Emulator& operator=(const Emulator&) = delete;
+
+  RunResult run();
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Capstone's disassembly of one PowerPC word ("lwz r3, 8(r1)"), or "?" when it has none.
+std::string disassemble(uint32_t word, uint32_t pc);
+
+}  // namespace rp::emu

@@ -1,0 +1,70 @@
+#pragma once
+// Architected user-level state of one PowerPC 750 and what the handlers need around it.
+#include <cstdint>
+#include <cstring>
+
+#include "emulator/mem/memory.hpp"
+
+namespace rp::emu {
+
+// Services the instruction handlers reach outside the register file: the OS (sc), time (mftb) and
+// the run loop (stopping, flushing decoded code).
+class CpuEnvironment {
+ public:
+  virtual ~CpuEnvironment() = default;
+  virtual void system_call() = 0;
+  virtual uint64_t time_base() = 0;
+  virtual void trap(uint32_t pc) = 0;
+  virtual void unimplemented(uint32_t pc, uint32_t word) = 0;
+};
+
+// CR0..7 as one word, CR field 0 in the top nibble as the architecture numbers them.
+constexpr uint32_t kCrLt = 8, kCrGt = 4, kCrEq = 2, kCrSo = 1;
+
+struct Cpu {
+  uint32_t gpr[32] = {};
+  uint64_t fpr[32] = {};  // raw IEEE double bits; handlers convert with fpr_d()/set_fpr_d()
+  uint32_t cr = 0;
+  uint32_t lr = 0, ctr = 0;
+  // XER kept as separate fields because the carrying and overflow forms touch them constantly.
+  uint32_t xer_so = 0, xer_ov = 0, xer_ca = 0, xer_byte_count = 0;
+  uint32_t fpscr = 0;       // architected FPSCR, less the host flags not yet folded in (fpu.hpp)
+  uint32_t pc = 0;          // address of the block being executed
+  uint32_t next_pc = 0;     // where control goes after the current block
+  bool reservation = false; // lwarx/stwcx. reservation (one hart: address match is enough)
+  uint32_t reservation_addr = 0;
+  bool stop = false;        // set by exit, faults and unimplemented instructions
+  bool code_flush = false;  // icbi seen: drop decoded blocks after this block
+  GuestMemory* mem = nullptr;
+  CpuEnvironment* env = nullptr;
+
+  double fpr_d(int i) const {
+    double d;
+    std::memcpy(&d, &fpr[i], 8);
+    return d;
+  }
+  void set_fpr_d(int i, double d) { std::memcpy(&fpr[i], &d, 8); }
+
+  uint32_t xer() const {
+    return (xer_so << 31) | (xer_ov << 30) | (xer_ca << 29) | (xer_byte_count & 0x7F);
+  }
+  void set_xer(uint32_t v) {
+    xer_so = v >> 31;
+    xer_ov = (v >> 30) & 1;
+    xer_ca = (v >> 29) & 1;
+    xer_byte_count = v & 0x7F;
+  }
+  uint32_t cr_field(int f) const { return (cr >> (28 - 4 * f)) & 0xF; }
+  void set_cr_field(int f, uint32_t v) {
+    const int shift = 28 - 4 * f;
+    cr = (cr & ~(0xFu << shift)) | ((v & 0xF) << shift);
+  }
+  // CR0 after a record form: LT/GT/EQ from the signed result, SO copied from XER.
+  void record_cr0(uint32_t result) {
+    const int32_t s = static_cast<int32_t>(result);
+    const uint32_t f = (s < 0 ? kCrLt : s > 0 ? kCrGt : kCrEq) | xer_so;
+    cr = (cr & 0x0FFFFFFFu) | (f << 28);
+  }
+};
+
+}  // namespace rp::emu

@@ -1,0 +1,22 @@
+#pragma once
+// Decoding: instruction word -> Insn (dense tables built once from insn_list.def) and a DecodedOp
+// ready for the hot loop (handler pointer, pre-computed immediate, scoreboard operands).
+#include <cstdint>
+
+#include "emulator/isa/op.hpp"
+
+namespace rp::emu {
+
+// Which instruction a word is; Insn::unimplemented when the 750 user ISA we implement lacks it.
+Insn identify(uint32_t word);
+
+// The semantics table: one handler per Insn (definitions live in sem_*.cpp, one file per class).
+Handler semantics(Insn id);
+
+// True for instructions after which the block must end: control flow, system calls, traps,
+// icbi (decoded code may change) and anything unimplemented.
+bool ends_block(Insn id);
+
+DecodedOp decode(uint32_t word, uint32_t pc);
+
+}  // namespace rp::emu

@@ -1,0 +1,57 @@
+#pragma once
+// A pre-decoded instruction and a basic block of them: what the hot loop executes.
+#include <cstdint>
+#include <vector>
+
+#include "emulator/isa/cpu.hpp"
+#include "emulator/isa/fields.hpp"
+#include "emulator/isa/insn.hpp"
+
+namespace rp::emu {
+
+struct DecodedOp;
+using Handler = void (*)(Cpu&, const DecodedOp&);
+
+// Scoreboard resources named by a small index so the timing model indexes one array and never
+// branches on "has this operand": slot kNoSource is always ready; kNoDest is written and never read.
+enum : uint8_t {
+  kNoSource = 0,
+  kGprBase = 1,    // 1..32
+  kFprBase = 33,   // 33..64
+  kCrBase = 65,    // 65..72, one per CR field
+  kLr = 73,
+  kCtr = 74,
+  kXer = 75,
+  kFpscr = 76,
+  kNoDest = 77,
+  kResourceCount = 78,
+};
+
+struct OperandUse {
+  uint8_t src[3] = {kNoSource, kNoSource, kNoSource};
+  uint8_t dst[2] = {kNoDest, kNoDest};
+};
+
+struct DecodedOp {
+  Handler exec = nullptr;
+  InsnWord w{0};
+  uint32_t pc = 0;
+  uint32_t imm = 0;       // pre-computed immediate: sign/shifted immediate, rotate mask, or target
+  Insn id = Insn::unimplemented;
+  uint32_t timing = 0;  // the timing table's row packed by the model (timing::pack), opaque here
+  OperandUse use;
+};
+
+struct Block {
+  uint32_t start = 0;
+  uint32_t end = 0;  // address after the last instruction (the fall-through)
+  std::vector<DecodedOp> ops;
+  // The last two successors seen, so that hot loops chain block to block without a lookup.
+  struct Link {
+    uint32_t pc = 1;  // odd: never a valid instruction address
+    Block* block = nullptr;
+  } links[2];
+  uint64_t executions = 0;
+};
+
+}  // namespace rp::emu

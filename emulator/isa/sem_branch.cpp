@@ -1,0 +1,78 @@
+// Branches and condition-register logic. A branch ends its block: it sets next_pc when taken and
+// leaves the block's fall-through address there otherwise.
+#include "emulator/isa/sem_common.hpp"
+
+namespace rp::emu {
+
+using namespace sem;
+
+namespace {
+
+// BO field (IBM bits 6-10), Book I "Branch Instructions":
+constexpr uint32_t kBoIgnoreCr = 0x10;   // BO_0: do not test the CR bit
+constexpr uint32_t kBoCrValue = 0x08;    // BO_1: the value the CR bit must have
+constexpr uint32_t kBoKeepCtr = 0x04;    // BO_2: do not decrement CTR
+constexpr uint32_t kBoCtrZero = 0x02;    // BO_3: branch when CTR reaches zero (else non-zero)
+
+inline bool cr_condition(const Cpu& c, uint32_t bo, uint32_t bi) {
+  if (bo & kBoIgnoreCr) return true;
+  const uint32_t bit = (c.cr >> (31 - bi)) & 1;
+  return bit == ((bo & kBoCrValue) ? 1u : 0u);
+}
+
+inline bool ctr_condition(Cpu& c, uint32_t bo) {
+  if (bo & kBoKeepCtr) return true;
+  --c.ctr;
+  return (c.ctr == 0) == ((bo & kBoCtrZero) != 0);
+}
+
+inline uint32_t cr_bit(const Cpu& c, uint32_t bit) { return (c.cr >> (31 - bit)) & 1; }
+
+template <typename F>
+inline void cr_logic(Cpu& c, const DecodedOp& op, F f) {
+  const uint32_t d = op.w.rt();
+  const uint32_t v = f(cr_bit(c, op.w.ra()), cr_bit(c, op.w.rb())) & 1;
+  c.cr = (c.cr & ~(1u << (31 - d))) | (v << (31 - d));
+}
+
+}  // namespace
+
+void exec_b(Cpu& c, const DecodedOp& op) {
+  if (op.w.lk()) c.lr = op.pc + 4;
+  c.next_pc = op.imm;
+}
+
+void exec_bc(Cpu& c, const DecodedOp& op) {
+  const uint32_t bo = op.w.rt();
+  const bool ctr_ok = ctr_condition(c, bo);  // decrement happens whatever the CR says
+  if (op.w.lk()) c.lr = op.pc + 4;
+  if (ctr_ok && cr_condition(c, bo, op.w.ra())) c.next_pc = op.imm;
+}
+
+void exec_bclr(Cpu& c, const DecodedOp& op) {
+  const uint32_t bo = op.w.rt();
+  const uint32_t target = c.lr & ~3u;  // read before LK overwrites it
+  const bool ctr_ok = ctr_condition(c, bo);
+  if (op.w.lk()) c.lr = op.pc + 4;
+  if (ctr_ok && cr_condition(c, bo, op.w.ra())) c.next_pc = target;
+}
+
+// bcctr never decrements CTR (BO_2 = 0 is an invalid form).
+void exec_bcctr(Cpu& c, const DecodedOp& op) {
+  const uint32_t target = c.ctr & ~3u;
+  if (op.w.lk()) c.lr = op.pc + 4;
+  if (cr_condition(c, op.w.rt(), op.w.ra())) c.next_pc = target;
+}
+
+void exec_mcrf(Cpu& c, const DecodedOp& op) { c.set_cr_field(op.w.crfd(), c.cr_field(op.w.crfs())); }
+
+void exec_crand(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a & b; }); }
+void exec_crandc(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a & ~b; }); }
+void exec_cror(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a | b; }); }
+void exec_crorc(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a | ~b; }); }
+void exec_crxor(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a ^ b; }); }
+void exec_crnand(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a & b); }); }
+void exec_crnor(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a | b); }); }
+void exec_creqv(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a ^ b); }); }
+
+}  // namespace rp::emu

@@ -1,0 +1,13 @@
+#pragma once
+// The semantics table's entries: one handler per instruction, defined one file per class
+// (sem_integer.cpp, sem_loadstore.cpp, sem_fp.cpp, sem_branch.cpp, sem_system.cpp).
+#include "emulator/isa/op.hpp"
+
+namespace rp::emu {
+
+#define X(id, mnem, primary, xo, form, opnd) void exec_##id(Cpu& c, const DecodedOp& op);
+#include "emulator/isa/insn_list.def"
+#undef X
+void exec_unimplemented(Cpu& c, const DecodedOp& op);
+
+}  // namespace rp::emu

@@ -1,0 +1,85 @@
+#pragma once
+// The Linux personality: the process's initial stack and auxv (FACTS.md section 7) and the system
+// calls static glibc and libstdc++ make. Everything else answers ENOSYS and is counted.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "emulator/isa/cpu.hpp"
+#include "emulator/os/elf_loader.hpp"
+
+namespace rp::emu {
+
+struct ProcessImage {
+  std::string program_path;           // argv[0] as given and the path readlink(/proc/self/exe) sees
+  std::vector<std::string> args;      // argv[1..]
+  std::vector<std::string> env;       // NAME=VALUE, in order
+};
+
+class LinuxProcess {
+ public:
+  // now_ns: emulated nanoseconds since the program started (the timing model's clock).
+  LinuxProcess(GuestMemory& mem, std::function<uint64_t()> now_ns);
+
+  // Lays out argc/argv/envp/auxv and the strings; sets r1 and the program break.
+  void start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage& image);
+
+  // Executes the system call in r0 with arguments r3..r8; result in r3, CR0.SO on error.
+  void system_call(Cpu& cpu);
+
+  bool exited() const { return exited_; }
+  int exit_status() const { return exit_status_; }
+  int fatal_signal() const { return fatal_signal_; }  // non-zero: killed itself with kill/tgkill
+  uint64_t unimplemented_syscalls() const { return unimplemented_count_; }
+  const std::map<uint32_t, uint64_t>& unimplemented_by_number() const { return unimplemented_; }
+  uint64_t sleep_ns() const { return sleep_ns_; }
+
+ private:
+  int64_t dispatch(Cpu& cpu, uint32_t nr, const uint32_t* a);
+  int64_t sys_brk(uint32_t addr);
+  int64_t sys_mmap(uint32_t addr, uint32_t len, uint32_t prot, uint32_t flags, int32_t fd,
+                   uint64_t offset);
+  int64_t sys_munmap(uint32_t addr, uint32_t len);
+  int64_t sys_read(int32_t fd, uint32_t buf, uint32_t count);
+  int64_t sys_write(int32_t fd, uint32_t buf, uint32_t count);
+  int64_t sys_iov(int32_t fd, uint32_t iov, uint32_t count, bool is_write);
+  int64_t sys_openat(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mode);
+  int64_t sys_close(int32_t fd);
+  int64_t sys_llseek(int32_t fd, uint32_t hi, uint32_t lo, uint32_t result, uint32_t whence);
+  int64_t sys_statx(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mask, uint32_t buf);
+  int64_t sys_clock_gettime(uint32_t clock, uint32_t ts, bool time64);
+  int64_t sys_gettimeofday(uint32_t tv);
+  int64_t sys_uname(uint32_t buf);
+  int64_t sys_getcwd(uint32_t buf, uint32_t size);
+  int64_t sys_readlink(uint32_t path, uint32_t buf, uint32_t size);
+  int64_t sys_getrlimit(uint32_t resource, uint32_t rlim);
+  int64_t sys_prlimit64(uint32_t pid, uint32_t resource, uint32_t new_limit, uint32_t old_limit);
+  int64_t sys_getrandom(uint32_t buf, uint32_t len);
+  int64_t sys_nanosleep(uint32_t req, bool time64);
+  int64_t sys_kill(int32_t sig);
+  int64_t sys_exit(int32_t status);
+  int64_t unimplemented(uint32_t nr);
+
+  std::string guest_string(uint32_t addr) const;
+  uint64_t realtime_ns() const;
+  bool guest_owns(int32_t fd) const { return fd >= 0 && (fd <= 2 || open_fds_.count(fd)); }
+
+  GuestMemory& mem_;
+  std::function<uint64_t()> now_ns_;
+  std::string exe_path_;
+  uint32_t brk_start_ = 0, brk_ = 0;
+  std::map<uint32_t, uint32_t> free_maps_;  // mmap area: start -> length of free ranges
+  std::set<int32_t> open_fds_;
+  uint64_t random_state_ = 0x853C49E6748FEA9Bull;  // deterministic getrandom/AT_RANDOM
+  uint64_t sleep_ns_ = 0;
+  bool exited_ = false;
+  int exit_status_ = 0;
+  int fatal_signal_ = 0;
+  uint64_t unimplemented_count_ = 0;
+  std::map<uint32_t, uint64_t> unimplemented_;
+};
+
+}  // namespace rp::emu

@@ -1,0 +1,167 @@
+#include "emulator/timing/model.hpp"
+
+#include <cstring>
+
+namespace rp::emu::timing {
+
+namespace {
+constexpr uint32_t kBoIgnoreCr = 0x10, kBoKeepCtr = 0x04;
+
+// mullw/mulhw(u) exit early on small multipliers (FACTS.md section 6: 2-5 cycles, 2-6 for mulhwu,
+// "by operand size [unconfirmed per size]"). Assumption: one cycle per significant byte of RB.
+uint32_t multiply_latency(Insn id, uint32_t rb) {
+  const bool is_unsigned = id == Insn::mulhwu;
+  const int32_t s = static_cast<int32_t>(rb);
+  auto fits = [&](int bits) {
+    if (is_unsigned) return (rb >> bits) == 0;
+    const int32_t lo = -(1 << (bits - 1)), hi = (1 << (bits - 1)) - 1;
+    return s >= lo && s <= hi;
+  };
+  if (fits(8)) return 2;
+  if (fits(16)) return 3;
+  if (fits(24)) return 4;
+  return is_unsigned ? 6 : 5;
+}
+
+}  // namespace
+
+TimingModel::TimingModel(const TimingProfile& profile)
+    : profile_(profile),
+      rows_(timing_rows()),
+      icache_(profile.l1i),
+      dcache_(profile.l1d),
+      l2_(profile.l2) {
+  std::memset(bht_, 1, sizeof bht_);  // assumption: counters start weakly not-taken
+}
+
+uint32_t pack(Insn id) {
+  using namespace packed;
+  const InsnTiming& t = timing_of(id);
+  uint32_t w = t.latency | (uint32_t{t.repeat} << kRepeatShift) |
+               (static_cast<uint32_t>(t.unit) << kUnitShift);
+  switch (t.behaviour) {
+    case Behaviour::Plain: break;
+    case Behaviour::MulByOperandSize: w |= kSlow | kCaptureRb; break;
+    case Behaviour::Load: w |= kLoad | kCaptureAddress; break;
+    case Behaviour::LoadUpdate: w |= kLoad | kUpdate | kCaptureAddress; break;
+    case Behaviour::Store: w |= kStore | kCaptureAddress; break;
+    case Behaviour::StoreUpdate: w |= kStore | kUpdate | kCaptureAddress; break;
+    case Behaviour::LoadMultiple: case Behaviour::StoreMultiple:
+      w |= kSlow | kWaitForAll | kCaptureAddress;
+      break;
+    case Behaviour::CacheLine: w |= kSlow | kCaptureAddress; break;
+    case Behaviour::Serialising: w |= kWaitForAll | kHoldAfter; break;
+    case Behaviour::Branch: w |= kBranch; break;
+  }
+  return w;
+}
+
+void TimingModel::adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
+                         uint64_t start, uint32_t& latency, uint32_t& repeat) {
+  switch (t.behaviour) {
+    case Behaviour::MulByOperandSize:
+      latency = repeat = multiply_latency(op.id, input);
+      return;
+    case Behaviour::LoadMultiple: case Behaviour::StoreMultiple: {
+      // FACTS.md section 6: 2 + n, n registers moved; every line touched goes through the D-cache.
+      uint32_t n = 32 - op.w.rt();
+      if (op.id == Insn::lswi || op.id == Insn::stswi) n = ((op.w.rb() ? op.w.rb() : 32) + 3) / 4;
+      if (op.id == Insn::lswx || op.id == Insn::stswx) n = (c.xer_byte_count + 3) / 4;
+      uint32_t extra = 0;
+      for (uint32_t i = 0; i < n; i += 8) {
+        extra += data_access(input + 4 * i, t.behaviour == Behaviour::StoreMultiple, start);
+      }
+      latency = 2 + n + extra;
+      repeat = latency;
+      return;
+    }
+    case Behaviour::CacheLine:
+      dcache_.access(input >> 5, true);  // dcbz establishes the line without reading memory
+      return;
+    case Behaviour::Load: case Behaviour::LoadUpdate: case Behaviour::Store:
+    case Behaviour::StoreUpdate: case Behaviour::Plain: case Behaviour::Serialising:
+    case Behaviour::Branch:
+      return;
+  }
+}
+
+uint32_t TimingModel::data_access_slow(uint32_t line, bool is_store, uint64_t start) {
+  const Cache::Access a = dcache_.access(line, is_store);
+  if (a.hit) return 0;
+  ++stats_.dcache_misses;
+  const uint64_t miss_start = std::max(start, dside_free_);
+  const uint32_t penalty = miss_penalty(line, a.castout, false);
+  dside_free_ = miss_start + penalty;
+  return static_cast<uint32_t>(miss_start - start) + penalty;
+}
+
+uint32_t TimingModel::miss_penalty(uint32_t line, bool castout, bool) {
+  uint32_t source = profile_.memory_latency_cycles();
+  if (profile_.l2_enabled) {
+    // FACTS.md section 6: a miss in both refills both.
+    if (l2_.access(line, false).hit) {
+      source = profile_.l2_latency_cycles;
+    } else {
+      ++stats_.l2_misses;
+    }
+  }
+  return source + profile_.l1_reload_cycles + (castout ? profile_.l1_castout_cycles : 0);
+}
+
+void TimingModel::fetch_line(uint32_t line) {
+  if (icache_.access(line, false).hit) return;
+  ++stats_.icache_misses;
+  cycle_ += miss_penalty(line, false, true);
+  slot_ = 0;
+}
+
+// A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target.
+void TimingModel::taken_redirect(uint32_t pc) {
+  const uint32_t set = (pc >> 2) & 15;
+  bool hit = false;
+  for (auto& e : btic_[set]) hit |= e.pc == pc;
+  if (!hit) {
+    ++stats_.btic_misses;
+    btic_[set][btic_next_[set]].pc = pc;
+    btic_next_[set] = (btic_next_[set] + 1) & 3;
+  }
+  cycle_ += 1 + (hit ? 0 : profile_.btic_miss_cycles);
+  slot_ = 0;
+}
+
+void TimingModel::branch(const DecodedOp& op, bool taken) {
+  ++stats_.branches;
+  if (op.w.lk()) ready_[kLr] = cycle_ + 1;
+  if (op.id == Insn::b) {
+    taken_redirect(op.pc);
+    return;
+  }
+  const uint32_t bo = op.w.rt();
+  const bool uses_cr = !(bo & kBoIgnoreCr);
+  const bool uses_ctr = op.id != Insn::bcctr && !(bo & kBoKeepCtr);
+  const uint64_t condition_ready =
+      std::max(uses_cr ? ready_[op.use.src[0]] : 0, uses_ctr ? ready_[kCtr] : 0);
+  if (condition_ready > cycle_) {
+    // Not resolvable at dispatch: predict with the BHT, pay the refetch when wrong.
+    uint8_t& counter = bht_[(op.pc >> 2) & 511];
+    const bool predicted_taken = counter >= 2;
+    counter = taken ? std::min<uint8_t>(counter + 1, 3) : (counter ? counter - 1 : 0);
+    if (predicted_taken != taken) {
+      ++stats_.branch_mispredicts;
+      cycle_ = condition_ready + profile_.mispredict_refetch_cycles;
+      slot_ = 0;
+      return;
+    }
+  }
+  if (!taken) return;
+  if (op.id == Insn::bc) {
+    taken_redirect(op.pc);
+    return;
+  }
+  // bclr / bcctr: the target comes from LR / CTR, once it is written.
+  const uint64_t target_ready = ready_[op.id == Insn::bclr ? kLr : kCtr];
+  cycle_ = std::max(cycle_, target_ready) + profile_.indirect_branch_cycles;
+  slot_ = 0;
+}
+
+}  // namespace rp::emu::timing

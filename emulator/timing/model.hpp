@@ -1,0 +1,201 @@
+#pragma once
+// The RAD750 timing model (docs/timing-model.md). It never changes architected state: the run
+// loop calls it beside the semantics, before each instruction executes (issue) and after each
+// branch resolves (branch), and it answers "how many core cycles so far".
+//
+// Model: in-order dispatch of 2 instructions per cycle plus a folded branch; an instruction issues
+// when its operands are ready (register scoreboard), its unit is free and a completion-queue entry
+// is free; completion is in order, 2 per cycle, from a 6-entry queue. Caches, BHT and BTIC as in
+// FACTS.md section 6.
+#include <algorithm>
+#include <cstdint>
+
+#include "emulator/isa/op.hpp"
+#include "emulator/timing/cache.hpp"
+#include "emulator/timing/latency_table.hpp"
+#include "emulator/timing/profile.hpp"
+
+namespace rp::emu::timing {
+
+struct TimingStats {
+  uint64_t icache_misses = 0;
+  uint64_t dcache_misses = 0;
+  uint64_t l2_misses = 0;
+  uint64_t branches = 0;
+  uint64_t branch_mispredicts = 0;
+  uint64_t btic_misses = 0;
+};
+
+// An instruction's timing-table row packed into DecodedOp::timing when its block is decoded, so
+// the hot path reads one word it already has instead of indexing the table and testing the
+// behaviour several times. Layout: latency (bits 0-7), repeat (8-15), unit (16-19), flags above.
+namespace packed {
+constexpr uint32_t kLatencyMask = 0xFF, kRepeatShift = 8, kUnitShift = 16;
+constexpr uint32_t kWaitForAll = 1u << 20;   // serialising, multiple, string: wait for completion
+constexpr uint32_t kHoldAfter = 1u << 21;    // serialising: later instructions wait for it
+constexpr uint32_t kLoad = 1u << 22;         // D-cache read at the captured address
+constexpr uint32_t kStore = 1u << 23;        // D-cache write at the captured address
+constexpr uint32_t kUpdate = 1u << 24;       // RA (second destination) ready after one cycle
+constexpr uint32_t kSlow = 1u << 25;         // multiply early exit, multiple/string, dcbz
+constexpr uint32_t kBranch = 1u << 26;       // timed by branch(), not issue()
+constexpr uint32_t kCaptureAddress = 1u << 27;
+constexpr uint32_t kCaptureRb = 1u << 28;
+}  // namespace packed
+uint32_t pack(Insn id);
+
+class TimingModel {
+ public:
+  explicit TimingModel(const TimingProfile& profile);
+
+  // Called by the run loop before an instruction executes: the value the model will need.
+  static uint32_t capture(const DecodedOp& op, const Cpu& c) {
+    if (op.timing & packed::kCaptureAddress) return effective_address(op, c);
+    if (op.timing & packed::kCaptureRb) return c.gpr[op.w.rb()];
+    return 0;
+  }
+
+  // Instruction fetch for a block about to execute (I-cache).
+  __attribute__((always_inline)) void enter_block(const Block& b) {
+    const uint32_t first = b.start >> 5, last = (b.end - 1) >> 5;
+    for (uint32_t line = first; line <= last; ++line) {
+      if (!icache_.is_mru(line, false)) fetch_line(line);
+    }
+  }
+
+  // Issues ops[0..count) in order (branches excluded: see branch()); inputs[i] is capture(ops[i]).
+  // The dispatch state lives in locals for the whole block, so no call to the semantics in
+  // between forces it through memory.
+  void run_block(const DecodedOp* ops, const uint32_t* inputs, size_t count, const Cpu& c) {
+    Dispatch d{cycle_, slot_, last_complete_, completed_in_cycle_, cq_pos_};
+    for (size_t i = 0; i < count; ++i) {
+      if (!(ops[i].timing & packed::kBranch)) issue(d, ops[i], inputs[i], c);
+    }
+    cycle_ = d.cycle;
+    slot_ = d.slot;
+    last_complete_ = d.last_complete;
+    completed_in_cycle_ = d.completed_in_cycle;
+    cq_pos_ = d.cq_pos;
+  }
+
+  // A branch ending the block, after its semantics ran: taken or not.
+  void branch(const DecodedOp& op, bool taken);
+
+  // The kernel's share of a system call (after sc issued).
+  void system_call() {
+    cycle_ = std::max(cycle_, last_complete_) + profile_.syscall_cycles;
+    slot_ = 0;
+  }
+
+  // Cycles until everything issued so far has completed.
+  uint64_t cycles() const { return std::max(cycle_, last_complete_); }
+  const TimingStats& stats() const { return stats_; }
+  const TimingProfile& profile() const { return profile_; }
+
+ private:
+  static constexpr int kCompletionQueue = 6;  // FACTS.md section 6: 6-entry completion queue
+  static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
+  static constexpr int kCompleteWidth = 2;
+
+  struct Dispatch {
+    uint64_t cycle;  // the cycle the most recent instruction dispatched in
+    uint32_t slot;   // instructions dispatched in that cycle
+    uint64_t last_complete;
+    uint32_t completed_in_cycle;
+    int cq_pos;
+  };
+
+  static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
+    const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
+    // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
+    if (op.id == Insn::lswi || op.id == Insn::stswi) return base;
+    return base + (op.w.opcd() == 31 ? c.gpr[op.w.rb()] : op.imm);
+  }
+
+  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, uint32_t input,
+                                            const Cpu& c) {
+    using namespace packed;
+    const uint32_t tw = op.timing;
+    const uint64_t operands = std::max(std::max(ready_[op.use.src[0]], ready_[op.use.src[1]]),
+                                       ready_[op.use.src[2]]);
+    uint64_t start = std::max(std::max(d.cycle, operands), completion_queue_[d.cq_pos]);
+    int unit = static_cast<int>((tw >> kUnitShift) & 0xF);
+    if (unit == static_cast<int>(Unit::AnyIU)) {
+      unit = unit_free_[int(Unit::IU2)] < unit_free_[int(Unit::IU1)] ? int(Unit::IU2) : int(Unit::IU1);
+    }
+    start = std::max(start, unit_free_[unit]);
+    if (tw & kWaitForAll) start = std::max(start, d.last_complete);
+    // In-order dispatch: at most two instructions a cycle, never before the previous one.
+    if (start > d.cycle) {
+      d.cycle = start;
+      d.slot = 0;
+    } else if (d.slot == kDispatchWidth) {
+      start = ++d.cycle;
+      d.slot = 0;
+    }
+    ++d.slot;
+    uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
+    if (tw & (kLoad | kStore | kSlow)) {
+      if (tw & kLoad) {
+        latency += data_access(input, false, start);
+      } else if (tw & kStore) {
+        data_access(input, true, start);
+      } else {
+        adjust(op, input, c, rows_[static_cast<int>(op.id)], start, latency, repeat);
+      }
+    }
+    unit_free_[unit] = start + repeat;
+    const uint64_t done = start + latency;
+    ready_[op.use.dst[0]] = done;
+    ready_[op.use.dst[1]] = (tw & kUpdate) ? start + 1 : done;
+    // In-order completion, two per cycle; the queue entry frees when the instruction completes.
+    uint64_t at = std::max(done, d.last_complete);
+    if (at == d.last_complete) {
+      if (++d.completed_in_cycle > kCompleteWidth) {
+        ++at;
+        d.completed_in_cycle = 1;
+      }
+    } else {
+      d.completed_in_cycle = 1;
+    }
+    d.last_complete = at;
+    completion_queue_[d.cq_pos] = at;
+    d.cq_pos = d.cq_pos == kCompletionQueue - 1 ? 0 : d.cq_pos + 1;
+    if (tw & kHoldAfter) {
+      d.cycle = std::max(d.cycle, done);
+      d.slot = 0;
+    }
+  }
+
+  // Extra cycles before a load's data is available (0 on a hit).
+  uint32_t data_access(uint32_t ea, bool is_store, uint64_t start) {
+    if (dcache_.is_mru(ea >> 5, is_store)) return 0;
+    return data_access_slow(ea >> 5, is_store, start);
+  }
+  uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
+  void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
+              uint64_t start, uint32_t& latency, uint32_t& repeat);
+  uint32_t miss_penalty(uint32_t line, bool castout, bool is_instruction);
+  void fetch_line(uint32_t line);
+  void taken_redirect(uint32_t pc);
+
+  TimingProfile profile_;
+  const InsnTiming* rows_;
+  uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
+  uint32_t slot_ = 0;   // instructions dispatched in cycle_
+  uint64_t ready_[kResourceCount] = {};
+  uint64_t unit_free_[kUnitCount] = {};
+  uint64_t completion_queue_[kCompletionQueue] = {};
+  int cq_pos_ = 0;
+  uint64_t last_complete_ = 0;
+  uint32_t completed_in_cycle_ = 0;
+  Cache icache_, dcache_, l2_;
+  uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
+  uint8_t bht_[512];         // 2-bit counters
+  struct BticEntry {
+    uint32_t pc = 1;
+  } btic_[16][4];            // 64 entries, 4-way
+  uint8_t btic_next_[16] = {};
+  TimingStats stats_;
+};
+
+}  // namespace rp::emu::timing
