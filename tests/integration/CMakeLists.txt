@@ -30,3 +30,16 @@ endforeach()
 add_test(NAME integration.plan_flat_json
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:roverpil-cli>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plan_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli.cmake)
+
+# flight-nav, the flight's main program, closed-loop through its fd port: the host build and the
+# PowerPC build under qemu-ppc must issue identical commands (hex-exact) for the same frames.
+add_executable(flight_nav_harness flight_nav_harness.cpp)
+target_link_libraries(flight_nav_harness PRIVATE rp_flight_app rp_ground)
+add_test(NAME integration.flight_nav_targets_agree
+         COMMAND ${CMAKE_COMMAND}
+           -DHARNESS=$<TARGET_FILE:flight_nav_harness>
+           -DHOST_NAV=$<TARGET_FILE:flight-nav>
+           -DPPC_NAV=${ROVERPIL_PPC_DIR}/flight/app/flight-nav
+           -DQEMU=${QEMU_PPC}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/flight_nav
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/flight_nav_agree.cmake)
