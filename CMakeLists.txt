@@ -36,6 +36,7 @@ find_package(benchmark REQUIRED)
 include(cmake/OpenCVModules.cmake)
 rp_import_opencv(core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 find_program(QEMU_PPC qemu-ppc REQUIRED)
 set(ROVERPIL_PPC_DIR ${CMAKE_BINARY_DIR}/ppc)  # the PowerPC build tree (ExternalProject below)

@@ -6,7 +6,7 @@ target_link_libraries(rp_tools_support PUBLIC rp_flight_app rp_ground opencv_img
 file(GLOB RP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(roverpil-cli main.cpp ${RP_COMMAND_SOURCES})
 target_include_directories(roverpil-cli PRIVATE ${PROJECT_SOURCE_DIR})
-foreach(lib rp_tools_support rp_flight rp_flight_app rp_ground rp_emulator)
+foreach(lib rp_tools_support rp_flight rp_flight_app rp_ground rp_link rp_emulator)
   if(TARGET ${lib})
     target_link_libraries(roverpil-cli PRIVATE ${lib})
   endif()

@@ -34,10 +34,14 @@ EmuArgs parse(int argc, char** argv) {
   };
   for (; i < argc && argv[i][0] == '-'; ++i) {
     const std::string f = argv[i];
-    if (f == "--profile") a.profile = value("--profile");
-    else if (f == "--stats") a.stats_path = value("--stats");
-    else if (f == "--trace") a.options.trace_path = value("--trace");
-    else if (f == "--env") a.options.process.env.push_back(value("--env"));
+    if (f == "--profile")
+      a.profile = value("--profile");
+    else if (f == "--stats")
+      a.stats_path = value("--stats");
+    else if (f == "--trace")
+      a.options.trace_path = value("--trace");
+    else if (f == "--env")
+      a.options.process.env.push_back(value("--env"));
     else if (f == "--timing") {
       const std::string t = value("--timing");
       if (t != "rad750" && t != "off") throw UsageError{"--timing must be rad750 or off"};
@@ -98,6 +102,9 @@ static int cmd_emu(int argc, char** argv) {
   switch (result.reason) {
     case rp::emu::StopReason::Exited:
     case rp::emu::StopReason::Signalled:
+      return result.exit_status;
+    case rp::emu::StopReason::Fault:  // the guest's SIGSEGV: its status, as a shell reports it
+      std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());
       return result.exit_status;
     case rp::emu::StopReason::Unimplemented:
     case rp::emu::StopReason::Trap:

@@ -222,7 +222,7 @@ bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& rec,
 
 CycleInput make_input(const CycleRecord& rec) {
   CycleInput in;
-  in.pose = rec.pose;
+  in.pose = in.plan_from = rec.pose;
   in.points = rec.points.data();
   in.point_count = static_cast<int>(rec.points.size());
   in.goal = rec.goal;

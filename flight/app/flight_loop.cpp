@@ -1,10 +1,23 @@
 #include "flight/app/flight_loop.hpp"
 
+#include "flight/math/fmath.hpp"
+#include "flight/paths/path_tree.hpp"
+
 namespace rp::flight {
+
+// The frame's pose is where the rover was when the frame was captured, as the maneuver the flight
+// commanded last began; the new plan starts where that maneuver will end.
+Pose2 predict_end(const Pose2& at_capture, const Maneuver& m) {
+  if (m.kind == Maneuver::Kind::kTurn) return {at_capture.x, at_capture.y, at_capture.heading + m.turn_rad};
+  if (m.kind != Maneuver::Kind::kArc) return at_capture;
+  const double k = m.curvature, d = m.length_m;
+  if (k == 0.0) return compose(at_capture, d, 0.0, 0.0);
+  return compose(at_capture, fm::sin(k * d) / k, (1.0 - fm::cos(k * d)) / k, k * d);
+}
 
 CycleInput input_from(const msg::SensorFrame& f, const std::vector<Point3f>& points) {
   CycleInput in;
-  in.pose = {f.x_m, f.y_m, f.heading_rad};
+  in.pose = in.plan_from = {f.x_m, f.y_m, f.heading_rad};
   in.points = points.data();
   in.point_count = static_cast<int>(points.size());
   in.goal = {f.goal_x_m, f.goal_y_m, f.goal_tolerance_m};
@@ -15,6 +28,7 @@ CycleInput input_from(const msg::SensorFrame& f, const std::vector<Point3f>& poi
 int run_flight_loop(Planner& planner, FlightPort& port, std::string& error) {
   msg::SensorFrame frame;
   std::vector<Point3f> points;
+  Maneuver executing;  // what the rover drives while this cycle plans
   for (;;) {
     if (!port.receive(frame, error)) return error.empty() ? 0 : 2;
     // Same layout (three floats); copied once per frame, outside the planning cycle.
@@ -22,7 +36,10 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error) {
     for (std::size_t i = 0; i < points.size(); ++i)
       points[i] = {frame.points[i].x, frame.points[i].y, frame.points[i].z};
     const double t_start = port.clock().now_s();
-    const CycleResult r = planner.plan(input_from(frame, points), port.clock());
+    CycleInput in = input_from(frame, points);
+    in.plan_from = predict_end(in.pose, executing);
+    const CycleResult r = planner.plan(in, port.clock());
+    executing = r.maneuver;
     msg::DriveCommand cmd;
     cmd.cycle = frame.cycle;
     cmd.outcome = static_cast<std::uint8_t>(r.outcome);

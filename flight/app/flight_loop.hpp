@@ -28,5 +28,6 @@ public:
 int run_flight_loop(Planner& planner, FlightPort& port, std::string& error);
 
 CycleInput input_from(const msg::SensorFrame& frame, const std::vector<Point3f>& points);
+Pose2 predict_end(const Pose2& at_capture, const Maneuver& m);
 
 } // namespace rp::flight

@@ -96,7 +96,7 @@ bool Planner::evaluate_path(const PathId& id, const Pose2& start, double* ace_co
   return true;
 }
 
-Maneuver Planner::first_maneuver(const PathId& id) const {
+Maneuver Planner::first_maneuver(const PathId& id, const Pose2& start, const Goal& goal) const {
   Maneuver m;
   const double turn = tree_.turn_rad(id.turn);
   if (turn != 0.0) {
@@ -108,6 +108,21 @@ Maneuver Planner::first_maneuver(const PathId& id) const {
   m.kind = Maneuver::Kind::kArc;
   m.curvature = tree_.curvature(id.arc[0]);
   m.length_m = std::fmin(p_.search.executed_arc_m, tree_.arc_length());
+  // An arc that passes through the goal circle stops where it comes closest to the goal, so the
+  // rover does not drive past a goal its 1 m steps would skip.
+  constexpr int kSamples = 20;
+  double best_d2 = kInf, best_s = m.length_m;
+  for (int i = 1; i <= kSamples; ++i) {
+    const double s = m.length_m * i / kSamples, k = m.curvature;
+    const Pose2 p = k == 0.0 ? compose(start, s, 0.0, 0.0)
+                             : compose(start, fm::sin(k * s) / k, (1.0 - fm::cos(k * s)) / k, k * s);
+    const double d2 = (p.x - goal.x) * (p.x - goal.x) + (p.y - goal.y) * (p.y - goal.y);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best_s = s;
+    }
+  }
+  if (best_d2 <= goal.tolerance_m * goal.tolerance_m) m.length_m = best_s;
   return m;
 }
 
@@ -121,11 +136,12 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
     t0 = t;
   };
 
-  map_.recentre(in.pose.x, in.pose.y);
+  const Pose2& start = in.plan_from;
+  map_.recentre(start.x, start.y);
   st.map = map_.fold(in.points, in.point_count, in.pose);
   lap(kPhaseMap);
 
-  costmap_.recentre(in.pose.x, in.pose.y);
+  costmap_.recentre(start.x, start.y);
   const GradientLayer* gradient = nullptr;
   if (p_.gradient.enabled) {
     gradient_.compute_gsq(map_);
@@ -134,13 +150,13 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
   st.costmap = costmap_.update(map_, gradient, in.keep_out);
   lap(kPhaseTerrain);
 
-  const double dx = in.goal.x - in.pose.x, dy = in.goal.y - in.pose.y;
+  const double dx = in.goal.x - start.x, dy = in.goal.y - start.y;
   if (std::sqrt(dx * dx + dy * dy) <= in.goal.tolerance_m) {
     out.outcome = CycleOutcome::kGoalReached;
     return out;
   }
   st.dijkstra_expanded = ctg_.compute(costmap_, in.goal, p_.ranking.base_s_per_m());
-  st.ranking = ranking_.rank(costmap_, ctg_, in.pose, in.current_curvature);
+  st.ranking = ranking_.rank(costmap_, ctg_, start, in.current_curvature);
   lap(kPhaseRanking);
 
   reset_memo();
@@ -152,7 +168,7 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
     const PathId id = ranking_.path(rp.index);
     double ace_cost = 0.0;
     ++st.paths_evaluated;
-    if (evaluate_path(id, in.pose, &ace_cost, st)) {
+    if (evaluate_path(id, start, &ace_cost, st)) {
       ++st.paths_feasible;
       if (rp.cost + ace_cost < best) {
         best = rp.cost + ace_cost;
@@ -167,7 +183,7 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
   }
   if (out.selected_rank >= 0) {
     out.outcome = CycleOutcome::kPathFound;
-    out.maneuver = first_maneuver(out.path);
+    out.maneuver = first_maneuver(out.path, start, in.goal);
   }
   lap(kPhaseAce);
   return out;

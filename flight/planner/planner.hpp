@@ -96,7 +96,8 @@ struct CycleResult {
 };
 
 struct CycleInput {
-  Pose2 pose;
+  Pose2 pose;       // where the points were taken (places them in the map)
+  Pose2 plan_from;  // where the planned paths start (the end of the maneuver being driven)
   const Point3f* points = nullptr;
   int point_count = 0;
   Goal goal;
@@ -127,7 +128,7 @@ private:
   };
   bool evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats& stats);
   bool evaluate_path(const PathId& id, const Pose2& start, double* ace_cost, CycleStats& stats);
-  Maneuver first_maneuver(const PathId& id) const;
+  Maneuver first_maneuver(const PathId& id, const Pose2& start, const Goal& goal) const;
   void reset_memo();
 
   PlannerParams p_;

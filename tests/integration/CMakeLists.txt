@@ -43,3 +43,9 @@ add_test(NAME integration.flight_nav_targets_agree
            -DQEMU=${QEMU_PPC}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/flight_nav
            -P ${CMAKE_CURRENT_SOURCE_DIR}/flight_nav_agree.cmake)
+
+# roverpil run, native flight over DDS: goal reached, determinism, malformed input, killed flight.
+add_test(NAME integration.run_native
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:roverpil-cli>
+                 ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml ${CMAKE_CURRENT_BINARY_DIR}/run_native)
+set_tests_properties(integration.run_native PROPERTIES TIMEOUT 300)

@@ -1,0 +1,374 @@
+#include "ground/ops/run.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ground/sensors/truth_scan.hpp"
+#include "interfaces/dds/link.hpp"
+
+namespace rp::ground {
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr int kOverthinkAce = 275;  // the paper's overthink threshold (FACTS §1)
+
+struct Pose {
+  double x = 0, y = 0, h = 0;
+};
+
+struct Maneuver {
+  int kind = 0;  // 0 none, 1 turn, 2 arc
+  double turn_rad = 0, curvature = 0, length_m = 0;
+};
+
+struct TrajectoryRow {
+  double t, x, y, h;
+};
+
+struct CycleRow {
+  std::uint32_t cycle;
+  double t_capture, t_ready, t_issue, planning, budget, stopped;
+  bool counted;  // false for the first cycle of a segment: the rover was standing anyway
+  msg::CycleReport report;
+  msg::DriveCommand command;
+  Pose at_capture;
+};
+
+double duration(const Maneuver& m, const Scenario::Timing& t) {
+  if (m.kind == 1) return std::fabs(m.turn_rad) / (t.turn_rate_deg_s * kDeg);
+  if (m.kind == 2) return m.length_m / t.drive_speed_mps;
+  return 0.0;
+}
+
+// Exact constant-curvature kinematics, sampled every 0.25 m or 5 deg into the trajectory.
+// (The CVODE dynamics of ground/dynamics replace this once they land.)
+Pose drive(const Maneuver& m, Pose p, double t0, const Scenario::Timing& tm, std::vector<TrajectoryRow>& out) {
+  const double T = duration(m, tm);
+  const int n = m.kind == 1 ? std::max(1, int(std::ceil(std::fabs(m.turn_rad) / (5 * kDeg))))
+                            : std::max(1, int(std::ceil(m.length_m / 0.25)));
+  const Pose start = p;
+  for (int i = 1; i <= n && m.kind != 0; ++i) {
+    const double f = double(i) / n;
+    if (m.kind == 1) {
+      p.h = start.h + f * m.turn_rad;
+    } else {
+      const double d = f * m.length_m, k = m.curvature;
+      if (k == 0.0) {
+        p.x = start.x + d * std::cos(start.h);
+        p.y = start.y + d * std::sin(start.h);
+      } else {
+        p.x = start.x + (std::sin(start.h + k * d) - std::sin(start.h)) / k;
+        p.y = start.y - (std::cos(start.h + k * d) - std::cos(start.h)) / k;
+        p.h = start.h + k * d;
+      }
+    }
+    out.push_back({t0 + f * T, p.x, p.y, p.h});
+  }
+  return p;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+// Writes `text` to path via a temporary file, so a half-written file never carries the name.
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+class FlightProcess {
+public:
+  explicit FlightProcess(const std::vector<std::string>& argv) {
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("cannot start the flight process");
+    if (pid_ == 0) {
+      std::vector<char*> args;
+      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+  }
+  bool alive() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return false;
+    }
+    return true;
+  }
+  // Waits up to timeout for a clean exit, then kills.
+  void stop(double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (alive() && std::chrono::steady_clock::now() < end) usleep(20000);
+    if (alive()) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+    }
+  }
+  ~FlightProcess() { stop(0.0); }
+
+private:
+  pid_t pid_ = -1;
+};
+
+struct Run {
+  const Scenario& sc;
+  const HeightGrid& terrain;
+  const RunOptions& opt;
+  std::vector<TrajectoryRow> trajectory;
+  std::vector<CycleRow> cycles;
+  Pose pose;
+  double t = 0, path_length = 0, stopped_total = 0;
+  std::string outcome = "reached_goal";
+  std::string detail;
+  bool complete = true;
+  std::chrono::steady_clock::time_point last_progress{};
+};
+
+Maneuver from_command(const msg::DriveCommand& c) { return {c.kind, c.turn_rad, c.curvature, c.length_m}; }
+
+void progress(Run& r, double goal_x, double goal_y, double planning) {
+  if (!r.opt.progress) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - r.last_progress < std::chrono::seconds(1)) return;
+  r.last_progress = now;
+  std::fprintf(stderr, "cycle %zu  t %.0f s  %.1f m to goal  planning %.2f s\n", r.cycles.size(), r.t,
+               std::hypot(goal_x - r.pose.x, goal_y - r.pose.y), planning);
+}
+
+// One AutoNav segment: cycles until the flight reports the goal reached, or an end condition.
+bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reader& commands,
+             link::Reader& reports, FlightProcess& flight) {
+  Maneuver executing;  // the rover stands at the start of a segment
+  bool first = true;
+  for (;;) {
+    CycleRow row{};
+    row.cycle = static_cast<std::uint32_t>(r.cycles.size() + 1);
+    row.t_capture = r.t;
+    row.t_ready = r.t + r.sc.timing.stereo_latency_s;
+    row.at_capture = r.pose;
+    msg::SensorFrame f;
+    f.cycle = row.cycle;
+    f.t_capture_s = row.t_capture;
+    f.t_ready_s = row.t_ready;
+    f.x_m = r.pose.x;
+    f.y_m = r.pose.y;
+    f.heading_rad = r.pose.h;
+    f.goal_x_m = goal.x_m;
+    f.goal_y_m = goal.y_m;
+    f.goal_tolerance_m = goal.tolerance_m;
+    f.current_curvature = executing.kind == 2 ? executing.curvature : 0.0;
+    for (const auto& p : truth_scan(r.terrain, r.pose.x, r.pose.y, r.pose.h)) f.points.push_back({p.x, p.y, p.z});
+    frames.write(f);
+    bool got = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
+    while (!got && std::chrono::steady_clock::now() < deadline && flight.alive()) got = commands.take(row.command, 0.2);
+    if (!got || row.command.cycle != row.cycle || !reports.take(row.report, 5.0) || row.report.cycle != row.cycle) {
+      r.outcome = "flight_unresponsive";
+      r.detail = got ? "the flight answered out of order" : "no command for cycle " + std::to_string(row.cycle) +
+                 (flight.alive() ? " within the watchdog" : ": the flight process exited");
+      r.complete = false;
+      return false;
+    }
+    // The CPU share given to navigation stretches planning time.
+    row.t_issue = row.t_ready + (row.command.t_issue_s - row.t_ready) / r.sc.timing.nav_cpu_share;
+    row.planning = row.t_issue - row.t_ready;
+    const double t_end = row.t_capture + duration(executing, r.sc.timing);
+    row.budget = t_end - row.t_ready;
+    row.stopped = std::max(0.0, row.t_issue - t_end);
+    row.counted = !first;
+    if (row.counted) r.stopped_total += row.stopped;
+    r.pose = drive(executing, r.pose, r.t, r.sc.timing, r.trajectory);
+    r.path_length += executing.kind == 2 ? executing.length_m : 0.0;
+    r.cycles.push_back(row);
+    progress(r, goal.x_m, goal.y_m, row.planning);
+    first = false;
+    r.t = std::max(t_end, row.t_issue);
+    if (row.command.outcome == 2) return true;  // goal reached (from the flight's pose estimate)
+    if (row.command.outcome == 1) {
+      r.outcome = "no_feasible_path";
+      r.detail = "cycle " + std::to_string(row.cycle);
+      return false;
+    }
+    if (r.t > r.sc.time_limit_s) {
+      r.outcome = "timeout";
+      r.detail = "time limit " + std::to_string(r.sc.time_limit_s) + " s";
+      return false;
+    }
+    executing = from_command(row.command);
+  }
+}
+
+bool blind(Run& r, const SequenceStep& s) {
+  Maneuver m;
+  if (s.kind == SequenceStep::Kind::kTurn) m = {1, s.turn_deg * kDeg, 0, 0};
+  else if (s.kind == SequenceStep::Kind::kStraight) m = {2, 0, 0, s.length_m};
+  else m = {2, 0, s.curvature_1pm, s.length_m};
+  r.pose = drive(m, r.pose, r.t, r.sc.timing, r.trajectory);
+  r.t += duration(m, r.sc.timing);
+  r.path_length += m.kind == 2 ? m.length_m : 0.0;
+  if (r.t > r.sc.time_limit_s) {
+    r.outcome = "timeout";
+    return false;
+  }
+  return true;
+}
+
+std::string cycles_csv(const Run& r) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "cycle,t_capture_s,t_ready_s,t_issue_s,planning_time_s,budget_s,slack_s,stopped_s,counted,"
+       "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,curvature_1pm,"
+       "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s\n";
+  static const char* kKinds[] = {"none", "turn", "arc"};
+  static const char* kOutcomes[] = {"path_found", "no_feasible_path", "goal_reached"};
+  for (const auto& c : r.cycles) {
+    o << c.cycle << ',' << c.t_capture << ',' << c.t_ready << ',' << c.t_issue << ',' << c.planning << ','
+      << c.budget << ',' << (c.budget - c.planning) << ',' << c.stopped << ',' << (c.counted ? 1 : 0) << ','
+      << c.report.ace_evaluations << ',' << c.report.paths_ranked << ',' << c.report.paths_evaluated << ','
+      << c.report.paths_feasible << ',' << kOutcomes[c.command.outcome] << ',' << kKinds[c.command.kind] << ','
+      << c.command.turn_rad / kDeg << ',' << c.command.curvature << ',' << c.command.length_m << ','
+      << c.at_capture.x << ',' << c.at_capture.y << ',' << c.at_capture.h / kDeg;
+    for (double p : c.report.phase_s) o << ',' << p;
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string trajectory_csv(const Run& r) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "t_s,x_m,y_m,heading_deg\n";
+  for (const auto& p : r.trajectory) o << p.t << ',' << p.x << ',' << p.y << ',' << p.h / kDeg << '\n';
+  return o.str();
+}
+
+nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectations_met,
+                               const std::vector<std::string>& failed) {
+  std::vector<double> planning, ace;
+  int over_ace = 0, over_time = 0, counted = 0;
+  double budget_min = INFINITY;
+  std::vector<double> budgets, phase_mean(4, 0.0);
+  for (const auto& c : r.cycles) {
+    planning.push_back(c.planning);
+    ace.push_back(c.report.ace_evaluations);
+    over_ace += c.report.ace_evaluations > kOverthinkAce;
+    for (int p = 0; p < 4; ++p) phase_mean[p] += c.report.phase_s[p] / r.cycles.size();
+    if (!c.counted) continue;
+    ++counted;
+    over_time += c.stopped > 0.0;
+    budgets.push_back(c.budget);
+    budget_min = std::min(budget_min, c.budget);
+  }
+  nlohmann::ordered_json j;
+  const bool success = r.outcome == "reached_goal";
+  j["outcome"] = r.outcome;
+  j["detail"] = r.detail;
+  j["success"] = success;
+  j["complete"] = r.complete;
+  j["scenario"] = r.sc.name;
+  j["flight_mode"] = r.sc.flight;
+  j["seed"] = r.sc.seed;
+  j["path_length_m"] = r.path_length;
+  j["straight_line_m"] = straight_line;
+  j["path_inefficiency"] = straight_line > 0 ? r.path_length / straight_line - 1.0 : 0.0;
+  j["cycles"] = r.cycles.size();
+  double ace_sum = 0;
+  for (double a : ace) ace_sum += a;
+  j["ace_evaluations_mean"] = ace.empty() ? 0.0 : ace_sum / ace.size();
+  j["ace_evaluations_max"] = ace.empty() ? 0.0 : *std::max_element(ace.begin(), ace.end());
+  j["overthink_rate_ace"] = r.cycles.empty() ? 0.0 : double(over_ace) / r.cycles.size();
+  j["overthink_rate_time"] = counted ? double(over_time) / counted : 0.0;
+  j["stopped_time_s"] = r.stopped_total;
+  j["elapsed_s"] = r.t;
+  j["planning_time_s"] = {{"p50", percentile(planning, 0.5)}, {"p95", percentile(planning, 0.95)},
+                          {"max", planning.empty() ? 0.0 : *std::max_element(planning.begin(), planning.end())},
+                          {"clock", r.sc.flight == "native" ? "ace_count_model" : "emulated"}};
+  j["phase_time_s"] = {{"map", phase_mean[0]}, {"terrain_analysis", phase_mean[1]}, {"ranking", phase_mean[2]},
+                       {"ace", phase_mean[3]}};
+  j["budget_s"] = {{"p50", percentile(budgets, 0.5)}, {"min", budgets.empty() ? 0.0 : budget_min}};
+  j["expectations_met"] = expectations_met;
+  j["expectations_failed"] = failed;
+  return j;
+}
+
+} // namespace
+
+int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions& opt) {
+  std::filesystem::create_directories(opt.out_dir);
+  Run r{sc, terrain, opt};
+  r.pose = {sc.start_x_m, sc.start_y_m, sc.start_heading_deg * kDeg};
+  r.trajectory.push_back({0.0, r.pose.x, r.pose.y, r.pose.h});
+  const Pose start = r.pose;
+  double straight = 0.0;
+  Pose from = start;
+  for (const auto& s : sc.sequence)
+    if (s.kind == SequenceStep::Kind::kAutonav) {
+      straight += std::hypot(s.x_m - from.x, s.y_m - from.y);
+      from = {s.x_m, s.y_m, 0};
+    }
+  int code = 0;
+  {
+    link::Participant participant(opt.domain);
+    link::Writer frames(participant, link::Topic::kSensorFrame), shutdown(participant, link::Topic::kShutdown);
+    link::Reader commands(participant, link::Topic::kDriveCommand), reports(participant, link::Topic::kCycleReport);
+    FlightProcess flight(opt.flight_command);
+    bool joined = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
+    while (!joined && flight.alive() && std::chrono::steady_clock::now() < deadline)
+      joined = frames.wait_for_readers(1, 0.2);
+    if (!joined) {
+      r.outcome = "flight_unresponsive";
+      r.detail = "the flight never joined DDS domain " + std::to_string(opt.domain);
+      r.complete = false;
+    } else {
+      for (const auto& s : sc.sequence) {
+        const bool ok = s.kind == SequenceStep::Kind::kAutonav ? autonav(r, s, frames, commands, reports, flight) : blind(r, s);
+        if (!ok) break;
+      }
+    }
+    shutdown.write_shutdown();
+    flight.stop(5.0);
+  }
+  std::vector<std::string> failed;
+  if (!sc.expect.outcome.empty() && sc.expect.outcome != r.outcome) failed.push_back("outcome " + r.outcome + " != " + sc.expect.outcome);
+  auto j = summary(r, straight, true, {});
+  const double p95 = j["planning_time_s"]["p95"], over = j["overthink_rate_time"];
+  if (sc.expect.max_planning_p95_s >= 0 && p95 > sc.expect.max_planning_p95_s) failed.push_back("planning p95 over budget");
+  if (sc.expect.max_overthink_rate >= 0 && over > sc.expect.max_overthink_rate) failed.push_back("overthink rate over bound");
+  j["expectations_met"] = failed.empty();
+  j["expectations_failed"] = failed;
+  write_atomically(opt.out_dir + "/cycles.csv", cycles_csv(r));
+  write_atomically(opt.out_dir + "/trajectory.csv", trajectory_csv(r));
+  write_atomically(opt.out_dir + "/summary.json", j.dump(2) + "\n");
+  if (!r.complete) code = 3;
+  else if (!failed.empty()) code = 1;
+  return code;
+}
+
+} // namespace rp::ground
