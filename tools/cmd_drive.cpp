@@ -22,7 +22,7 @@ using rp::tools::UsageError;
 
 const char* kUsage =
     "usage: roverpil drive --terrain SPEC|FILE --sequence FILE.yaml --out DIR [--seed N]\n"
-    "                      [--start X,Y,HEADING_DEG] [--res M]\n"
+    "                      [--start X,Y,HEADING_DEG] [--res M] [--no-slip]\n"
     "  SPEC as in docs/terrain.md (a FILE is a float32 heights TIFF with its sidecar);\n"
     "  the sequence is a YAML list of '- turn: DEG', '- arc: {curvature: 1/M, length: M}',\n"
     "  '- straight: M' (docs/ground-sim.md). Writes DIR/trajectory.csv, DIR/path.png and\n"
@@ -37,6 +37,7 @@ struct Options {
   std::uint64_t seed = 1;
   rg::Pose2 start;
   double res_m = 0.05;
+  bool no_slip = false;
 };
 
 std::uint64_t parse_seed(const std::string& text) {
@@ -46,7 +47,7 @@ std::uint64_t parse_seed(const std::string& text) {
 }
 
 Options parse(int argc, char** argv) {
-  Args a(argc, argv, {"terrain", "sequence", "out", "seed", "start", "res"}, {});
+  Args a(argc, argv, {"terrain", "sequence", "out", "seed", "start", "res"}, {"no-slip"});
   if (!a.positional().empty()) throw UsageError{"unexpected argument '" + a.positional()[0] + "'"};
   for (const char* k : {"terrain", "sequence", "out"})
     if (!a.has(k)) throw UsageError{std::string("--") + k + " is required"};
@@ -62,6 +63,7 @@ Options parse(int argc, char** argv) {
     if (!std::isfinite(o.start.x_m + o.start.y_m + o.start.heading_rad))
       throw UsageError{"--start: values must be finite"};
   }
+  o.no_slip = a.flag("no-slip");
   o.res_m = a.number("res", o.res_m);
   if (!(o.res_m > 0 && o.res_m <= 0.05)) throw UsageError{"--res: must be in (0, 0.05] m"};
   return o;
@@ -88,12 +90,15 @@ rg::HeightGrid terrain_for(const Options& o, const std::vector<rg::SequenceStep>
 int run(const Options& o) {
   const auto steps = rg::load_sequence(o.sequence);
   const rg::HeightGrid terrain = terrain_for(o, steps);
+  rg::remove_drive_outputs(o.out);  // from here on, only this run's complete files count
   rg::DriveConfig config;
   config.start = o.start;
   config.seed = o.seed;
+  if (o.no_slip) config.slip = rg::SlipParams::none();
   const auto t0 = std::chrono::steady_clock::now();
   const rg::DriveResult r = rg::run_drive(terrain, steps, config);
-  const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double host_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   try {
     rg::write_drive_outputs(o.out, terrain, steps, config, r, {o.terrain, o.sequence, o.seed});
   } catch (const std::exception& e) {
@@ -106,8 +111,7 @@ int run(const Options& o) {
                "roverpil drive: %s: %d/%d commands, %.1f s simulated, %.2f m, min clearance "
                "%.3f m, max tilt %.1f deg, %zu violation(s); %.2f s host\n",
                r.outcome.c_str(), r.commands_executed, r.commands, end.t_s, end.distance_m,
-               r.safety.min_clearance_m, r.safety.max_tilt_deg, r.safety.violations.size(),
-               host_s);
+               r.safety.min_clearance_m, r.safety.max_tilt_deg, r.safety.violations.size(), host_s);
   for (const rg::Violation& v : r.safety.violations)
     std::fprintf(stderr, "roverpil drive: t=%.1f s at (%.3f, %.3f) m, command %d: %s\n", v.t_s,
                  v.x_m, v.y_m, v.maneuver + 1, v.why.c_str());

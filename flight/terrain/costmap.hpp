@@ -22,7 +22,7 @@ struct TerrainParams {
   double min_known_fraction = 0.3;  // of the fit disc, else the cell stays unknown (assumption)
   double max_tilt_deg = 30.0;       // lethal above; FACTS §2 tilt limit
   double tilt_cost = 0.5;           // [s/m per deg] (assumption)
-  double roughness_cost = 2000.0;   // [s/m per m^2] of mean squared residual (assumption)
+  double roughness_cost = 20000.0;   // [s/m per m^2] of mean squared residual (assumption)
   double unknown_cost = 12.0;       // [s/m]; known flat terrain costs 0 here (assumption)
   double recentre_m = 4.0;          // roll once the rover is this far from the centre
 

@@ -1,0 +1,96 @@
+// See scenario_run.hpp.
+#include "tools/scenario_run.hpp"
+
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "flight/app/cycle_record.hpp"
+#include "ground/ops/run.hpp"
+#include "ground/ops/scenario.hpp"
+#include "ground/terrain/terrain.hpp"
+#include "interfaces/dds/link.hpp"
+#include "tools/command.hpp"
+
+namespace rp::tools {
+
+namespace {
+
+std::string self_exe() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
+  buf[n] = '\0';
+  return buf;
+}
+
+// The flight's parameters from the scenario's planner section, as a cycle record (its input
+// section unused): the same file feeds the native flight and flight-nav under the emulator.
+std::string write_flight_params(const rp::ground::Scenario& sc, const std::string& dir) {
+  rp::flight::CycleRecord rec;
+  auto& p = rec.params;
+  if (sc.planner.tree == "broad") p.tree = rp::flight::PathTreeParams::broad();
+  if (sc.planner.tree == "deep") {
+    p.tree = rp::flight::PathTreeParams::deep();
+    p.map.size_cells = 240;
+  }
+  p.gradient.enabled = sc.planner.heuristic == "gradient";
+  p.search.min_evaluations = sc.planner.min_evaluations;
+  p.search.first_feasible = sc.planner.first_feasible;
+  p.ranking.drive_speed_mps = sc.timing.drive_speed_mps;
+  p.ranking.turn_rate_deg_s = sc.timing.turn_rate_deg_s;
+  rp::flight::ParamError err;
+  if (!rp::flight::validate(p, err)) throw rp::tools::UsageError{sc.path + ": planner: " + err.message};
+  const std::string path = dir + "/flight_params.rpcy";
+  const auto bytes = rp::flight::encode_record(rec);
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  return path;
+}
+
+} // namespace
+
+int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, const char* cmd, std::string* out_dir) {
+  try {
+    rp::ground::Scenario sc = rp::ground::load_scenario(path);
+    if (!o.flight.empty()) sc.flight = o.flight;
+    if (sc.flight != "native" && sc.flight != "emulated") throw UsageError{"--flight: native or emulated"};
+    if (o.seed >= 0) sc.seed = static_cast<std::uint64_t>(o.seed);
+    rp::ground::HeightGrid terrain;
+    try {
+      terrain = rp::ground::make_terrain(sc.terrain, rp::ground::TerrainExtent{});
+    } catch (const rp::ground::TerrainSpecError& e) {
+      throw UsageError{sc.path + ": terrain: " + e.what()};
+    }
+    rp::ground::RunOptions opt;
+    opt.out_dir = o.out_dir.empty() ? "out/" + (sc.name.empty() ? std::string("run") : sc.name) : o.out_dir;
+    opt.domain = static_cast<std::uint32_t>(o.domain >= 0 ? o.domain : 1 + getpid() % 200);
+    opt.progress = !o.quiet;
+    if (out_dir) *out_dir = opt.out_dir;
+    std::filesystem::create_directories(opt.out_dir);
+    const std::string params = write_flight_params(sc, opt.out_dir);
+    if (sc.flight == "emulated") {
+      std::fprintf(stderr,
+                   "roverpil %s: emulated flight needs the emulator's PIL bridge (emulator/pil), "
+                   "which is not built yet; run with --flight native\n", cmd);
+      return kInfrastructure;
+    }
+    opt.flight_command = {self_exe(), "flight", "--domain", std::to_string(opt.domain), "--params", params,
+                          "--ace-seconds", std::to_string(sc.timing.ace_seconds), "--overhead-seconds",
+                          std::to_string(sc.timing.overhead_seconds)};
+    return rp::ground::run_scenario(sc, terrain, opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "roverpil %s: %s\n", cmd, e.what.c_str());
+    return kBadInput;
+  } catch (const rp::ground::ScenarioError& e) {
+    std::fprintf(stderr, "roverpil %s: %s\n", cmd, e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "roverpil %s: %s\n", cmd, e.what());
+    return kInfrastructure;
+  }
+}
+
+} // namespace rp::tools

@@ -1,0 +1,21 @@
+#pragma once
+// Runs one scenario file: ground in this process, the flight as a second process over DDS.
+// Shared by `roverpil run`, `roverpil demo` and `roverpil suite`.
+#include <cstdint>
+#include <string>
+
+namespace rp::tools {
+
+struct ScenarioRunOptions {
+  std::string flight;      // "" = the scenario's own; native | emulated
+  std::string out_dir;     // "" = out/NAME
+  long long seed = -1;     // < 0 = the scenario's own
+  long long domain = -1;   // < 0 = derived from the process id
+  bool quiet = false;
+};
+
+// Returns a tools::Exit code; errors are reported on stderr as "roverpil CMD: ...".
+int run_scenario_file(const std::string& path, const ScenarioRunOptions& options, const char* cmd,
+                      std::string* out_dir = nullptr);
+
+} // namespace rp::tools
