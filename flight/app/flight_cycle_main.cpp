@@ -9,30 +9,10 @@
 #include <vector>
 
 #include "flight/app/cycle_record.hpp"
+#include "flight/app/posix_io.hpp"
 #include "flight/app/cycle_report.hpp"
 
 namespace {
-
-// CLOCK_MONOTONIC: host time natively; emulated time under the RAD750 emulator.
-class MonotonicClock final : public rp::flight::Clock {
-public:
-  double now_s() override {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-  }
-};
-
-bool read_file(const char* path, std::vector<std::uint8_t>& bytes) {
-  std::FILE* f = std::fopen(path, "rb");
-  if (!f) return false;
-  std::uint8_t buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.insert(bytes.end(), buf, buf + n);
-  const bool ok = !std::ferror(f);
-  std::fclose(f);
-  return ok;
-}
 
 int usage() {
   std::fprintf(stderr, "usage: flight-cycle RECORD [--clock none|monotonic]\n");
@@ -55,7 +35,7 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<std::uint8_t> bytes;
-  if (!read_file(path, bytes)) {
+  if (!rp::flight::read_file(path, bytes)) {
     std::fprintf(stderr, "flight-cycle: cannot read '%s'\n", path);
     return 2;
   }
@@ -67,7 +47,7 @@ int main(int argc, char** argv) {
   }
   rp::flight::Planner planner(record.params);
   const rp::flight::CycleInput in = rp::flight::make_input(record);
-  MonotonicClock mono;
+  rp::flight::MonotonicClock mono;
   rp::flight::NullClock none;
   rp::flight::Clock& clock = timed ? static_cast<rp::flight::Clock&>(mono) : none;
   const rp::flight::CycleResult result = planner.plan(in, clock);

@@ -14,21 +14,13 @@
 #include <vector>
 
 #include "flight/app/cycle_record.hpp"
+#include "flight/app/posix_io.hpp"
 #include "flight/app/flight_loop.hpp"
 
 namespace {
 
 constexpr int kFrameFd = 3;
 constexpr int kCommandFd = 4;
-
-class MonotonicClock final : public rp::flight::Clock {
-public:
-  double now_s() override {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-  }
-};
 
 // Reads exactly n bytes; false at end of file (eof set) or on an error.
 bool read_all(int fd, std::uint8_t* p, std::size_t n, bool* eof) {
@@ -99,22 +91,11 @@ public:
   double issue_time(const rp::msg::SensorFrame&, const rp::flight::CycleResult&) override { return clock_.now_s(); }
 
 private:
-  MonotonicClock clock_;
+  rp::flight::MonotonicClock clock_;
   std::vector<std::uint8_t> body_;
   bool have_last_ = false;
   std::uint32_t last_cycle_ = 0;
 };
-
-bool read_file(const char* path, std::vector<std::uint8_t>& bytes) {
-  std::FILE* f = std::fopen(path, "rb");
-  if (!f) return false;
-  std::uint8_t buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.insert(bytes.end(), buf, buf + n);
-  const bool ok = !std::ferror(f);
-  std::fclose(f);
-  return ok;
-}
 
 } // namespace
 
@@ -126,7 +107,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> bytes;
   rp::flight::CycleRecord record;
   std::string error;
-  if (!read_file(argv[1], bytes)) {
+  if (!rp::flight::read_file(argv[1], bytes)) {
     std::fprintf(stderr, "flight-nav: cannot read '%s'\n", argv[1]);
     return 2;
   }

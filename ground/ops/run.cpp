@@ -296,7 +296,9 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
   j["seed"] = r.sc.seed;
   j["path_length_m"] = r.path_length;
   j["straight_line_m"] = straight_line;
-  j["path_inefficiency"] = straight_line > 0 ? r.path_length / straight_line - 1.0 : 0.0;
+  // Only a completed traverse has an inefficiency (path driven over straight line, minus one).
+  if (success && straight_line > 0) j["path_inefficiency"] = r.path_length / straight_line - 1.0;
+  else j["path_inefficiency"] = nullptr;
   j["cycles"] = r.cycles.size();
   double ace_sum = 0;
   for (double a : ace) ace_sum += a;

@@ -49,3 +49,10 @@ add_test(NAME integration.run_native
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:roverpil-cli>
                  ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml ${CMAKE_CURRENT_BINARY_DIR}/run_native)
 set_tests_properties(integration.run_native PROPERTIES TIMEOUT 300)
+
+# The regression suite, native flight, as CI runs it; JUnit XML written beside.
+add_test(NAME regression.suite
+         COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
+                 --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regression
+                 --junit ${CMAKE_CURRENT_BINARY_DIR}/regression/junit.xml)
+set_tests_properties(regression.suite PROPERTIES TIMEOUT 600)

@@ -1,0 +1,13 @@
+# Complex AutoNav (CFA 12 %, 12 deg): 30 m with the gradient-convolution heuristic.
+version: 1
+name: complex
+seed: 23
+terrain: "random:cfa=0.12,slope=12,seed=23,clear=3"
+planner: {heuristic: gradient, tree: baseline, min_evaluations: 250}
+time_limit_s: 7200
+sequence:
+  - autonav_to: {x: 30, y: 0, tolerance: 1.0}
+expect:
+  # Pinned current behaviour: on CFA 12 % / 12 deg the conservative ACE finds no feasible path
+  # within 10 m (docs/validation.md). A change either way is flagged for review.
+  outcome: no_feasible_path
