@@ -26,8 +26,9 @@ add_library(rp_emulator STATIC
 target_include_directories(rp_emulator PUBLIC ${RP_REPO_ROOT})
 target_include_directories(rp_emulator SYSTEM PRIVATE ${CAPSTONE_INCLUDE_DIR})
 target_link_libraries(rp_emulator PRIVATE ${CAPSTONE_LIBRARY} PUBLIC nlohmann_json::nlohmann_json)
-# The emulator's own arithmetic must not be contracted into FMAs: guest FP results depend on it.
-target_compile_options(rp_emulator PRIVATE -ffp-contract=off -fno-strict-aliasing)
+# The emulator's own arithmetic must not be contracted into FMAs, nor moved across the MXCSR
+# rounding-mode changes (-frounding-math): guest FP results depend on both.
+target_compile_options(rp_emulator PRIVATE -ffp-contract=off -frounding-math -fno-strict-aliasing)
 target_compile_definitions(rp_emulator PRIVATE
   RP_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/timing/profiles"
   RP_QEMU_PPC="${QEMU_PPC}")

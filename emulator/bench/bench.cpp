@@ -84,7 +84,9 @@ bool exists(const std::string& path) {
 #define RP_QEMU_PPC "qemu-ppc"
 #endif
 
-std::string default_qemu_path() { return RP_QEMU_PPC; }
+std::string default_qemu_path() {
+  return RP_QEMU_PPC;
+}
 
 std::vector<BenchProgram> default_bench_programs(const std::string& build_dir,
                                                  const std::string& cycle_record) {
@@ -108,9 +110,8 @@ int bench_emulator(const std::vector<BenchProgram>& programs, const std::string&
     return 2;
   }
   // CPU seconds, not wall seconds: on a shared host the wall clock measures the neighbours too.
-  std::printf("%-14s %12s %9s %9s %9s %9s %9s %9s %8s %8s\n", "program", "instructions",
-              "rad750 s", "off s", "qemu s", "MIPS rad", "MIPS off", "MIPS qemu", "rad/qemu",
-              "RT x");
+  std::printf("%-14s %12s %9s %9s %9s %9s %9s %9s %8s %8s\n", "program", "instructions", "rad750 s",
+              "off s", "qemu s", "MIPS rad", "MIPS off", "MIPS qemu", "rad/qemu", "RT x");
   for (const BenchProgram& p : programs) {
     try {
       const RunResult timed = run_ours(p, true);
@@ -120,8 +121,8 @@ int bench_emulator(const std::vector<BenchProgram>& programs, const std::string&
       const double rt = timed.stats.host_cpu_seconds > 0
                             ? timed.stats.emulated_seconds / timed.stats.host_cpu_seconds
                             : 0;
-      std::printf("%-14s %12llu %9.3f %9.3f %9.3f %9.1f %9.1f %9.1f %8.2f %8.3f\n",
-                  p.name.c_str(), static_cast<unsigned long long>(timed.stats.instructions),
+      std::printf("%-14s %12llu %9.3f %9.3f %9.3f %9.1f %9.1f %9.1f %8.2f %8.3f\n", p.name.c_str(),
+                  static_cast<unsigned long long>(timed.stats.instructions),
                   timed.stats.host_cpu_seconds, fast.stats.host_cpu_seconds, q.cpu,
                   timed.stats.mips_cpu, fast.stats.mips_cpu, q.cpu > 0 ? n / q.cpu / 1e6 : 0.0,
                   q.cpu > 0 ? timed.stats.host_cpu_seconds / q.cpu : 0.0, rt);
@@ -130,9 +131,10 @@ int bench_emulator(const std::vector<BenchProgram>& programs, const std::string&
       return 3;
     }
   }
-  std::printf("(host CPU seconds; MIPS = guest instructions per host CPU second, qemu's with our\n"
-              " instruction count; RT x = emulated seconds per host CPU second, rad750-200 model;\n"
-              " qemu s = -1: qemu-ppc could not run it)\n");
+  std::printf(
+      "(host CPU seconds; MIPS = guest instructions per host CPU second, qemu's with our\n"
+      " instruction count; RT x = emulated seconds per host CPU second, rad750-200 model;\n"
+      " qemu s = -1: qemu-ppc could not run it)\n");
   return 0;
 }
 

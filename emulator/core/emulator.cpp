@@ -1,10 +1,12 @@
 #include "emulator/core/emulator.hpp"
 
 #include <capstone/capstone.h>
+#include <setjmp.h>
+#include <signal.h>
+#include <time.h>
 #include <xmmintrin.h>
 
-#include <time.h>
-
+#include <algorithm>
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
@@ -35,7 +37,8 @@ bool reads_time_base(const DecodedOp& op) {
 
 std::string disassemble(uint32_t word, uint32_t pc) {
   csh handle;
-  if (cs_open(CS_ARCH_PPC, static_cast<cs_mode>(CS_MODE_32 | CS_MODE_BIG_ENDIAN), &handle) != CS_ERR_OK) {
+  if (cs_open(CS_ARCH_PPC, static_cast<cs_mode>(CS_MODE_32 | CS_MODE_BIG_ENDIAN), &handle) !=
+      CS_ERR_OK) {
     return "?";
   }
   const uint8_t bytes[4] = {static_cast<uint8_t>(word >> 24), static_cast<uint8_t>(word >> 16),
@@ -53,11 +56,12 @@ std::string disassemble(uint32_t word, uint32_t pc) {
 class Emulator::Impl final : public CpuEnvironment {
  public:
   explicit Impl(EmulatorOptions options)
-      : options_(std::move(options)),
-        process_(memory_, [this] { return now_ns(); }) {
+      : options_(std::move(options)), process_(memory_, [this] { return now_ns(); }) {
     program_ = load_elf(options_.process.program_path, memory_, &symbols_);
     cpu_.mem = &memory_;
     cpu_.env = this;
+    code_pages_.assign(size_t{1} << 17, 0);  // one bit per 4 KiB page of the 4 GiB guest space
+    cpu_.code_pages = code_pages_.data();
     if (options_.timing) model_ = std::make_unique<timing::TimingModel>(options_.profile);
     if (!options_.trace_path.empty()) {
       trace_ = std::fopen(options_.trace_path.c_str(), "w");
@@ -77,10 +81,15 @@ class Emulator::Impl final : public CpuEnvironment {
     const double cpu0 = process_cpu_seconds();
     const uint32_t host_csr = _mm_getcsr();
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
-    if (trace_) {
-      model_ ? loop<true, true>() : loop<false, true>();
+    FaultGuard guard(this);
+    if (sigsetjmp(fault_jump_, 1) == 0) {
+      if (trace_) {
+        model_ ? loop<true, true>() : loop<false, true>();
+      } else {
+        model_ ? loop<true, false>() : loop<false, false>();
+      }
     } else {
-      model_ ? loop<true, false>() : loop<false, false>();
+      report_fault();
     }
     fpscr::fold_host_flags(cpu_);
     _mm_setcsr(host_csr);
@@ -117,6 +126,62 @@ class Emulator::Impl final : public CpuEnvironment {
     Block* block;
   };
 
+  // A host SIGSEGV/SIGBUS inside guest memory is the guest's segmentation fault: leave the run
+  // loop through fault_jump_ and report it. Faults anywhere else are the emulator's own and keep
+  // their default action (the process dies with a core, as it should).
+  class FaultGuard {
+   public:
+    explicit FaultGuard(Impl* impl) {
+      active_ = impl;
+      struct sigaction sa {};
+      sa.sa_sigaction = &FaultGuard::on_fault;
+      sa.sa_flags = SA_SIGINFO;
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGSEGV, &sa, &old_segv_);
+      sigaction(SIGBUS, &sa, &old_bus_);
+    }
+    ~FaultGuard() {
+      sigaction(SIGSEGV, &old_segv_, nullptr);
+      sigaction(SIGBUS, &old_bus_, nullptr);
+      active_ = nullptr;
+    }
+    FaultGuard(const FaultGuard&) = delete;
+    FaultGuard& operator=(const FaultGuard&) = delete;
+
+   private:
+    static void on_fault(int sig, siginfo_t* info, void*) {
+      Impl* impl = active_;
+      uint32_t guest = 0;
+      if (impl && impl->memory_.contains(info->si_addr, &guest)) {
+        impl->fault_addr_ = guest;
+        siglongjmp(impl->fault_jump_, 1);
+      }
+      signal(sig, SIG_DFL);  // not the guest's: re-fault with the default action
+    }
+    static inline Impl* active_ = nullptr;
+    struct sigaction old_segv_ {
+    }, old_bus_{};
+  };
+
+  void report_fault() {
+    const DecodedOp* op = current_op_;
+    // Instructions after the faulting one in its block did not retire (nor did it).
+    auto it = blocks_.find(cpu_.pc);
+    if (op && it != blocks_.end()) {
+      const std::vector<DecodedOp>& ops = it->second->ops;
+      if (op >= ops.data() && op < ops.data() + ops.size()) {
+        instructions_ -= static_cast<uint64_t>(ops.data() + ops.size() - op);
+      }
+    }
+    const uint32_t pc = op ? op->pc : cpu_.pc;
+    char where[64];
+    std::snprintf(where, sizeof where, "segmentation fault: guest address 0x%08" PRIx32 ",",
+                  fault_addr_);
+    stop_with(StopReason::Fault, pc, op ? op->w.raw : 0, where);
+    stopped_in_block_ = false;  // already accounted for above
+    message_ += " (SIGSEGV)";
+  }
+
   uint64_t cycles_now() const {
     // Without the model, time advances one cycle per instruction (docs/emulator.md).
     return model_ ? model_->cycles() : instructions_;
@@ -149,10 +214,23 @@ class Emulator::Impl final : public CpuEnvironment {
       if (ends_block(op.id) || reads_time_base(op)) break;
     }
     block->end = a;
+    extend_code_range(pc, a);
     Block* raw = block.get();
     blocks_[pc] = std::move(block);
     ++blocks_decoded_;
     return raw;
+  }
+
+  // The span of decoded code grows to cover every block, so stores into it are noticed.
+  void extend_code_range(uint32_t start, uint32_t end) {
+    const uint64_t lo = cpu_.code_span ? std::min(cpu_.code_base, start) : start;
+    const uint64_t hi =
+        cpu_.code_span ? std::max<uint64_t>(uint64_t{cpu_.code_base} + cpu_.code_span, end) : end;
+    cpu_.code_base = static_cast<uint32_t>(lo);
+    cpu_.code_span = static_cast<uint32_t>(hi - lo);
+    for (uint64_t page = start >> 12; page <= (uint64_t{end} - 1) >> 12; ++page) {
+      code_pages_[page >> 3] |= static_cast<uint8_t>(1u << (page & 7));
+    }
   }
 
   Block* find_block(uint32_t pc) {
@@ -175,11 +253,14 @@ class Emulator::Impl final : public CpuEnvironment {
     return b;
   }
 
-  // icbi: everything decoded may be stale. Rare (glibc never does it after start-up).
+  // icbi or a store into decoded code: everything decoded may be stale. Rare (static glibc never
+  // writes its code).
   void flush_code() {
     blocks_.clear();
     lookup_.assign(kLookupSlots, {1, nullptr});
     cpu_.code_flush = false;
+    cpu_.code_base = cpu_.code_span = 0;
+    std::fill(code_pages_.begin(), code_pages_.end(), 0);
   }
 
   // The hot loop. With timing, every instruction but the last executes first (its model input
@@ -196,6 +277,7 @@ class Emulator::Impl final : public CpuEnvironment {
       instructions_ += n;
       for (size_t i = 0; i + 1 < n; ++i) {
         if (kTiming) inputs[i] = timing::TimingModel::capture(ops[i], cpu_);
+        current_op_ = &ops[i];  // for the fault report: one store, no branch
         ops[i].exec(cpu_, ops[i]);
         if (kTrace) trace(ops[i]);
       }
@@ -205,6 +287,7 @@ class Emulator::Impl final : public CpuEnvironment {
         model_->enter_block(*b);
         model_->run_block(ops, inputs, n, cpu_);
       }
+      current_op_ = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
@@ -256,7 +339,7 @@ class Emulator::Impl final : public CpuEnvironment {
     RunResult r;
     r.reason = reason_;
     r.message = message_;
-    r.exit_status = process_.exit_status();
+    r.exit_status = reason_ == StopReason::Fault ? 128 + SIGSEGV : process_.exit_status();
     RunStats& s = r.stats;
     s.instructions = instructions_;
     s.cycles = cycles_now();
@@ -294,16 +377,22 @@ class Emulator::Impl final : public CpuEnvironment {
   std::unique_ptr<timing::TimingModel> model_;
   std::unordered_map<uint32_t, std::unique_ptr<Block>> blocks_;
   std::vector<LookupSlot> lookup_;
+  std::vector<uint8_t> code_pages_;
   uint64_t instructions_ = 0;
   uint64_t blocks_decoded_ = 0;
   FILE* trace_ = nullptr;
   StopReason reason_ = StopReason::Exited;
   bool stopped_in_block_ = false;
   std::string message_;
+  sigjmp_buf fault_jump_;
+  uint32_t fault_addr_ = 0;
+  const DecodedOp* volatile current_op_ = nullptr;
 };
 
 Emulator::Emulator(EmulatorOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
 Emulator::~Emulator() = default;
-RunResult Emulator::run() { return impl_->run(); }
+RunResult Emulator::run() {
+  return impl_->run();
+}
 
 }  // namespace rp::emu

@@ -15,22 +15,25 @@ namespace rp::emu {
 
 struct EmulatorOptions {
   ProcessImage process;
-  bool timing = true;                   // --timing rad750 (true) or off
-  timing::TimingProfile profile;        // used when timing is on; also gives the clock when off
-  std::string trace_path;               // --trace FILE: one line per instruction
+  bool timing = true;             // --timing rad750 (true) or off
+  timing::TimingProfile profile;  // used when timing is on; also gives the clock when off
+  std::string trace_path;         // --trace FILE: one line per instruction
 };
 
-enum class StopReason { Exited, Signalled, Unimplemented, Trap };
+// Exited: exit/exit_group. Signalled: the guest killed itself (abort). Unimplemented: an
+// instruction the 750 model lacks. Trap: tw/twi. Fault: an access to memory the guest does not
+// own (SIGSEGV on Linux; the exit status is 139 as a shell reports it).
+enum class StopReason { Exited, Signalled, Unimplemented, Trap, Fault };
 
 struct RunStats {
   uint64_t instructions = 0;
   uint64_t cycles = 0;
   double emulated_seconds = 0;
-  double host_seconds = 0;     // wall clock
-  double host_cpu_seconds = 0; // CPU time of this process during the run (robust to a busy host)
-  double mips = 0;             // instructions / host second / 1e6
-  double mips_cpu = 0;         // instructions / host CPU second / 1e6
-  double realtime_factor = 0;  // emulated seconds per host second
+  double host_seconds = 0;      // wall clock
+  double host_cpu_seconds = 0;  // CPU time of this process during the run (robust to a busy host)
+  double mips = 0;              // instructions / host second / 1e6
+  double mips_cpu = 0;          // instructions / host CPU second / 1e6
+  double realtime_factor = 0;   // emulated seconds per host second
   uint64_t icache_misses = 0, dcache_misses = 0, l2_misses = 0;
   uint64_t branches = 0, branch_mispredicts = 0;
   uint64_t blocks_decoded = 0;
@@ -43,8 +46,8 @@ struct RunStats {
 
 struct RunResult {
   StopReason reason = StopReason::Exited;
-  int exit_status = 0;        // the guest's status (128 + signal when it killed itself)
-  std::string message;        // for Unimplemented / Trap: address, word, disassembly, symbol
+  int exit_status = 0;  // the guest's status (128 + signal when it killed itself)
+  std::string message;  // for Unimplemented / Trap: address, word, disassembly, symbol
   RunStats stats;
 };
 

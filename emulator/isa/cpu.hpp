@@ -28,13 +28,18 @@ struct Cpu {
   uint32_t lr = 0, ctr = 0;
   // XER kept as separate fields because the carrying and overflow forms touch them constantly.
   uint32_t xer_so = 0, xer_ov = 0, xer_ca = 0, xer_byte_count = 0;
-  uint32_t fpscr = 0;       // architected FPSCR, less the host flags not yet folded in (fpu.hpp)
-  uint32_t pc = 0;          // address of the block being executed
-  uint32_t next_pc = 0;     // where control goes after the current block
-  bool reservation = false; // lwarx/stwcx. reservation (one hart: address match is enough)
+  uint32_t fpscr = 0;        // architected FPSCR, less the host flags not yet folded in (fpu.hpp)
+  uint32_t pc = 0;           // address of the block being executed
+  uint32_t next_pc = 0;      // where control goes after the current block
+  bool reservation = false;  // lwarx/stwcx. reservation (one hart: address match is enough)
   uint32_t reservation_addr = 0;
-  bool stop = false;        // set by exit, faults and unimplemented instructions
-  bool code_flush = false;  // icbi seen: drop decoded blocks after this block
+  bool stop = false;  // set by exit, faults and unimplemented instructions
+  bool code_flush =
+      false;  // icbi or a store into decoded code: drop decoded blocks after this block
+  // Stores into decoded code: [code_base, code_base + code_span) bounds every decoded address (a
+  // quick filter), code_pages has one bit per 4 KiB guest page that holds decoded code.
+  uint32_t code_base = 0, code_span = 0;
+  const uint8_t* code_pages = nullptr;
   GuestMemory* mem = nullptr;
   CpuEnvironment* env = nullptr;
 
@@ -53,6 +58,12 @@ struct Cpu {
     xer_ov = (v >> 30) & 1;
     xer_ca = (v >> 29) & 1;
     xer_byte_count = v & 0x7F;
+  }
+  // A store to decoded code invalidates the block cache (after the current block).
+  void note_store(uint32_t ea) {
+    if (ea - code_base < code_span && (code_pages[ea >> 15] >> ((ea >> 12) & 7) & 1)) {
+      code_flush = true;
+    }
   }
   uint32_t cr_field(int f) const { return (cr >> (28 - 4 * f)) & 0xF; }
   void set_cr_field(int f, uint32_t v) {

@@ -12,8 +12,8 @@ inline uint64_t single_to_double_bits(uint32_t w) {
   uint64_t frac = w & 0x7FFFFF;
   if (exp == 0xFF) return sign | (uint64_t{0x7FF} << 52) | (frac << 29);  // inf / NaN, unquieted
   if (exp != 0) return sign | (uint64_t{exp - 127 + 1023} << 52) | (frac << 29);
-  if (frac == 0) return sign;                                               // +-0
-  int e = 1 - 127;  // denormal: normalise
+  if (frac == 0) return sign;  // +-0
+  int e = 1 - 127;             // denormal: normalise
   while (!(frac & 0x800000)) {
     frac <<= 1;
     --e;

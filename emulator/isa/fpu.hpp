@@ -19,10 +19,10 @@ constexpr uint32_t FX = 1u << 31, FEX = 1u << 30, VX = 1u << 29, OX = 1u << 28, 
                    ZX = 1u << 26, XX = 1u << 25, VXSNAN = 1u << 24, VXISI = 1u << 23,
                    VXIDI = 1u << 22, VXZDZ = 1u << 21, VXIMZ = 1u << 20, VXVC = 1u << 19,
                    FR = 1u << 18, FI = 1u << 17, FPRF = 0x1Fu << 12, FPCC = 0xFu << 12,
-                   VXSOFT = 1u << 10, VXSQRT = 1u << 9, VXCVI = 1u << 8, VE = 1u << 7,
-                   OE = 1u << 6, UE = 1u << 5, ZE = 1u << 4, XE = 1u << 3, NI = 1u << 2, RN = 3;
-constexpr uint32_t kInvalidCauses = VXSNAN | VXISI | VXIDI | VXZDZ | VXIMZ | VXVC | VXSOFT |
-                                    VXSQRT | VXCVI;
+                   VXSOFT = 1u << 10, VXSQRT = 1u << 9, VXCVI = 1u << 8, VE = 1u << 7, OE = 1u << 6,
+                   UE = 1u << 5, ZE = 1u << 4, XE = 1u << 3, NI = 1u << 2, RN = 3;
+constexpr uint32_t kInvalidCauses =
+    VXSNAN | VXISI | VXIDI | VXZDZ | VXIMZ | VXVC | VXSOFT | VXSQRT | VXCVI;
 constexpr uint32_t kStickyExceptions = OX | UX | ZX | XX | kInvalidCauses;
 
 // x86 MXCSR fields.
@@ -39,7 +39,9 @@ inline uint32_t with_summaries(uint32_t old_value, uint32_t v) {
 }
 
 // Set exception bits (with FX on a 0 -> 1 change, and the summaries).
-inline void raise(Cpu& c, uint32_t bits) { c.fpscr = with_summaries(c.fpscr, c.fpscr | bits); }
+inline void raise(Cpu& c, uint32_t bits) {
+  c.fpscr = with_summaries(c.fpscr, c.fpscr | bits);
+}
 
 // Fold the host's sticky flags into the FPSCR and clear them.
 inline void fold_host_flags(Cpu& c) {

@@ -13,12 +13,13 @@ struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
 
 // Scoreboard resources named by a small index so the timing model indexes one array and never
-// branches on "has this operand": slot kNoSource is always ready; kNoDest is written and never read.
+// branches on "has this operand": slot kNoSource is always ready; kNoDest is written and never
+// read.
 enum : uint8_t {
   kNoSource = 0,
-  kGprBase = 1,    // 1..32
-  kFprBase = 33,   // 33..64
-  kCrBase = 65,    // 65..72, one per CR field
+  kGprBase = 1,   // 1..32
+  kFprBase = 33,  // 33..64
+  kCrBase = 65,   // 65..72, one per CR field
   kLr = 73,
   kCtr = 74,
   kXer = 75,
@@ -36,7 +37,7 @@ struct DecodedOp {
   Handler exec = nullptr;
   InsnWord w{0};
   uint32_t pc = 0;
-  uint32_t imm = 0;       // pre-computed immediate: sign/shifted immediate, rotate mask, or target
+  uint32_t imm = 0;  // pre-computed immediate: sign/shifted immediate, rotate mask, or target
   Insn id = Insn::unimplemented;
   uint32_t timing = 0;  // the timing table's row packed by the model (timing::pack), opaque here
   OperandUse use;

@@ -9,10 +9,10 @@ using namespace sem;
 namespace {
 
 // BO field (IBM bits 6-10), Book I "Branch Instructions":
-constexpr uint32_t kBoIgnoreCr = 0x10;   // BO_0: do not test the CR bit
-constexpr uint32_t kBoCrValue = 0x08;    // BO_1: the value the CR bit must have
-constexpr uint32_t kBoKeepCtr = 0x04;    // BO_2: do not decrement CTR
-constexpr uint32_t kBoCtrZero = 0x02;    // BO_3: branch when CTR reaches zero (else non-zero)
+constexpr uint32_t kBoIgnoreCr = 0x10;  // BO_0: do not test the CR bit
+constexpr uint32_t kBoCrValue = 0x08;   // BO_1: the value the CR bit must have
+constexpr uint32_t kBoKeepCtr = 0x04;   // BO_2: do not decrement CTR
+constexpr uint32_t kBoCtrZero = 0x02;   // BO_3: branch when CTR reaches zero (else non-zero)
 
 inline bool cr_condition(const Cpu& c, uint32_t bo, uint32_t bi) {
   if (bo & kBoIgnoreCr) return true;
@@ -26,7 +26,9 @@ inline bool ctr_condition(Cpu& c, uint32_t bo) {
   return (c.ctr == 0) == ((bo & kBoCtrZero) != 0);
 }
 
-inline uint32_t cr_bit(const Cpu& c, uint32_t bit) { return (c.cr >> (31 - bit)) & 1; }
+inline uint32_t cr_bit(const Cpu& c, uint32_t bit) {
+  return (c.cr >> (31 - bit)) & 1;
+}
 
 template <typename F>
 inline void cr_logic(Cpu& c, const DecodedOp& op, F f) {
@@ -64,15 +66,33 @@ void exec_bcctr(Cpu& c, const DecodedOp& op) {
   if (cr_condition(c, op.w.rt(), op.w.ra())) c.next_pc = target;
 }
 
-void exec_mcrf(Cpu& c, const DecodedOp& op) { c.set_cr_field(op.w.crfd(), c.cr_field(op.w.crfs())); }
+void exec_mcrf(Cpu& c, const DecodedOp& op) {
+  c.set_cr_field(op.w.crfd(), c.cr_field(op.w.crfs()));
+}
 
-void exec_crand(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a & b; }); }
-void exec_crandc(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a & ~b; }); }
-void exec_cror(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a | b; }); }
-void exec_crorc(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a | ~b; }); }
-void exec_crxor(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return a ^ b; }); }
-void exec_crnand(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a & b); }); }
-void exec_crnor(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a | b); }); }
-void exec_creqv(Cpu& c, const DecodedOp& op) { cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a ^ b); }); }
+void exec_crand(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return a & b; });
+}
+void exec_crandc(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return a & ~b; });
+}
+void exec_cror(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return a | b; });
+}
+void exec_crorc(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return a | ~b; });
+}
+void exec_crxor(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return a ^ b; });
+}
+void exec_crnand(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a & b); });
+}
+void exec_crnor(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a | b); });
+}
+void exec_creqv(Cpu& c, const DecodedOp& op) {
+  cr_logic(c, op, [](uint32_t a, uint32_t b) { return ~(a ^ b); });
+}
 
 }  // namespace rp::emu

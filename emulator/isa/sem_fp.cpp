@@ -1,4 +1,5 @@
 // Floating-point arithmetic, conversion, compare, move and FPSCR instructions.
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -25,13 +26,25 @@ inline double double_of(uint64_t b) {
   std::memcpy(&d, &b, 8);
   return d;
 }
-inline bool is_nan_bits(uint64_t b) { return (b & 0x7FFFFFFFFFFFFFFFull) > 0x7FF0000000000000ull; }
-inline bool is_snan_bits(uint64_t b) { return is_nan_bits(b) && !(b & kQuietBit); }
+inline bool is_nan_bits(uint64_t b) {
+  return (b & 0x7FFFFFFFFFFFFFFFull) > 0x7FF0000000000000ull;
+}
+inline bool is_snan_bits(uint64_t b) {
+  return is_nan_bits(b) && !(b & kQuietBit);
+}
 
-inline uint32_t fra(const DecodedOp& op) { return op.w.ra(); }
-inline uint32_t frb(const DecodedOp& op) { return op.w.rb(); }
-inline uint32_t frc(const DecodedOp& op) { return op.w.rc_field(); }
-inline uint32_t frt(const DecodedOp& op) { return op.w.rt(); }
+inline uint32_t fra(const DecodedOp& op) {
+  return op.w.ra();
+}
+inline uint32_t frb(const DecodedOp& op) {
+  return op.w.rb();
+}
+inline uint32_t frc(const DecodedOp& op) {
+  return op.w.rc_field();
+}
+inline uint32_t frt(const DecodedOp& op) {
+  return op.w.rt();
+}
 
 // Which invalid-operation cause an operation can have when no operand is a NaN.
 enum class Kind { Add, Sub, Mul, Div, MulAdd, MulSub, Round };
@@ -44,29 +57,46 @@ uint64_t nan_result(Cpu& c, Kind kind, uint64_t a, uint64_t b, uint64_t cc, int 
   for (int i = 0; i < n_operands; ++i) {
     if (is_snan_bits(ops[i])) causes |= fs::VXSNAN;
   }
+  // Fused forms: infinity x 0 is invalid even when the addend is a quiet NaN (the choice IEEE
+  // 754-2008 leaves to the implementation; qemu-ppc makes it too).
+  if (kind == Kind::MulAdd || kind == Kind::MulSub) {
+    const double fa = double_of(a), fc = double_of(cc);
+    if ((std::isinf(fa) && fc == 0) || (fa == 0 && std::isinf(fc))) causes |= fs::VXIMZ;
+  }
   for (int i = 0; i < n_operands; ++i) {
     if (is_nan_bits(ops[i])) {
       fs::raise(c, causes);
       return ops[i] | kQuietBit;
     }
   }
-  const double da = double_of(a), db = double_of(b), dc = double_of(cc);
+  const double da = double_of(a);
   switch (kind) {
-    case Kind::Add: case Kind::Sub: causes |= fs::VXISI; break;
-    case Kind::Mul: causes |= fs::VXIMZ; break;
-    case Kind::Div: causes |= (std::isinf(da) ? fs::VXIDI : fs::VXZDZ); break;
-    case Kind::MulAdd: case Kind::MulSub:
-      causes |= ((std::isinf(da) && dc == 0) || (da == 0 && std::isinf(dc))) ? fs::VXIMZ : fs::VXISI;
+    case Kind::Add:
+    case Kind::Sub:
+      causes |= fs::VXISI;
       break;
-    case Kind::Round: break;
+    case Kind::Mul:
+      causes |= fs::VXIMZ;
+      break;
+    case Kind::Div:
+      causes |= (std::isinf(da) ? fs::VXIDI : fs::VXZDZ);
+      break;
+    case Kind::MulAdd:
+    case Kind::MulSub:
+      if (!(causes & fs::VXIMZ)) causes |= fs::VXISI;
+      break;
+    case Kind::Round:
+      break;
   }
-  (void)db;
+
   fs::raise(c, causes);
   return kDefaultNaN;
 }
 
 // A NaN rounded to single precision keeps the sign and the top 23 fraction bits.
-inline uint64_t nan_to_single_precision(uint64_t b) { return b & ~((1ull << 29) - 1); }
+inline uint64_t nan_to_single_precision(uint64_t b) {
+  return b & ~((1ull << 29) - 1);
+}
 
 inline void write_double(Cpu& c, const DecodedOp& op, double r) {
   c.fpr[frt(op)] = bits_of(r);
@@ -83,17 +113,65 @@ inline void finish_double(Cpu& c, const DecodedOp& op, double r, Kind kind, uint
   write_double(c, op, r);
 }
 
-// Single-precision result: the double result of single operands rounded once more to single.
-// For +, -, *, / of single-precision inputs the double intermediate makes the two roundings equal
-// to one (53 >= 2*24 + 2); the fused forms may differ from one rounding in rare ties
-// (docs/emulator.md).
+// Single-precision result: a double intermediate rounded once more to single. For +, -, *, / of
+// single-precision inputs the double intermediate makes the two roundings equal to one
+// (53 >= 2*24 + 2); otherwise (fused forms, or operands that are not single values) the caller
+// computes the intermediate with round_to_odd(), which makes the second rounding exact too.
+// The negative fused forms round, then negate (Book I: "fmadds, then negate the result").
 inline void finish_single(Cpu& c, const DecodedOp& op, double r, Kind kind, uint64_t a, uint64_t b,
-                          uint64_t cc, int n) {
+                          uint64_t cc, int n, bool negate = false) {
   if (__builtin_expect(std::isnan(r), 0)) {
     write_double(c, op, double_of(nan_to_single_precision(nan_result(c, kind, a, b, cc, n))));
     return;
   }
-  write_double(c, op, static_cast<double>(static_cast<float>(r)));
+  const double v = static_cast<double>(static_cast<float>(r));
+  // PowerPC detects underflow before rounding, the host after: a result that rounded up to the
+  // smallest normal single was tiny for the guest (r is exact or rounded to odd, so the compare
+  // is exact).
+  if (__builtin_expect(std::fabs(v) == static_cast<double>(FLT_MIN), 0) &&
+      std::fabs(r) < static_cast<double>(FLT_MIN)) {
+    fs::raise(c, fs::UX | fs::XX);
+  }
+  write_double(c, op, negate ? -v : v);
+}
+
+// The same for double results that came out as the smallest normal double: recompute truncated
+// to see whether the exact result was below it.
+template <typename Op>
+inline void underflow_before_rounding(Cpu& c, double r, Op operation) {
+  if (__builtin_expect(std::fabs(r) != DBL_MIN, 1)) return;
+  const uint32_t csr = _mm_getcsr();
+  _mm_setcsr((csr & ~(fs::kMxFlags | fs::kMxRoundMask)) | (3u << fs::kMxRoundShift));
+  double t = operation();
+  __asm__ volatile("" : "+x"(t));
+  const uint32_t flags = _mm_getcsr() & fs::kMxFlags;
+  _mm_setcsr(csr);
+  if ((flags & fs::kMxPe) && std::fabs(t) < DBL_MIN) fs::raise(c, fs::UX | fs::XX);
+}
+
+// A double holds a single-precision value exactly: no fraction bits below single's, exponent in
+// single's normal range (or zero / infinity / NaN). Single denormals take the exact slow path.
+inline bool is_single_value(uint64_t b) {
+  const uint32_t exp = (b >> 52) & 0x7FF;
+  if ((b & 0x1FFFFFFFull) != 0) return false;
+  return (exp >= 897 && exp <= 1150) || exp == 0x7FF || (b << 1) == 0;
+}
+
+// The operation's exact result rounded to double "to odd": truncate (round toward zero), and if
+// anything was lost set the lowest bit. Rounding that to single then gives the correctly rounded
+// single result in every rounding mode (53 >= 24 + 2). The guest's sticky flags survive: only
+// divide-by-zero is carried over from the truncated operation, the final conversion to single
+// raises the rest itself.
+template <typename Op>
+inline double round_to_odd(Op operation) {
+  const uint32_t csr = _mm_getcsr();
+  _mm_setcsr((csr & ~(fs::kMxFlags | fs::kMxRoundMask)) | (3u << fs::kMxRoundShift));
+  double r = operation();
+  __asm__ volatile("" : "+x"(r));  // keep the operation between the two MXCSR writes
+  const uint32_t flags = _mm_getcsr() & fs::kMxFlags;
+  _mm_setcsr(csr | (flags & fs::kMxZe));
+  if ((flags & fs::kMxPe) && !std::isnan(r)) r = double_of(bits_of(r) | 1);
+  return r;
 }
 
 struct Abc {
@@ -108,35 +186,40 @@ inline Abc operands(const Cpu& c, const DecodedOp& op) {
 }  // namespace
 
 // ---- arithmetic --------------------------------------------------------------------------------
-#define RP_FP_BINARY(NAME, EXPR, KIND, SECOND)                                                   \
-  void exec_##NAME(Cpu& c, const DecodedOp& op) {                                                \
-    const Abc o = operands(c, op);                                                               \
-    finish_double(c, op, EXPR, Kind::KIND, o.a, o.SECOND, 0, 2);                                 \
-  }                                                                                              \
-  void exec_##NAME##s(Cpu& c, const DecodedOp& op) {                                             \
-    const Abc o = operands(c, op);                                                               \
-    finish_single(c, op, EXPR, Kind::KIND, o.a, o.SECOND, 0, 2);                                 \
+#define RP_FP_BINARY(NAME, EXPR, KIND, SECOND)                         \
+  void exec_##NAME(Cpu& c, const DecodedOp& op) {                      \
+    const Abc o = operands(c, op);                                     \
+    const double r = EXPR;                                             \
+    underflow_before_rounding(c, r, [&] { return EXPR; });             \
+    finish_double(c, op, r, Kind::KIND, o.a, o.SECOND, 0, 2);          \
+  }                                                                    \
+  void exec_##NAME##s(Cpu& c, const DecodedOp& op) {                   \
+    const Abc o = operands(c, op);                                     \
+    const double r = is_single_value(o.a) && is_single_value(o.SECOND) \
+                         ? (EXPR)                                      \
+                         : round_to_odd([&] { return EXPR; });         \
+    finish_single(c, op, r, Kind::KIND, o.a, o.SECOND, 0, 2);          \
   }
 RP_FP_BINARY(fadd, o.da + o.db, Add, b)
 RP_FP_BINARY(fsub, o.da - o.db, Sub, b)
-RP_FP_BINARY(fmul, o.da * o.dc, Mul, c)
+RP_FP_BINARY(fmul, o.da* o.dc, Mul, c)
 RP_FP_BINARY(fdiv, o.da / o.db, Div, b)
 #undef RP_FP_BINARY
 
 // Fused multiply-add: one rounding of A*C +- B (std::fma). The negative forms negate the result
 // except that NaN results keep their sign (Book I).
-#define RP_FP_FUSED(NAME, EXPR, KIND, NEGATE)                                                    \
-  void exec_##NAME(Cpu& c, const DecodedOp& op) {                                                \
-    const Abc o = operands(c, op);                                                               \
-    double r = EXPR;                                                                             \
-    if (NEGATE && !std::isnan(r)) r = -r;                                                        \
-    finish_double(c, op, r, Kind::KIND, o.a, o.b, o.c, 3);                                       \
-  }                                                                                              \
-  void exec_##NAME##s(Cpu& c, const DecodedOp& op) {                                             \
-    const Abc o = operands(c, op);                                                               \
-    double r = EXPR;                                                                             \
-    if (NEGATE && !std::isnan(r)) r = -r;                                                        \
-    finish_single(c, op, r, Kind::KIND, o.a, o.b, o.c, 3);                                       \
+#define RP_FP_FUSED(NAME, EXPR, KIND, NEGATE)                      \
+  void exec_##NAME(Cpu& c, const DecodedOp& op) {                  \
+    const Abc o = operands(c, op);                                 \
+    double r = EXPR;                                               \
+    underflow_before_rounding(c, r, [&] { return EXPR; });         \
+    if (NEGATE && !std::isnan(r)) r = -r;                          \
+    finish_double(c, op, r, Kind::KIND, o.a, o.b, o.c, 3);         \
+  }                                                                \
+  void exec_##NAME##s(Cpu& c, const DecodedOp& op) {               \
+    const Abc o = operands(c, op);                                 \
+    const double r = round_to_odd([&] { return EXPR; });           \
+    finish_single(c, op, r, Kind::KIND, o.a, o.b, o.c, 3, NEGATE); \
   }
 RP_FP_FUSED(fmadd, std::fma(o.da, o.dc, o.db), MulAdd, false)
 RP_FP_FUSED(fmsub, std::fma(o.da, o.dc, -o.db), MulSub, false)
@@ -172,16 +255,40 @@ void exec_fsel(Cpu& c, const DecodedOp& op) {
 
 // ---- sign and move: pure bit operations, no exceptions -----------------------------------------
 constexpr uint64_t kSign = 1ull << 63;
-void exec_fmr(Cpu& c, const DecodedOp& op) { write_double(c, op, double_of(c.fpr[frb(op)])); }
-void exec_fneg(Cpu& c, const DecodedOp& op) { write_double(c, op, double_of(c.fpr[frb(op)] ^ kSign)); }
-void exec_fabs(Cpu& c, const DecodedOp& op) { write_double(c, op, double_of(c.fpr[frb(op)] & ~kSign)); }
-void exec_fnabs(Cpu& c, const DecodedOp& op) { write_double(c, op, double_of(c.fpr[frb(op)] | kSign)); }
+void exec_fmr(Cpu& c, const DecodedOp& op) {
+  write_double(c, op, double_of(c.fpr[frb(op)]));
+}
+void exec_fneg(Cpu& c, const DecodedOp& op) {
+  write_double(c, op, double_of(c.fpr[frb(op)] ^ kSign));
+}
+void exec_fabs(Cpu& c, const DecodedOp& op) {
+  write_double(c, op, double_of(c.fpr[frb(op)] & ~kSign));
+}
+void exec_fnabs(Cpu& c, const DecodedOp& op) {
+  write_double(c, op, double_of(c.fpr[frb(op)] | kSign));
+}
 
 // ---- conversion to integer ---------------------------------------------------------------------
 namespace {
 // fctiw(z): the 32-bit result goes to the low word; the high word is undefined in the architecture
-// and we write 0xFFF80000 there, as qemu-ppc does.
-constexpr uint64_t kFctiwHighWord = 0xFFF80000ull << 32;
+// (some cores leave 0xFFF80000 there). We fill it as qemu-ppc 7.2 does, so that a program storing
+// the whole register with stfd compares equal: the result sign-extended, except that a NaN operand
+// gives 0x00000000_80000000.
+inline uint64_t fctiw_register(int32_t result, bool from_nan) {
+  if (from_nan) return 0x80000000ull;
+  return static_cast<uint64_t>(static_cast<int64_t>(result));
+}
+
+// Truncation toward zero by clearing the fraction bits: the host's trunc() may raise its inexact
+// flag (x86 roundsd without precision suppression), which would leak into the guest's XX.
+double truncate_quietly(double d) {
+  uint64_t b = bits_of(d);
+  const int exp = static_cast<int>((b >> 52) & 0x7FF) - 1023;
+  if (exp >= 52) return d;                          // already an integer (or inf / NaN)
+  if (exp < 0) return double_of(b & (1ull << 63));  // |d| < 1: signed zero
+  b &= ~((1ull << (52 - exp)) - 1);
+  return double_of(b);
+}
 
 void convert_to_int32(Cpu& c, const DecodedOp& op, bool toward_zero) {
   const uint64_t b = c.fpr[frb(op)];
@@ -191,7 +298,7 @@ void convert_to_int32(Cpu& c, const DecodedOp& op, bool toward_zero) {
     fs::raise(c, fs::VXCVI | (is_snan_bits(b) ? fs::VXSNAN : 0));
     result = INT32_MIN;
   } else {
-    const double r = toward_zero ? std::trunc(d) : std::nearbyint(d);
+    const double r = toward_zero ? truncate_quietly(d) : std::nearbyint(d);
     if (r > 2147483647.0) {
       fs::raise(c, fs::VXCVI);
       result = INT32_MAX;
@@ -203,7 +310,7 @@ void convert_to_int32(Cpu& c, const DecodedOp& op, bool toward_zero) {
       if (r != d) fs::raise(c, fs::XX);
     }
   }
-  c.fpr[frt(op)] = kFctiwHighWord | static_cast<uint32_t>(result);
+  c.fpr[frt(op)] = fctiw_register(result, std::isnan(d));
   if (op.w.rc()) {
     fs::fold_host_flags(c);
     c.set_cr_field(1, c.fpscr >> 28);
@@ -211,8 +318,12 @@ void convert_to_int32(Cpu& c, const DecodedOp& op, bool toward_zero) {
 }
 }  // namespace
 
-void exec_fctiw(Cpu& c, const DecodedOp& op) { convert_to_int32(c, op, false); }
-void exec_fctiwz(Cpu& c, const DecodedOp& op) { convert_to_int32(c, op, true); }
+void exec_fctiw(Cpu& c, const DecodedOp& op) {
+  convert_to_int32(c, op, false);
+}
+void exec_fctiwz(Cpu& c, const DecodedOp& op) {
+  convert_to_int32(c, op, true);
+}
 
 // ---- compare -----------------------------------------------------------------------------------
 namespace {
@@ -234,8 +345,12 @@ void compare(Cpu& c, const DecodedOp& op, bool ordered) {
 }
 }  // namespace
 
-void exec_fcmpu(Cpu& c, const DecodedOp& op) { compare(c, op, false); }
-void exec_fcmpo(Cpu& c, const DecodedOp& op) { compare(c, op, true); }
+void exec_fcmpu(Cpu& c, const DecodedOp& op) {
+  compare(c, op, false);
+}
+void exec_fcmpo(Cpu& c, const DecodedOp& op) {
+  compare(c, op, true);
+}
 
 // ---- FPSCR moves -------------------------------------------------------------------------------
 namespace {

@@ -52,8 +52,12 @@ inline uint32_t shift_right_algebraic(Cpu& c, uint32_t value, uint32_t n) {
 }  // namespace
 
 // ---- add / subtract ----------------------------------------------------------------------------
-void exec_addi(Cpu& c, const DecodedOp& op) { rt(c, op) = ra_or_zero(c, op) + op.imm; }
-void exec_addis(Cpu& c, const DecodedOp& op) { rt(c, op) = ra_or_zero(c, op) + op.imm; }
+void exec_addi(Cpu& c, const DecodedOp& op) {
+  rt(c, op) = ra_or_zero(c, op) + op.imm;
+}
+void exec_addis(Cpu& c, const DecodedOp& op) {
+  rt(c, op) = ra_or_zero(c, op) + op.imm;
+}
 void exec_addic(Cpu& c, const DecodedOp& op) {
   const Sum s = add3(ra(c, op), op.imm, 0);
   c.xer_ca = s.carry;
@@ -68,21 +72,33 @@ void exec_subfic(Cpu& c, const DecodedOp& op) {
   c.xer_ca = s.carry;
   rt(c, op) = s.value;
 }
-void exec_add(Cpu& c, const DecodedOp& op) { add_family(c, op, ra(c, op), rb(c, op), 0, false); }
-void exec_addc(Cpu& c, const DecodedOp& op) { add_family(c, op, ra(c, op), rb(c, op), 0, true); }
+void exec_add(Cpu& c, const DecodedOp& op) {
+  add_family(c, op, ra(c, op), rb(c, op), 0, false);
+}
+void exec_addc(Cpu& c, const DecodedOp& op) {
+  add_family(c, op, ra(c, op), rb(c, op), 0, true);
+}
 void exec_adde(Cpu& c, const DecodedOp& op) {
   add_family(c, op, ra(c, op), rb(c, op), c.xer_ca, true);
 }
-void exec_addze(Cpu& c, const DecodedOp& op) { add_family(c, op, ra(c, op), 0, c.xer_ca, true); }
+void exec_addze(Cpu& c, const DecodedOp& op) {
+  add_family(c, op, ra(c, op), 0, c.xer_ca, true);
+}
 void exec_addme(Cpu& c, const DecodedOp& op) {
   add_family(c, op, ra(c, op), 0xFFFFFFFFu, c.xer_ca, true);
 }
-void exec_subf(Cpu& c, const DecodedOp& op) { add_family(c, op, ~ra(c, op), rb(c, op), 1, false); }
-void exec_subfc(Cpu& c, const DecodedOp& op) { add_family(c, op, ~ra(c, op), rb(c, op), 1, true); }
+void exec_subf(Cpu& c, const DecodedOp& op) {
+  add_family(c, op, ~ra(c, op), rb(c, op), 1, false);
+}
+void exec_subfc(Cpu& c, const DecodedOp& op) {
+  add_family(c, op, ~ra(c, op), rb(c, op), 1, true);
+}
 void exec_subfe(Cpu& c, const DecodedOp& op) {
   add_family(c, op, ~ra(c, op), rb(c, op), c.xer_ca, true);
 }
-void exec_subfze(Cpu& c, const DecodedOp& op) { add_family(c, op, ~ra(c, op), 0, c.xer_ca, true); }
+void exec_subfze(Cpu& c, const DecodedOp& op) {
+  add_family(c, op, ~ra(c, op), 0, c.xer_ca, true);
+}
 void exec_subfme(Cpu& c, const DecodedOp& op) {
   add_family(c, op, ~ra(c, op), 0xFFFFFFFFu, c.xer_ca, true);
 }
@@ -93,7 +109,8 @@ void exec_neg(Cpu& c, const DecodedOp& op) {
 
 // ---- multiply / divide -------------------------------------------------------------------------
 void exec_mulli(Cpu& c, const DecodedOp& op) {
-  rt(c, op) = static_cast<uint32_t>(int64_t{static_cast<int32_t>(ra(c, op))} * static_cast<int32_t>(op.imm));
+  rt(c, op) = static_cast<uint32_t>(int64_t{static_cast<int32_t>(ra(c, op))} *
+                                    static_cast<int32_t>(op.imm));
 }
 void exec_mullw(Cpu& c, const DecodedOp& op) {
   const int64_t p = int64_t{static_cast<int32_t>(ra(c, op))} * static_cast<int32_t>(rb(c, op));
@@ -123,10 +140,18 @@ void exec_divwu(Cpu& c, const DecodedOp& op) {
 }
 
 // ---- logic -------------------------------------------------------------------------------------
-void exec_ori(Cpu& c, const DecodedOp& op) { ra(c, op) = rt(c, op) | op.imm; }
-void exec_oris(Cpu& c, const DecodedOp& op) { ra(c, op) = rt(c, op) | op.imm; }
-void exec_xori(Cpu& c, const DecodedOp& op) { ra(c, op) = rt(c, op) ^ op.imm; }
-void exec_xoris(Cpu& c, const DecodedOp& op) { ra(c, op) = rt(c, op) ^ op.imm; }
+void exec_ori(Cpu& c, const DecodedOp& op) {
+  ra(c, op) = rt(c, op) | op.imm;
+}
+void exec_oris(Cpu& c, const DecodedOp& op) {
+  ra(c, op) = rt(c, op) | op.imm;
+}
+void exec_xori(Cpu& c, const DecodedOp& op) {
+  ra(c, op) = rt(c, op) ^ op.imm;
+}
+void exec_xoris(Cpu& c, const DecodedOp& op) {
+  ra(c, op) = rt(c, op) ^ op.imm;
+}
 void exec_andi_rc(Cpu& c, const DecodedOp& op) {
   ra(c, op) = rt(c, op) & op.imm;
   c.record_cr0(ra(c, op));
@@ -153,14 +178,30 @@ inline void unary(Cpu& c, const DecodedOp& op, F f) {
 }
 }  // namespace
 
-void exec_and_(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return s & b; }); }
-void exec_andc(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return s & ~b; }); }
-void exec_or_(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return s | b; }); }
-void exec_orc(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return s | ~b; }); }
-void exec_xor_(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return s ^ b; }); }
-void exec_nand(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return ~(s & b); }); }
-void exec_nor(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return ~(s | b); }); }
-void exec_eqv(Cpu& c, const DecodedOp& op) { logic(c, op, [](uint32_t s, uint32_t b) { return ~(s ^ b); }); }
+void exec_and_(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return s & b; });
+}
+void exec_andc(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return s & ~b; });
+}
+void exec_or_(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return s | b; });
+}
+void exec_orc(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return s | ~b; });
+}
+void exec_xor_(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return s ^ b; });
+}
+void exec_nand(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return ~(s & b); });
+}
+void exec_nor(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return ~(s | b); });
+}
+void exec_eqv(Cpu& c, const DecodedOp& op) {
+  logic(c, op, [](uint32_t s, uint32_t b) { return ~(s ^ b); });
+}
 void exec_extsb(Cpu& c, const DecodedOp& op) {
   unary(c, op, [](uint32_t s) { return static_cast<uint32_t>(static_cast<int8_t>(s)); });
 }
@@ -208,19 +249,19 @@ void exec_srawi(Cpu& c, const DecodedOp& op) {
 // ---- compare and trap --------------------------------------------------------------------------
 void exec_cmpi(Cpu& c, const DecodedOp& op) {
   const int32_t a = static_cast<int32_t>(ra(c, op)), b = static_cast<int32_t>(op.imm);
-  c.set_cr_field(op.w.crfd(), compare_field(a < b, a > b, c.xer_so));
+  c.set_cr_field(op.w.crfd(), compare_field(a<b, a> b, c.xer_so));
 }
 void exec_cmp(Cpu& c, const DecodedOp& op) {
   const int32_t a = static_cast<int32_t>(ra(c, op)), b = static_cast<int32_t>(rb(c, op));
-  c.set_cr_field(op.w.crfd(), compare_field(a < b, a > b, c.xer_so));
+  c.set_cr_field(op.w.crfd(), compare_field(a<b, a> b, c.xer_so));
 }
 void exec_cmpli(Cpu& c, const DecodedOp& op) {
   const uint32_t a = ra(c, op), b = op.imm;
-  c.set_cr_field(op.w.crfd(), compare_field(a < b, a > b, c.xer_so));
+  c.set_cr_field(op.w.crfd(), compare_field(a<b, a> b, c.xer_so));
 }
 void exec_cmpl(Cpu& c, const DecodedOp& op) {
   const uint32_t a = ra(c, op), b = rb(c, op);
-  c.set_cr_field(op.w.crfd(), compare_field(a < b, a > b, c.xer_so));
+  c.set_cr_field(op.w.crfd(), compare_field(a<b, a> b, c.xer_so));
 }
 void exec_twi(Cpu& c, const DecodedOp& op) {
   if (trap_condition(op.w.rt(), ra(c, op), op.imm)) c.env->trap(op.pc);

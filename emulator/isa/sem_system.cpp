@@ -15,35 +15,65 @@ constexpr uint32_t kPvr750 = 0x00080202;
 
 void exec_mfspr(Cpu& c, const DecodedOp& op) {
   switch (op.w.spr()) {
-    case kSprXer: rt(c, op) = c.xer(); return;
-    case kSprLr: rt(c, op) = c.lr; return;
-    case kSprCtr: rt(c, op) = c.ctr; return;
-    case kSprPvr: rt(c, op) = kPvr750; return;
-    case kSprTbl: rt(c, op) = static_cast<uint32_t>(c.env->time_base()); return;
-    case kSprTbu: rt(c, op) = static_cast<uint32_t>(c.env->time_base() >> 32); return;
-    default: c.env->unimplemented(op.pc, op.w.raw); return;
+    case kSprXer:
+      rt(c, op) = c.xer();
+      return;
+    case kSprLr:
+      rt(c, op) = c.lr;
+      return;
+    case kSprCtr:
+      rt(c, op) = c.ctr;
+      return;
+    case kSprPvr:
+      rt(c, op) = kPvr750;
+      return;
+    case kSprTbl:
+      rt(c, op) = static_cast<uint32_t>(c.env->time_base());
+      return;
+    case kSprTbu:
+      rt(c, op) = static_cast<uint32_t>(c.env->time_base() >> 32);
+      return;
+    default:
+      c.env->unimplemented(op.pc, op.w.raw);
+      return;
   }
 }
 
 void exec_mftb(Cpu& c, const DecodedOp& op) {
   const uint64_t tb = c.env->time_base();
   switch (op.w.spr()) {
-    case kSprTbl: rt(c, op) = static_cast<uint32_t>(tb); return;
-    case kSprTbu: rt(c, op) = static_cast<uint32_t>(tb >> 32); return;
-    default: c.env->unimplemented(op.pc, op.w.raw); return;
+    case kSprTbl:
+      rt(c, op) = static_cast<uint32_t>(tb);
+      return;
+    case kSprTbu:
+      rt(c, op) = static_cast<uint32_t>(tb >> 32);
+      return;
+    default:
+      c.env->unimplemented(op.pc, op.w.raw);
+      return;
   }
 }
 
 void exec_mtspr(Cpu& c, const DecodedOp& op) {
   switch (op.w.spr()) {
-    case kSprXer: c.set_xer(rt(c, op)); return;
-    case kSprLr: c.lr = rt(c, op); return;
-    case kSprCtr: c.ctr = rt(c, op); return;
-    default: c.env->unimplemented(op.pc, op.w.raw); return;
+    case kSprXer:
+      c.set_xer(rt(c, op));
+      return;
+    case kSprLr:
+      c.lr = rt(c, op);
+      return;
+    case kSprCtr:
+      c.ctr = rt(c, op);
+      return;
+    default:
+      c.env->unimplemented(op.pc, op.w.raw);
+      return;
   }
 }
 
-void exec_mfcr(Cpu& c, const DecodedOp& op) { rt(c, op) = c.cr; }
+void exec_mfcr(Cpu& c, const DecodedOp& op) {
+  rt(c, op) = c.cr;
+}
 
 void exec_mtcrf(Cpu& c, const DecodedOp& op) {
   uint32_t mask = 0;
@@ -64,8 +94,12 @@ void exec_sync(Cpu&, const DecodedOp&) {}
 void exec_isync(Cpu&, const DecodedOp&) {}
 void exec_eieio(Cpu&, const DecodedOp&) {}
 
-void exec_sc(Cpu& c, const DecodedOp&) { c.env->system_call(); }
+void exec_sc(Cpu& c, const DecodedOp&) {
+  c.env->system_call();
+}
 
-void exec_unimplemented(Cpu& c, const DecodedOp& op) { c.env->unimplemented(op.pc, op.w.raw); }
+void exec_unimplemented(Cpu& c, const DecodedOp& op) {
+  c.env->unimplemented(op.pc, op.w.raw);
+}
 
 }  // namespace rp::emu

@@ -2,9 +2,10 @@
 // Guest memory: the whole 32-bit guest address space reserved as one host mapping.
 //
 // A guest address is an offset into the mapping, so a load is one add and one byte swap: no page
-// table walk, no map lookup. The kernel commits host pages only when they are touched, so the 4 GiB
-// reservation costs what the guest actually uses. The guard tail past 4 GiB lets a multi-byte access
-// at 0xFFFFFFFF read its high bytes without wrapping checks in the hot path.
+// table walk, no map lookup. The reservation starts inaccessible; the loader and the Linux layer
+// open the pages the guest owns (segments, stack, brk, mmap), so a wild or null pointer faults in
+// the host MMU and the emulator reports it as the guest's SIGSEGV, at no cost to the hot path. The
+// kernel commits host pages only when they are touched, so 4 GiB costs what the guest uses.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -33,8 +34,12 @@ class GuestMemory {
   void copy_out(void* dst, uint32_t addr, size_t n) const { std::memcpy(dst, base_ + addr, n); }
   void fill(uint32_t addr, uint8_t byte, size_t n) { std::memset(base_ + addr, byte, n); }
 
-  // Returns [addr, addr+len) to the kernel so that munmap'd guest memory reads as zero again.
-  void discard(uint32_t addr, uint32_t len);
+  // Makes the pages covering [addr, addr+len) readable and writable (no-op where they are).
+  void map(uint32_t addr, uint32_t len);
+  // Returns the pages inside [addr, addr+len) to the kernel and makes them inaccessible again.
+  void unmap(uint32_t addr, uint32_t len);
+  // The guest address of a host pointer into this memory, if it is one.
+  bool contains(const void* host_ptr, uint32_t* guest_addr) const;
 
  private:
   template <typename T>

@@ -37,7 +37,8 @@ std::vector<uint8_t> read_file(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-void check_header(const std::vector<uint8_t>& b, const BigEndianImage& img, const std::string& path) {
+void check_header(const std::vector<uint8_t>& b, const BigEndianImage& img,
+                  const std::string& path) {
   if (b.size() < EI_NIDENT || std::memcmp(b.data(), ELFMAG, SELFMAG) != 0) {
     throw BadProgram(path + ": not an ELF file");
   }
@@ -47,8 +48,10 @@ void check_header(const std::vector<uint8_t>& b, const BigEndianImage& img, cons
   img.need(18, 2);
   const uint16_t machine = little ? static_cast<uint16_t>(b[18] | b[19] << 8) : img.u16(18);
   if (machine != EM_PPC) {
-    const std::string known = machine == EM_X86_64 ? " (x86-64)" : machine == EM_PPC64 ? " (PowerPC 64)"
-                              : machine == EM_AARCH64 ? " (AArch64)" : "";
+    const std::string known = machine == EM_X86_64    ? " (x86-64)"
+                              : machine == EM_PPC64   ? " (PowerPC 64)"
+                              : machine == EM_AARCH64 ? " (AArch64)"
+                                                      : "";
     throw BadProgram(path + ": ELF machine " + std::to_string(machine) + known +
                      ", not PowerPC (EM_PPC = 20); build it with powerpc-linux-gnu-gcc");
   }
@@ -129,9 +132,11 @@ LoadedProgram load_elf(const std::string& path, GuestMemory& mem, SymbolTable* s
     if (type != PT_LOAD) continue;
     if (filesz > memsz) throw BadProgram(path + ": segment file size exceeds memory size");
     img.need(offset, filesz);
+    mem.map(vaddr, memsz);
     mem.copy_in(vaddr, bytes.data() + offset, filesz);
     mem.fill(vaddr + filesz, 0, memsz - filesz);
-    if (phoff >= offset && phoff < uint64_t{offset} + filesz) p.phdr_addr = vaddr + (phoff - offset);
+    if (phoff >= offset && phoff < uint64_t{offset} + filesz)
+      p.phdr_addr = vaddr + (phoff - offset);
     p.image_end = std::max(p.image_end, vaddr + memsz);
     if (flags & PF_X) {
       p.text_start = std::min(p.text_start, vaddr);

@@ -28,23 +28,81 @@ constexpr uint64_t kRealtimeEpochNs = 1767225600ull * 1000000000ull;  // 2026-01
 
 // System call numbers, 32-bit PowerPC (asm/unistd_32.h of the cross toolchain).
 enum Nr : uint32_t {
-  kExit = 1, kRead = 3, kWrite = 4, kOpen = 5, kClose = 6, kTime = 13, kLseek = 19, kGetpid = 20,
-  kGetuid = 24, kKill = 37, kBrk = 45, kGetgid = 47, kGeteuid = 49, kGetegid = 50, kIoctl = 54,
-  kGettimeofday = 78, kReadlink = 85, kMmap = 90, kMunmap = 91, kUname = 122, kMprotect = 125,
-  kLlseek = 140, kReadv = 145, kWritev = 146, kSchedYield = 158, kNanosleep = 162,
-  kRtSigaction = 173, kRtSigprocmask = 174, kGetcwd = 182, kSigaltstack = 185, kUgetrlimit = 190, kMmap2 = 192,
-  kMadvise = 205, kGettid = 207, kFutex = 221, kSetTidAddress = 232, kExitGroup = 234,
-  kClockGettime = 246, kClockNanosleep = 248, kTgkill = 250, kOpenat = 286, kSetRobustList = 300,
-  kPrlimit64 = 325, kGetrandom = 359, kStatx = 383, kRseq = 387, kClockGettime64 = 403,
+  kExit = 1,
+  kRead = 3,
+  kWrite = 4,
+  kOpen = 5,
+  kClose = 6,
+  kTime = 13,
+  kLseek = 19,
+  kGetpid = 20,
+  kGetuid = 24,
+  kKill = 37,
+  kBrk = 45,
+  kGetgid = 47,
+  kGeteuid = 49,
+  kGetegid = 50,
+  kIoctl = 54,
+  kGettimeofday = 78,
+  kReadlink = 85,
+  kMmap = 90,
+  kMunmap = 91,
+  kUname = 122,
+  kMprotect = 125,
+  kLlseek = 140,
+  kReadv = 145,
+  kWritev = 146,
+  kSchedYield = 158,
+  kNanosleep = 162,
+  kRtSigaction = 173,
+  kRtSigprocmask = 174,
+  kGetcwd = 182,
+  kSigaltstack = 185,
+  kUgetrlimit = 190,
+  kMmap2 = 192,
+  kMadvise = 205,
+  kGettid = 207,
+  kFutex = 221,
+  kSetTidAddress = 232,
+  kExitGroup = 234,
+  kClockGettime = 246,
+  kClockNanosleep = 248,
+  kTgkill = 250,
+  kOpenat = 286,
+  kSetRobustList = 300,
+  kPrlimit64 = 325,
+  kGetrandom = 359,
+  kStatx = 383,
+  kRseq = 387,
+  kClockGettime64 = 403,
   kClockNanosleep64 = 407,
 };
 
 // Auxiliary vector keys (elf.h / the PowerPC kernel's AT_* additions).
 enum At : uint32_t {
-  kAtNull = 0, kAtPhdr = 3, kAtPhent = 4, kAtPhnum = 5, kAtPagesz = 6, kAtBase = 7, kAtFlags = 8,
-  kAtEntry = 9, kAtUid = 11, kAtEuid = 12, kAtGid = 13, kAtEgid = 14, kAtPlatform = 15,
-  kAtHwcap = 16, kAtClktck = 17, kAtDcachebsize = 19, kAtIcachebsize = 20, kAtUcachebsize = 21,
-  kAtIgnoreppc = 22, kAtSecure = 23, kAtRandom = 25, kAtHwcap2 = 26, kAtExecfn = 31,
+  kAtNull = 0,
+  kAtPhdr = 3,
+  kAtPhent = 4,
+  kAtPhnum = 5,
+  kAtPagesz = 6,
+  kAtBase = 7,
+  kAtFlags = 8,
+  kAtEntry = 9,
+  kAtUid = 11,
+  kAtEuid = 12,
+  kAtGid = 13,
+  kAtEgid = 14,
+  kAtPlatform = 15,
+  kAtHwcap = 16,
+  kAtClktck = 17,
+  kAtDcachebsize = 19,
+  kAtIcachebsize = 20,
+  kAtUcachebsize = 21,
+  kAtIgnoreppc = 22,
+  kAtSecure = 23,
+  kAtRandom = 25,
+  kAtHwcap2 = 26,
+  kAtExecfn = 31,
 };
 constexpr uint32_t kHwcap750 = 0x8C000001u;  // FACTS.md section 7: 32-bit, FPU, MMU; no AltiVec
 
@@ -63,10 +121,16 @@ uint32_t host_open_flags(uint32_t f) {
   return h;
 }
 
-int64_t neg_errno() { return -static_cast<int64_t>(errno); }
+int64_t neg_errno() {
+  return -static_cast<int64_t>(errno);
+}
 
-uint32_t align_down(uint32_t v, uint32_t a) { return v & ~(a - 1); }
-uint32_t align_up(uint32_t v, uint32_t a) { return (v + a - 1) & ~(a - 1); }
+uint32_t align_down(uint32_t v, uint32_t a) {
+  return v & ~(a - 1);
+}
+uint32_t align_up(uint32_t v, uint32_t a) {
+  return (v + a - 1) & ~(a - 1);
+}
 
 }  // namespace
 
@@ -78,6 +142,8 @@ LinuxProcess::LinuxProcess(GuestMemory& mem, std::function<uint64_t()> now_ns)
 void LinuxProcess::start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage& image) {
   exe_path_ = image.program_path;
   brk_start_ = brk_ = align_up(prog.image_end, kPage);
+  // The stack: RLIMIT_STACK below the top, as the kernel would let it grow.
+  mem_.map(kStackTop - kStackLimit, kStackLimit);
 
   // Strings and AT_RANDOM at the top; then the pointer block, 16-byte aligned, below them.
   uint32_t top = kStackTop;
@@ -95,17 +161,35 @@ void LinuxProcess::start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage
   top = align_down(top, 16) - 16;
   const uint32_t random_bytes = top;
   uint8_t rnd[16];
-  for (auto& b : rnd) b = static_cast<uint8_t>((random_state_ = random_state_ * 6364136223846793005ull + 1442695040888963407ull) >> 56);
+  for (auto& b : rnd)
+    b = static_cast<uint8_t>(
+        (random_state_ = random_state_ * 6364136223846793005ull + 1442695040888963407ull) >> 56);
   mem_.copy_in(random_bytes, rnd, sizeof rnd);
 
   const std::vector<std::pair<uint32_t, uint32_t>> auxv = {
-      {kAtIgnoreppc, kAtIgnoreppc}, {kAtIgnoreppc, kAtIgnoreppc},
-      {kAtDcachebsize, 32}, {kAtIcachebsize, 32}, {kAtUcachebsize, 0},
-      {kAtHwcap, kHwcap750}, {kAtPagesz, kPage}, {kAtClktck, 100},
-      {kAtPhdr, prog.phdr_addr}, {kAtPhent, prog.phent}, {kAtPhnum, prog.phnum},
-      {kAtBase, 0}, {kAtFlags, 0}, {kAtEntry, prog.entry},
-      {kAtUid, kUid}, {kAtEuid, kUid}, {kAtGid, kGid}, {kAtEgid, kGid}, {kAtSecure, 0},
-      {kAtRandom, random_bytes}, {kAtHwcap2, 0}, {kAtExecfn, execfn}, {kAtPlatform, platform},
+      {kAtIgnoreppc, kAtIgnoreppc},
+      {kAtIgnoreppc, kAtIgnoreppc},
+      {kAtDcachebsize, 32},
+      {kAtIcachebsize, 32},
+      {kAtUcachebsize, 0},
+      {kAtHwcap, kHwcap750},
+      {kAtPagesz, kPage},
+      {kAtClktck, 100},
+      {kAtPhdr, prog.phdr_addr},
+      {kAtPhent, prog.phent},
+      {kAtPhnum, prog.phnum},
+      {kAtBase, 0},
+      {kAtFlags, 0},
+      {kAtEntry, prog.entry},
+      {kAtUid, kUid},
+      {kAtEuid, kUid},
+      {kAtGid, kGid},
+      {kAtEgid, kGid},
+      {kAtSecure, 0},
+      {kAtRandom, random_bytes},
+      {kAtHwcap2, 0},
+      {kAtExecfn, execfn},
+      {kAtPlatform, platform},
       {kAtNull, 0},
   };
   std::vector<uint32_t> words;
@@ -119,7 +203,8 @@ void LinuxProcess::start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage
     words.push_back(v);
   }
   uint32_t sp = align_down(top - static_cast<uint32_t>(words.size() * 4), 16);
-  for (size_t i = 0; i < words.size(); ++i) mem_.write32(sp + static_cast<uint32_t>(4 * i), words[i]);
+  for (size_t i = 0; i < words.size(); ++i)
+    mem_.write32(sp + static_cast<uint32_t>(4 * i), words[i]);
   cpu.gpr[1] = sp;
   cpu.pc = prog.entry;
 }
@@ -140,58 +225,103 @@ void LinuxProcess::system_call(Cpu& cpu) {
 int64_t LinuxProcess::dispatch(Cpu& cpu, uint32_t nr, const uint32_t* a) {
   const auto s32 = [](uint32_t v) { return static_cast<int32_t>(v); };
   switch (nr) {
-    case kExit: case kExitGroup: return sys_exit(s32(a[0]));
-    case kRead: return sys_read(s32(a[0]), a[1], a[2]);
-    case kWrite: return sys_write(s32(a[0]), a[1], a[2]);
-    case kReadv: return sys_iov(s32(a[0]), a[1], a[2], false);
-    case kWritev: return sys_iov(s32(a[0]), a[1], a[2], true);
-    case kOpen: return sys_openat(AT_FDCWD, a[0], a[1], a[2]);
-    case kOpenat: return sys_openat(s32(a[0]), a[1], a[2], a[3]);
-    case kClose: return sys_close(s32(a[0]));
+    case kExit:
+    case kExitGroup:
+      return sys_exit(s32(a[0]));
+    case kRead:
+      return sys_read(s32(a[0]), a[1], a[2]);
+    case kWrite:
+      return sys_write(s32(a[0]), a[1], a[2]);
+    case kReadv:
+      return sys_iov(s32(a[0]), a[1], a[2], false);
+    case kWritev:
+      return sys_iov(s32(a[0]), a[1], a[2], true);
+    case kOpen:
+      return sys_openat(AT_FDCWD, a[0], a[1], a[2]);
+    case kOpenat:
+      return sys_openat(s32(a[0]), a[1], a[2], a[3]);
+    case kClose:
+      return sys_close(s32(a[0]));
     case kLseek: {
       if (!guest_owns(s32(a[0]))) return -EBADF;
       const off_t r = lseek(s32(a[0]), s32(a[1]), s32(a[2]));
       return r < 0 ? neg_errno() : r;
     }
-    case kLlseek: return sys_llseek(s32(a[0]), a[1], a[2], a[3], a[4]);
-    case kStatx: return sys_statx(s32(a[0]), a[1], a[2], a[3], a[4]);
-    case kBrk: return sys_brk(a[0]);
-    case kMmap: return sys_mmap(a[0], a[1], a[2], a[3], s32(a[4]), a[5]);
-    case kMmap2: return sys_mmap(a[0], a[1], a[2], a[3], s32(a[4]), uint64_t{a[5]} * kPage);
-    case kMunmap: return sys_munmap(a[0], a[1]);
-    case kMprotect: case kMadvise: return 0;  // no protection modelled; advice is advice
-    case kClockGettime: return sys_clock_gettime(a[0], a[1], false);
-    case kClockGettime64: return sys_clock_gettime(a[0], a[1], true);
-    case kGettimeofday: return sys_gettimeofday(a[0]);
+    case kLlseek:
+      return sys_llseek(s32(a[0]), a[1], a[2], a[3], a[4]);
+    case kStatx:
+      return sys_statx(s32(a[0]), a[1], a[2], a[3], a[4]);
+    case kBrk:
+      return sys_brk(a[0]);
+    case kMmap:
+      return sys_mmap(a[0], a[1], a[2], a[3], s32(a[4]), a[5]);
+    case kMmap2:
+      return sys_mmap(a[0], a[1], a[2], a[3], s32(a[4]), uint64_t{a[5]} * kPage);
+    case kMunmap:
+      return sys_munmap(a[0], a[1]);
+    case kMprotect:
+    case kMadvise:
+      return 0;  // no protection modelled; advice is advice
+    case kClockGettime:
+      return sys_clock_gettime(a[0], a[1], false);
+    case kClockGettime64:
+      return sys_clock_gettime(a[0], a[1], true);
+    case kGettimeofday:
+      return sys_gettimeofday(a[0]);
     case kTime: {
       const uint32_t t = static_cast<uint32_t>(realtime_ns() / 1000000000ull);
       if (a[0]) mem_.write32(a[0], t);
       return t;
     }
-    case kNanosleep: return sys_nanosleep(a[0], false);
-    case kClockNanosleep: return sys_nanosleep(a[2], false);
-    case kClockNanosleep64: return sys_nanosleep(a[2], true);
-    case kUname: return sys_uname(a[0]);
-    case kGetcwd: return sys_getcwd(a[0], a[1]);
-    case kReadlink: return sys_readlink(a[0], a[1], a[2]);
-    case kUgetrlimit: return sys_getrlimit(a[0], a[1]);
-    case kPrlimit64: return sys_prlimit64(a[0], a[1], a[2], a[3]);
-    case kGetrandom: return sys_getrandom(a[0], a[1]);
-    case kGetpid: case kGettid: case kSetTidAddress: return kPid;
-    case kGetuid: case kGeteuid: return kUid;
-    case kGetgid: case kGetegid: return kGid;
-    case kIoctl: return -ENOTTY;  // no terminals: stdio is fully buffered, output is the same
-    case kRtSigaction: case kRtSigprocmask: case kSigaltstack:
+    case kNanosleep:
+      return sys_nanosleep(a[0], false);
+    case kClockNanosleep:
+      return sys_nanosleep(a[2], false);
+    case kClockNanosleep64:
+      return sys_nanosleep(a[2], true);
+    case kUname:
+      return sys_uname(a[0]);
+    case kGetcwd:
+      return sys_getcwd(a[0], a[1]);
+    case kReadlink:
+      return sys_readlink(a[0], a[1], a[2]);
+    case kUgetrlimit:
+      return sys_getrlimit(a[0], a[1]);
+    case kPrlimit64:
+      return sys_prlimit64(a[0], a[1], a[2], a[3]);
+    case kGetrandom:
+      return sys_getrandom(a[0], a[1]);
+    case kGetpid:
+    case kGettid:
+    case kSetTidAddress:
+      return kPid;
+    case kGetuid:
+    case kGeteuid:
+      return kUid;
+    case kGetgid:
+    case kGetegid:
+      return kGid;
+    case kIoctl:
+      return -ENOTTY;  // no terminals: stdio is fully buffered, output is the same
+    case kRtSigaction:
+    case kRtSigprocmask:
+    case kSigaltstack:
       // No signal is ever delivered, so recording handlers is enough; old values read as zero.
       if (nr == kRtSigaction && a[2]) mem_.fill(a[2], 0, 16);
       if (nr == kRtSigprocmask && a[2]) mem_.fill(a[2], 0, 8);
       return 0;
-    case kSchedYield: return 0;
-    case kFutex: return (a[1] & 0x7F) == 1 ? 0 : -EAGAIN;  // one thread: WAKE wakes nobody
-    case kKill: case kTgkill: return sys_kill(s32(nr == kKill ? a[1] : a[2]));
-    case kSetRobustList: case kRseq:
+    case kSchedYield:
+      return 0;
+    case kFutex:
+      return (a[1] & 0x7F) == 1 ? 0 : -EAGAIN;  // one thread: WAKE wakes nobody
+    case kKill:
+    case kTgkill:
+      return sys_kill(s32(nr == kKill ? a[1] : a[2]));
+    case kSetRobustList:
+    case kRseq:
       return -ENOSYS;  // glibc copes (FACTS.md section 7); deliberate, not counted
-    default: return unimplemented(nr);
+    default:
+      return unimplemented(nr);
   }
   (void)cpu;
 }
@@ -208,8 +338,13 @@ int64_t LinuxProcess::sys_exit(int32_t status) {
   return 0;
 }
 
+// A signal the guest sends itself. No handler ever runs (none is delivered), so a signal whose
+// default action is to terminate ends the run; those ignored by default are ignored.
 int64_t LinuxProcess::sys_kill(int32_t sig) {
-  if (sig == 0) return 0;
+  constexpr int32_t kSigchld = 17, kSigcont = 18, kSigurg = 23, kSigwinch = 28;
+  if (sig == 0 || sig == kSigchld || sig == kSigcont || sig == kSigurg || sig == kSigwinch) {
+    return 0;
+  }
   exited_ = true;
   fatal_signal_ = sig;
   exit_status_ = 128 + sig;  // what a shell reports for a process killed by sig
@@ -224,7 +359,12 @@ std::string LinuxProcess::guest_string(uint32_t addr) const {
 int64_t LinuxProcess::sys_brk(uint32_t addr) {
   if (addr == 0 || addr < brk_start_ || addr >= kMmapBase) return brk_;
   // Memory given back and taken again must read as zero, as fresh kernel pages do.
-  if (addr < brk_) mem_.fill(addr, 0, brk_ - addr);
+  if (addr < brk_) {
+    mem_.fill(addr, 0, align_up(addr, kPage) - addr);
+    mem_.unmap(align_up(addr, kPage), align_up(brk_, kPage) - align_up(addr, kPage));
+  } else {
+    mem_.map(brk_, addr - brk_);
+  }
   brk_ = addr;
   return brk_;
 }
@@ -246,6 +386,7 @@ int64_t LinuxProcess::sys_mmap(uint32_t addr, uint32_t len, uint32_t, uint32_t f
     free_maps_.erase(it);
     if (rest) free_maps_[where + len] = rest;
   }
+  mem_.map(where, len);
   mem_.fill(where, 0, len);
   if (!(flags & kMapAnonymous)) {
     if (!guest_owns(fd)) return -EBADF;
@@ -257,8 +398,11 @@ int64_t LinuxProcess::sys_mmap(uint32_t addr, uint32_t len, uint32_t, uint32_t f
 
 int64_t LinuxProcess::sys_munmap(uint32_t addr, uint32_t len) {
   len = align_up(len, kPage);
-  if (addr < kMmapBase || addr + len > kMmapEnd) return 0;
-  mem_.discard(addr, len);
+  if (addr < kMmapBase || addr + len > kMmapEnd) {
+    mem_.unmap(addr, len);  // e.g. a MAP_FIXED mapping elsewhere
+    return 0;
+  }
+  mem_.unmap(addr, len);
   // Return the range to the free list, merging with neighbours.
   uint32_t start = addr, length = len;
   auto next = free_maps_.lower_bound(start);
@@ -305,8 +449,8 @@ int64_t LinuxProcess::sys_iov(int32_t fd, uint32_t iov, uint32_t count, bool is_
 
 int64_t LinuxProcess::sys_openat(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mode) {
   if (dirfd != AT_FDCWD && !guest_owns(dirfd)) return -EBADF;
-  const int fd = openat(dirfd, guest_string(path).c_str(), static_cast<int>(host_open_flags(flags)),
-                        mode);
+  const int fd =
+      openat(dirfd, guest_string(path).c_str(), static_cast<int>(host_open_flags(flags)), mode);
   if (fd < 0) return neg_errno();
   open_fds_.insert(fd);
   return fd;
@@ -321,7 +465,8 @@ int64_t LinuxProcess::sys_close(int32_t fd) {
 int64_t LinuxProcess::sys_llseek(int32_t fd, uint32_t hi, uint32_t lo, uint32_t result,
                                  uint32_t whence) {
   if (!guest_owns(fd)) return -EBADF;
-  const off_t r = lseek(fd, static_cast<off_t>((uint64_t{hi} << 32) | lo), static_cast<int>(whence));
+  const off_t r =
+      lseek(fd, static_cast<off_t>((uint64_t{hi} << 32) | lo), static_cast<int>(whence));
   if (r < 0) return neg_errno();
   mem_.write64(result, static_cast<uint64_t>(r));
   return 0;
@@ -347,7 +492,8 @@ int64_t LinuxProcess::sys_statx(int32_t dirfd, uint32_t path, uint32_t flags, ui
   mem_.write64(buf + 40, st.stx_size);
   mem_.write64(buf + 48, st.stx_blocks);
   mem_.write64(buf + 56, st.stx_attributes_mask);
-  const struct statx_timestamp* ts[4] = {&st.stx_atime, &st.stx_btime, &st.stx_ctime, &st.stx_mtime};
+  const struct statx_timestamp* ts[4] = {&st.stx_atime, &st.stx_btime, &st.stx_ctime,
+                                         &st.stx_mtime};
   for (int i = 0; i < 4; ++i) {
     mem_.write64(buf + 64 + 16 * i, static_cast<uint64_t>(ts[i]->tv_sec));
     mem_.write32(buf + 72 + 16 * i, ts[i]->tv_nsec);
@@ -359,7 +505,9 @@ int64_t LinuxProcess::sys_statx(int32_t dirfd, uint32_t path, uint32_t flags, ui
   return 0;
 }
 
-uint64_t LinuxProcess::realtime_ns() const { return kRealtimeEpochNs + now_ns_() + sleep_ns_; }
+uint64_t LinuxProcess::realtime_ns() const {
+  return kRealtimeEpochNs + now_ns_() + sleep_ns_;
+}
 
 // Every clock is the emulated clock: CLOCK_REALTIME from a fixed epoch, the others from zero.
 int64_t LinuxProcess::sys_clock_gettime(uint32_t clock, uint32_t ts, bool time64) {

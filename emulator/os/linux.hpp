@@ -14,9 +14,9 @@
 namespace rp::emu {
 
 struct ProcessImage {
-  std::string program_path;           // argv[0] as given and the path readlink(/proc/self/exe) sees
-  std::vector<std::string> args;      // argv[1..]
-  std::vector<std::string> env;       // NAME=VALUE, in order
+  std::string program_path;       // argv[0] as given and the path readlink(/proc/self/exe) sees
+  std::vector<std::string> args;  // argv[1..]
+  std::vector<std::string> env;   // NAME=VALUE, in order
 };
 
 class LinuxProcess {

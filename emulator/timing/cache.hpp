@@ -72,11 +72,12 @@ class Cache {
   int find_way(const uint32_t* tags, uint32_t line) const {
     if (ways_ == 8) {
       const __m128i key = _mm_set1_epi32(static_cast<int>(line));
-      const __m128i lo = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(tags)), key);
+      const __m128i lo =
+          _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(tags)), key);
       const __m128i hi =
           _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(tags + 4)), key);
-      const int mask = _mm_movemask_ps(_mm_castsi128_ps(lo)) |
-                       (_mm_movemask_ps(_mm_castsi128_ps(hi)) << 4);
+      const int mask =
+          _mm_movemask_ps(_mm_castsi128_ps(lo)) | (_mm_movemask_ps(_mm_castsi128_ps(hi)) << 4);
       return mask ? __builtin_ctz(static_cast<unsigned>(mask)) : -1;
     }
     for (uint32_t w = 0; w < ways_; ++w) {

@@ -14,16 +14,16 @@ constexpr int kUnitCount = static_cast<int>(Unit::count);
 // Extra per-instruction behaviour the scoreboard applies on top of latency/repeat.
 enum class Behaviour : uint8_t {
   Plain,
-  MulByOperandSize,   // mullw/mulhw(u): latency from RB's significant bytes (early exit)
-  Load,               // + D-cache access at the effective address
-  Store,              // D-cache access, no register result
-  LoadUpdate,         // Load, and RA is ready one cycle after issue
-  StoreUpdate,        // Store, and RA is ready one cycle after issue
-  LoadMultiple,       // lmw / lswi / lswx: 2 + n cycles, serialising
-  StoreMultiple,      // stmw / stswi / stswx
-  CacheLine,          // dcbz: allocates a line in the D-cache without fetching it
-  Serialising,        // waits for everything before it (sync, isync, sc, mtfsf...)
-  Branch,             // resolved in the BPU (model.cpp)
+  MulByOperandSize,  // mullw/mulhw(u): latency from RB's significant bytes (early exit)
+  Load,              // + D-cache access at the effective address
+  Store,             // D-cache access, no register result
+  LoadUpdate,        // Load, and RA is ready one cycle after issue
+  StoreUpdate,       // Store, and RA is ready one cycle after issue
+  LoadMultiple,      // lmw / lswi / lswx: 2 + n cycles, serialising
+  StoreMultiple,     // stmw / stswi / stswx
+  CacheLine,         // dcbz: allocates a line in the D-cache without fetching it
+  Serialising,       // waits for everything before it (sync, isync, sc, mtfsf...)
+  Branch,            // resolved in the BPU (model.cpp)
 };
 
 struct InsnTiming {

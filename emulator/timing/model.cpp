@@ -40,18 +40,36 @@ uint32_t pack(Insn id) {
   uint32_t w = t.latency | (uint32_t{t.repeat} << kRepeatShift) |
                (static_cast<uint32_t>(t.unit) << kUnitShift);
   switch (t.behaviour) {
-    case Behaviour::Plain: break;
-    case Behaviour::MulByOperandSize: w |= kSlow | kCaptureRb; break;
-    case Behaviour::Load: w |= kLoad | kCaptureAddress; break;
-    case Behaviour::LoadUpdate: w |= kLoad | kUpdate | kCaptureAddress; break;
-    case Behaviour::Store: w |= kStore | kCaptureAddress; break;
-    case Behaviour::StoreUpdate: w |= kStore | kUpdate | kCaptureAddress; break;
-    case Behaviour::LoadMultiple: case Behaviour::StoreMultiple:
+    case Behaviour::Plain:
+      break;
+    case Behaviour::MulByOperandSize:
+      w |= kSlow | kCaptureRb;
+      break;
+    case Behaviour::Load:
+      w |= kLoad | kCaptureAddress;
+      break;
+    case Behaviour::LoadUpdate:
+      w |= kLoad | kUpdate | kCaptureAddress;
+      break;
+    case Behaviour::Store:
+      w |= kStore | kCaptureAddress;
+      break;
+    case Behaviour::StoreUpdate:
+      w |= kStore | kUpdate | kCaptureAddress;
+      break;
+    case Behaviour::LoadMultiple:
+    case Behaviour::StoreMultiple:
       w |= kSlow | kWaitForAll | kCaptureAddress;
       break;
-    case Behaviour::CacheLine: w |= kSlow | kCaptureAddress; break;
-    case Behaviour::Serialising: w |= kWaitForAll | kHoldAfter; break;
-    case Behaviour::Branch: w |= kBranch; break;
+    case Behaviour::CacheLine:
+      w |= kSlow | kCaptureAddress;
+      break;
+    case Behaviour::Serialising:
+      w |= kWaitForAll | kHoldAfter;
+      break;
+    case Behaviour::Branch:
+      w |= kBranch;
+      break;
   }
   return w;
 }
@@ -62,7 +80,8 @@ void TimingModel::adjust(const DecodedOp& op, uint32_t input, const Cpu& c, cons
     case Behaviour::MulByOperandSize:
       latency = repeat = multiply_latency(op.id, input);
       return;
-    case Behaviour::LoadMultiple: case Behaviour::StoreMultiple: {
+    case Behaviour::LoadMultiple:
+    case Behaviour::StoreMultiple: {
       // FACTS.md section 6: 2 + n, n registers moved; every line touched goes through the D-cache.
       uint32_t n = 32 - op.w.rt();
       if (op.id == Insn::lswi || op.id == Insn::stswi) n = ((op.w.rb() ? op.w.rb() : 32) + 3) / 4;
@@ -78,8 +97,12 @@ void TimingModel::adjust(const DecodedOp& op, uint32_t input, const Cpu& c, cons
     case Behaviour::CacheLine:
       dcache_.access(input >> 5, true);  // dcbz establishes the line without reading memory
       return;
-    case Behaviour::Load: case Behaviour::LoadUpdate: case Behaviour::Store:
-    case Behaviour::StoreUpdate: case Behaviour::Plain: case Behaviour::Serialising:
+    case Behaviour::Load:
+    case Behaviour::LoadUpdate:
+    case Behaviour::Store:
+    case Behaviour::StoreUpdate:
+    case Behaviour::Plain:
+    case Behaviour::Serialising:
     case Behaviour::Branch:
       return;
   }

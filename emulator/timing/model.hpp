@@ -1,7 +1,9 @@
 #pragma once
-// The RAD750 timing model (docs/timing-model.md). It never changes architected state: the run
-// loop calls it beside the semantics, before each instruction executes (issue) and after each
-// branch resolves (branch), and it answers "how many core cycles so far".
+// The RAD750 timing model (docs/timing-model.md). It never changes architected state. The run
+// loop captures what each instruction's timing needs (effective address, multiplier) just before
+// the instruction executes, lets the model time the whole block (run_block) before the block's
+// last instruction runs, and reports the branch outcome after it (branch); the model answers
+// "how many core cycles so far".
 //
 // Model: in-order dispatch of 2 instructions per cycle plus a folded branch; an instruction issues
 // when its operands are ready (register scoreboard), its unit is free and a completion-queue entry
@@ -31,13 +33,13 @@ struct TimingStats {
 // behaviour several times. Layout: latency (bits 0-7), repeat (8-15), unit (16-19), flags above.
 namespace packed {
 constexpr uint32_t kLatencyMask = 0xFF, kRepeatShift = 8, kUnitShift = 16;
-constexpr uint32_t kWaitForAll = 1u << 20;   // serialising, multiple, string: wait for completion
-constexpr uint32_t kHoldAfter = 1u << 21;    // serialising: later instructions wait for it
-constexpr uint32_t kLoad = 1u << 22;         // D-cache read at the captured address
-constexpr uint32_t kStore = 1u << 23;        // D-cache write at the captured address
-constexpr uint32_t kUpdate = 1u << 24;       // RA (second destination) ready after one cycle
-constexpr uint32_t kSlow = 1u << 25;         // multiply early exit, multiple/string, dcbz
-constexpr uint32_t kBranch = 1u << 26;       // timed by branch(), not issue()
+constexpr uint32_t kWaitForAll = 1u << 20;  // serialising, multiple, string: wait for completion
+constexpr uint32_t kHoldAfter = 1u << 21;   // serialising: later instructions wait for it
+constexpr uint32_t kLoad = 1u << 22;        // D-cache read at the captured address
+constexpr uint32_t kStore = 1u << 23;       // D-cache write at the captured address
+constexpr uint32_t kUpdate = 1u << 24;      // RA (second destination) ready after one cycle
+constexpr uint32_t kSlow = 1u << 25;        // multiply early exit, multiple/string, dcbz
+constexpr uint32_t kBranch = 1u << 26;      // timed by branch(), not issue()
 constexpr uint32_t kCaptureAddress = 1u << 27;
 constexpr uint32_t kCaptureRb = 1u << 28;
 }  // namespace packed
@@ -115,12 +117,13 @@ class TimingModel {
                                             const Cpu& c) {
     using namespace packed;
     const uint32_t tw = op.timing;
-    const uint64_t operands = std::max(std::max(ready_[op.use.src[0]], ready_[op.use.src[1]]),
-                                       ready_[op.use.src[2]]);
+    const uint64_t operands =
+        std::max(std::max(ready_[op.use.src[0]], ready_[op.use.src[1]]), ready_[op.use.src[2]]);
     uint64_t start = std::max(std::max(d.cycle, operands), completion_queue_[d.cq_pos]);
     int unit = static_cast<int>((tw >> kUnitShift) & 0xF);
     if (unit == static_cast<int>(Unit::AnyIU)) {
-      unit = unit_free_[int(Unit::IU2)] < unit_free_[int(Unit::IU1)] ? int(Unit::IU2) : int(Unit::IU1);
+      unit =
+          unit_free_[int(Unit::IU2)] < unit_free_[int(Unit::IU1)] ? int(Unit::IU2) : int(Unit::IU1);
     }
     start = std::max(start, unit_free_[unit]);
     if (tw & kWaitForAll) start = std::max(start, d.last_complete);
@@ -193,7 +196,7 @@ class TimingModel {
   uint8_t bht_[512];         // 2-bit counters
   struct BticEntry {
     uint32_t pc = 1;
-  } btic_[16][4];            // 64 entries, 4-way
+  } btic_[16][4];  // 64 entries, 4-way
   uint8_t btic_next_[16] = {};
   TimingStats stats_;
 };

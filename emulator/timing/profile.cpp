@@ -20,15 +20,21 @@ using nlohmann::json;
 
 // Profile files hold {"value": N, "source": "..."} per parameter so that every number carries its
 // citation; a bare number is accepted too.
-const json& value_of(const json& entry) { return entry.is_object() ? entry.at("value") : entry; }
+const json& value_of(const json& entry) {
+  return entry.is_object() ? entry.at("value") : entry;
+}
 
 void read_cache(const json& j, CacheGeometry& g, const std::string& where) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const json& v = value_of(it.value());
-    if (it.key() == "size_bytes") g.size_bytes = v.get<uint32_t>();
-    else if (it.key() == "ways") g.ways = v.get<uint32_t>();
-    else if (it.key() == "line_bytes") g.line_bytes = v.get<uint32_t>();
-    else throw std::runtime_error(where + ": unknown key '" + it.key() + "'");
+    if (it.key() == "size_bytes")
+      g.size_bytes = v.get<uint32_t>();
+    else if (it.key() == "ways")
+      g.ways = v.get<uint32_t>();
+    else if (it.key() == "line_bytes")
+      g.line_bytes = v.get<uint32_t>();
+    else
+      throw std::runtime_error(where + ": unknown key '" + it.key() + "'");
   }
 }
 
@@ -63,7 +69,8 @@ std::vector<std::string> profile_names() {
   if (DIR* d = opendir(profile_directory().c_str())) {
     while (dirent* e = readdir(d)) {
       const std::string n = e->d_name;
-      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) names.push_back(n.substr(0, n.size() - 5));
+      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0)
+        names.push_back(n.substr(0, n.size() - 5));
     }
     closedir(d);
   }
@@ -72,10 +79,11 @@ std::vector<std::string> profile_names() {
 }
 
 TimingProfile load_profile(const std::string& name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 &&
-                        name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
-  const std::string path = is_path ? name_or_path : profile_directory() + "/" + name_or_path + ".json";
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
+  const std::string path =
+      is_path ? name_or_path : profile_directory() + "/" + name_or_path + ".json";
   std::ifstream in(path);
   if (!in) throw std::runtime_error("timing profile '" + name_or_path + "': cannot open " + path);
   json j;
@@ -96,19 +104,32 @@ TimingProfile load_profile(const std::string& name_or_path) {
         continue;
       }
       const json& v = value_of(it.value());
-      if (k == "clock_hz") p.clock_hz = v.get<double>();
-      else if (k == "bus_ratio") p.bus_ratio = v.get<uint32_t>();
-      else if (k == "l1_reload_cycles") p.l1_reload_cycles = v.get<uint32_t>();
-      else if (k == "l1_castout_cycles") p.l1_castout_cycles = v.get<uint32_t>();
-      else if (k == "l2_enabled") p.l2_enabled = v.get<bool>();
-      else if (k == "l2_latency_cycles") p.l2_latency_cycles = v.get<uint32_t>();
-      else if (k == "memory_latency_bus_cycles") p.memory_latency_bus_cycles = v.get<uint32_t>();
-      else if (k == "mispredict_refetch_cycles") p.mispredict_refetch_cycles = v.get<uint32_t>();
-      else if (k == "btic_miss_cycles") p.btic_miss_cycles = v.get<uint32_t>();
-      else if (k == "indirect_branch_cycles") p.indirect_branch_cycles = v.get<uint32_t>();
-      else if (k == "syscall_cycles") p.syscall_cycles = v.get<uint32_t>();
-      else if (k == "timebase_divider") p.timebase_divider = v.get<uint32_t>();
-      else throw std::runtime_error(where + ": unknown key");
+      if (k == "clock_hz")
+        p.clock_hz = v.get<double>();
+      else if (k == "bus_ratio")
+        p.bus_ratio = v.get<uint32_t>();
+      else if (k == "l1_reload_cycles")
+        p.l1_reload_cycles = v.get<uint32_t>();
+      else if (k == "l1_castout_cycles")
+        p.l1_castout_cycles = v.get<uint32_t>();
+      else if (k == "l2_enabled")
+        p.l2_enabled = v.get<bool>();
+      else if (k == "l2_latency_cycles")
+        p.l2_latency_cycles = v.get<uint32_t>();
+      else if (k == "memory_latency_bus_cycles")
+        p.memory_latency_bus_cycles = v.get<uint32_t>();
+      else if (k == "mispredict_refetch_cycles")
+        p.mispredict_refetch_cycles = v.get<uint32_t>();
+      else if (k == "btic_miss_cycles")
+        p.btic_miss_cycles = v.get<uint32_t>();
+      else if (k == "indirect_branch_cycles")
+        p.indirect_branch_cycles = v.get<uint32_t>();
+      else if (k == "syscall_cycles")
+        p.syscall_cycles = v.get<uint32_t>();
+      else if (k == "timebase_divider")
+        p.timebase_divider = v.get<uint32_t>();
+      else
+        throw std::runtime_error(where + ": unknown key");
     } catch (const json::exception& e) {
       throw std::runtime_error(where + ": " + e.what());
     }

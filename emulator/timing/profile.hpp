@@ -16,14 +16,14 @@ struct CacheGeometry {
 
 struct TimingProfile {
   std::string name = "rad750-200";
-  double clock_hz = 200e6;              // core clock
-  uint32_t bus_ratio = 2;               // core clock / 60x bus clock
+  double clock_hz = 200e6;  // core clock
+  uint32_t bus_ratio = 2;   // core clock / 60x bus clock
   CacheGeometry l1i, l1d;
-  uint32_t l1_reload_cycles = 6;        // reload beyond the source latency
-  uint32_t l1_castout_cycles = 4;       // extra when a dirty line is cast out (10 - 6)
+  uint32_t l1_reload_cycles = 6;   // reload beyond the source latency
+  uint32_t l1_castout_cycles = 4;  // extra when a dirty line is cast out (10 - 6)
   bool l2_enabled = false;
   CacheGeometry l2{256 * 1024, 2, 32};
-  uint32_t l2_latency_cycles = 8;       // core cycles to the first beat from L2
+  uint32_t l2_latency_cycles = 8;  // core cycles to the first beat from L2
   uint32_t memory_latency_bus_cycles = 12;
   uint32_t mispredict_refetch_cycles = 2;
   uint32_t btic_miss_cycles = 1;

@@ -63,19 +63,39 @@ SuspensionState from_vector(const double* u) {
 }
 
 constexpr int kMaxSlices = 15;
+constexpr int kMaxCandidates = 48;
 
-// Where one slice of a wheel (a circle across the width) comes closest to the terrain.
+// A local minimum of one slice's gap along its circle (a slice = a circle across the width).
 struct SliceContact {
   double gap_m = std::numeric_limits<double>::infinity();
   double offset_m = 0;   // along the axle from the wheel's mid-plane
   double alpha_rad = 0;  // angle on the circle, body-relative, 0 = straight down in the wheel frame
 };
 
+// Every candidate contact of one wheel; the gap is the lowest. The others matter for the Jacobian
+// where two contacts are nearly tied (two slices, or the ground and a rock under one slice).
 struct WheelGap {
   double gap_m = std::numeric_limits<double>::infinity();
-  int best = 0;  // deciding slice
-  int slices = 0;
-  std::array<SliceContact, kMaxSlices> slice;
+  int best = 0;
+  int count = 0;
+  std::array<SliceContact, kMaxCandidates> cand;
+
+  void add(const SliceContact& c) {
+    int at = count;
+    if (count == kMaxCandidates) {  // full: replace the worst if this one is better
+      at = 0;
+      for (int i = 1; i < count; ++i) at = cand[i].gap_m > cand[at].gap_m ? i : at;
+      if (cand[at].gap_m <= c.gap_m) return;
+    } else {
+      ++count;
+    }
+    cand[at] = c;
+    if (c.gap_m < gap_m || best == at) {
+      best = 0;
+      for (int i = 1; i < count; ++i) best = cand[i].gap_m < cand[best].gap_m ? i : best;
+      gap_m = cand[best].gap_m;
+    }
+  }
 };
 
 Vector3d circle_point(const Vector3d& axle, const Matrix3d& rot, double r, double offset,
@@ -143,13 +163,13 @@ void golden_refine(F gap_at, double lo, double hi, int iterations, SliceContact&
   if (d2 < best.gap_m) best.gap_m = d2, best.alpha_rad = a2;
 }
 
-// The lowest point of one slice: samples every arc_step over the lower half circle, centred on
+// The lowest points of one slice: samples every arc_step over the lower half circle, centred on
 // its world-lowest point, then a golden-section search around every sampled local minimum that
 // could be the lowest (a wheel against a rock has one on the rock and one on the ground). Refining
 // all candidates, not just the best sample, keeps the gap continuous as the contact moves from
 // one to the other, which Newton needs; the search makes it accurate to ~1e-8 m.
-SliceContact slice_contact(const SettleParams& p, const HeightGrid& terrain, const Vector3d& axle,
-                           const Matrix3d& rot, double r, double offset) {
+void slice_contacts(const SettleParams& p, const HeightGrid& terrain, const Vector3d& axle,
+                    const Matrix3d& rot, double r, double offset, WheelGap& out) {
   const double step = p.arc_step_deg * kDeg;
   const double alpha0 = std::atan2(-rot(2, 0), rot(2, 2));
   const int half = static_cast<int>(std::lround(90.0 / p.arc_step_deg)), n = 2 * half + 1;
@@ -163,16 +183,15 @@ SliceContact slice_contact(const SettleParams& p, const HeightGrid& terrain, con
   // A sample can undercut its neighbours by at most ~ the terrain's rise over one step; 2 cm is
   // far above that on 0.05 m grids and still skips most far-away minima.
   constexpr double kCandidateMargin = 0.02;
-  SliceContact best{std::numeric_limits<double>::infinity(), offset, alpha0};
   for (int k = 0; k < n; ++k) {
     const bool local_min = (k == 0 || d[k] <= d[k - 1]) && (k == n - 1 || d[k] <= d[k + 1]);
     if (!local_min || d[k] > dmin + kCandidateMargin) continue;
     const double a = alpha0 + (k - half) * step;
-    if (d[k] < best.gap_m) best.gap_m = d[k], best.alpha_rad = a;
+    SliceContact c{d[k], offset, a};
     golden_refine(gap_at, std::max(a - step, alpha0 - half * step),
-                  std::min(a + step, alpha0 + half * step), p.refine_iterations, best);
+                  std::min(a + step, alpha0 + half * step), p.refine_iterations, c);
+    out.add(c);
   }
-  return best;
 }
 
 // Vertical gap between one wheel (a cylinder, axis along body y) and the terrain: the minimum over
@@ -180,14 +199,12 @@ SliceContact slice_contact(const SettleParams& p, const HeightGrid& terrain, con
 WheelGap wheel_gap(const RoverGeometry& g, const SettleParams& p, const HeightGrid& terrain,
                    const Vector3d& axle, const Matrix3d& rot) {
   WheelGap out;
-  out.slices = p.width_samples;
   for (int j = 0; j < p.width_samples; ++j) {
     const double off =
         p.width_samples > 1
             ? g.wheel_width_m * (static_cast<double>(j) / (p.width_samples - 1) - 0.5)
             : 0.0;
-    out.slice[j] = slice_contact(p, terrain, axle, rot, g.wheel_radius_m, off);
-    if (out.slice[j].gap_m < out.gap_m) out.gap_m = out.slice[j].gap_m, out.best = j;
+    slice_contacts(p, terrain, axle, rot, g.wheel_radius_m, off, out);
   }
   return out;
 }
@@ -250,6 +267,31 @@ double belly_clearance(const RoverGeometry& g, const HeightGrid& terrain, const 
   return best;
 }
 
+double footprint_height_range(const RoverGeometry& g, const HeightGrid& terrain, double x_m,
+                              double y_m, double heading_rad) {
+  const double c = std::cos(heading_rad), sn = std::sin(heading_rad);
+  const double hl = g.wheel_radius_m, hw = 0.5 * g.wheel_width_m;
+  const double ex = std::fabs(c) * hl + std::fabs(sn) * hw,
+               ey = std::fabs(sn) * hl + std::fabs(c) * hw;
+  const double res = terrain.res_m();
+  const int ix0 = std::max(0, static_cast<int>(std::floor((x_m - ex - terrain.x0_m()) / res)));
+  const int ix1 =
+      std::min(terrain.nx() - 1, static_cast<int>(std::ceil((x_m + ex - terrain.x0_m()) / res)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor((y_m - ey - terrain.y0_m()) / res)));
+  const int iy1 =
+      std::min(terrain.ny() - 1, static_cast<int>(std::ceil((y_m + ey - terrain.y0_m()) / res)));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int iy = iy0; iy <= iy1; ++iy) {
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const double dx = terrain.cell_x_m(ix) - x_m, dy = terrain.cell_y_m(iy) - y_m;
+      if (std::fabs(c * dx + sn * dy) > hl || std::fabs(-sn * dx + c * dy) > hw) continue;
+      lo = std::min(lo, static_cast<double>(terrain.at(ix, iy)));
+      hi = std::max(hi, static_cast<double>(terrain.at(ix, iy)));
+    }
+  }
+  return hi >= lo ? hi - lo : 0.0;
+}
+
 // KINSOL objects, created once and reused for every settle.
 struct RoverSettler::Kinsol {
   SUNContext ctx = nullptr;
@@ -268,6 +310,7 @@ struct RoverSettler::Kinsol {
   std::array<double, kUnknowns> cached_u{};
   std::array<WheelGap, kWheels> cached_gaps;
 
+  void fresh_solver(const SettleParams& p);
   ~Kinsol() {
     if (mem) KINFree(&mem);
     if (ls) SUNLinSolFree(ls);
@@ -350,17 +393,18 @@ double linearised_gap(const RoverGeometry& g, const Pose2& pose, const double* u
   return pt.z() - gx * pt.x() - gy * pt.y();
 }
 
-// d(gap)/du of one wheel. Where two slices are nearly tied (a wheel almost parallel to the ground
-// across its width) the exact Jacobian jumps between them and Newton cycles; blending the slices'
-// rows with weights exp(-(gap_j - gap_min) / blend) gives a continuous Jacobian in the convex hull
-// of the two, with which the iteration settles onto the kink.
+// d(gap)/du of one wheel. Where two candidate contacts are nearly tied (the two edges of a wheel
+// almost parallel to the ground, or a wheel on the ground touching a step's edge) the exact
+// Jacobian jumps between them and Newton cycles; blending the candidates' rows with weights
+// exp(-(gap_j - gap_min) / blend) gives a continuous Jacobian in the convex hull of the two, with
+// which the iteration settles onto the kink.
 void wheel_jacobian_row(const RoverGeometry& g, const SettleParams& p, const HeightGrid& terrain,
                         const Pose2& pose, const double* u, int w, const WheelGap& wg,
                         double* row) {
   std::fill(row, row + kUnknowns, 0.0);
   double wsum = 0;
-  for (int j = 0; j < wg.slices; ++j) {
-    const SliceContact& c = wg.slice[j];
+  for (int j = 0; j < wg.count; ++j) {
+    const SliceContact& c = wg.cand[j];
     const double weight = std::exp(-(c.gap_m - wg.gap_m) / p.jacobian_blend_m);
     if (weight < 1e-9) continue;
     const SuspensionState q = from_vector(u);
@@ -423,22 +467,31 @@ RoverSettler::RoverSettler(const RoverGeometry& geometry, const SettleParams& pa
   k.u = check_ptr(N_VNew_Serial(kUnknowns, k.ctx), "N_VNew_Serial");
   k.scale = check_ptr(N_VNew_Serial(kUnknowns, k.ctx), "N_VNew_Serial");
   N_VConst(1.0, k.scale);  // unknowns are metres and radians, residuals metres: all O(1)
-  k.mem = check_ptr(KINCreate(k.ctx), "KINCreate");
-  check(KINSetErrHandlerFn(k.mem, record_error, &k.last_error), "KINSetErrHandlerFn");
-  check(KINInit(k.mem, residual, k.u), "KINInit");
-  check(KINSetUserData(k.mem, &k), "KINSetUserData");
-  k.jac = check_ptr(SUNDenseMatrix(kUnknowns, kUnknowns, k.ctx), "SUNDenseMatrix");
-  k.ls = check_ptr(SUNLinSol_Dense(k.u, k.jac, k.ctx), "SUNLinSol_Dense");
-  check(KINSetLinearSolver(k.mem, k.ls, k.jac), "KINSetLinearSolver");
-  check(KINSetJacFn(k.mem, jacobian), "KINSetJacFn");
-  check(KINSetFuncNormTol(k.mem, 0.1 * params_.residual_tol_m), "KINSetFuncNormTol");
-  check(KINSetScaledStepTol(k.mem, 1e-13), "KINSetScaledStepTol");
-  check(KINSetMaxSetupCalls(k.mem, 1), "KINSetMaxSetupCalls");  // fresh Jacobian every step
-  check(KINSetNumMaxIters(k.mem, params_.max_iterations), "KINSetNumMaxIters");
+  k.fresh_solver(params_);
+}
+
+// Every solve starts from new KINSOL memory, so that a result can depend on nothing but the pose
+// and the terrain, whatever was solved before (cheap next to the solve itself).
+void RoverSettler::Kinsol::fresh_solver(const SettleParams& p) {
+  if (mem) KINFree(&mem);
+  if (ls) SUNLinSolFree(ls), ls = nullptr;
+  if (jac) SUNMatDestroy(jac), jac = nullptr;
+  mem = check_ptr(KINCreate(ctx), "KINCreate");
+  check(KINSetErrHandlerFn(mem, record_error, &last_error), "KINSetErrHandlerFn");
+  check(KINInit(mem, residual, u), "KINInit");
+  check(KINSetUserData(mem, this), "KINSetUserData");
+  jac = check_ptr(SUNDenseMatrix(kUnknowns, kUnknowns, ctx), "SUNDenseMatrix");
+  ls = check_ptr(SUNLinSol_Dense(u, jac, ctx), "SUNLinSol_Dense");
+  check(KINSetLinearSolver(mem, ls, jac), "KINSetLinearSolver");
+  check(KINSetJacFn(mem, jacobian), "KINSetJacFn");
+  check(KINSetFuncNormTol(mem, 0.1 * p.residual_tol_m), "KINSetFuncNormTol");
+  check(KINSetScaledStepTol(mem, 1e-13), "KINSetScaledStepTol");
+  check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // fresh Jacobian every step
+  check(KINSetNumMaxIters(mem, p.max_iterations), "KINSetNumMaxIters");
   // One Newton step moves the body at most ~0.5 m / 0.5 rad: keeps it from leaping to a root
   // with the links wound round several times.
-  check(KINSetMaxNewtonStep(k.mem, 0.5), "KINSetMaxNewtonStep");
-  check(KINSetPrintLevel(k.mem, 0), "KINSetPrintLevel");
+  check(KINSetMaxNewtonStep(mem, 0.5), "KINSetMaxNewtonStep");
+  check(KINSetPrintLevel(mem, 0), "KINSetPrintLevel");
 }
 
 RoverSettler::~RoverSettler() = default;
@@ -500,6 +553,7 @@ SettledState RoverSettler::settle(const HeightGrid& terrain, const Pose2& pose) 
 
 SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& pose, int attempt) {
   Kinsol& k = *kin_;
+  k.fresh_solver(params_);
   k.self = this, k.terrain = &terrain, k.pose = pose, k.last_error.clear();
   k.cached = false;
   double* u = N_VGetArrayPointer(k.u);
@@ -526,11 +580,13 @@ SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& po
   int worst_wheel = 0;
   for (int w = 0; w < kWheels; ++w) {
     const WheelGap wg = wheel_gap(geometry_, params_, terrain, v(axles[w]), rot);
-    const SliceContact& c = wg.slice[wg.best];
+    const SliceContact& c = wg.cand[wg.best];
     out.axle_m[w] = axles[w], out.gap_m[w] = wg.gap_m;
     out.contact_m[w] =
         v3(circle_point(v(axles[w]), rot, geometry_.wheel_radius_m, c.offset_m, c.alpha_rad));
     out.in_contact[w] = std::fabs(wg.gap_m) <= params_.contact_tol_m;
+    out.wheel_drop_m[w] =
+        footprint_height_range(geometry_, terrain, axles[w].x, axles[w].y, pose.heading_rad);
     if (std::fabs(wg.gap_m) > worst) worst = std::fabs(wg.gap_m), worst_wheel = w;
   }
   if (!(worst <= params_.residual_tol_m)) {

@@ -25,8 +25,8 @@ struct Pose2 {
 struct SettleParams {
   int width_samples = 7;  // slices across each wheel's width (0.33 m / 7 ~ one 0.05 m cell), <= 15
   double arc_step_deg = 5.0;       // coarse sampling of each slice's lower half circle, >= 0.5
-  int refine_iterations = 30;      // golden-section steps between the best samples' neighbours
-  double jacobian_blend_m = 5e-4;  // slices within ~this of a wheel's min share its Jacobian row
+  int refine_iterations = 30;      // golden-section steps around each candidate sample
+  double jacobian_blend_m = 5e-4;  // contacts within ~this of a wheel's min share its Jacobian row
   double residual_tol_m = 1e-7;    // max |wheel gap| accepted as "resting on the terrain"
   double contact_tol_m = 1e-4;     // gap below which a wheel is reported in contact
   int max_iterations = 60;         // Newton iterations
@@ -54,6 +54,9 @@ struct SettledState {
   std::array<Vec3, kWheels> contact_m{};  // lowest-gap point of each wheel, world frame
   std::array<double, kWheels> gap_m{};    // wheel-terrain vertical gap (0 when resting)
   std::array<bool, kWheels> in_contact{};
+  // Terrain height range (max - min cell) under each wheel's footprint, 2r long x width wide
+  // around the axle: the settled counterpart of ACE's wheel-drop bound (FACTS §2.6).
+  std::array<double, kWheels> wheel_drop_m{};
   int iterations = 0;
 };
 
@@ -91,5 +94,9 @@ std::array<Vec3, kWheels> axle_positions(const RoverGeometry& g, const Pose2& po
 // pan's height above that point, measured along body z.
 double belly_clearance(const RoverGeometry& g, const HeightGrid& terrain, const Pose2& pose,
                        const SuspensionState& s);
+// Max - min terrain cell height under a wheel footprint centred at (x, y), its length (2 r) along
+// `heading_rad` and its width across.
+double footprint_height_range(const RoverGeometry& g, const HeightGrid& terrain, double x_m,
+                              double y_m, double heading_rad);
 
 }  // namespace rp::ground

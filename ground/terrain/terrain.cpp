@@ -304,9 +304,6 @@ HeightGrid make_grid(const TerrainExtent& e) {
 RandomTerrain make_random_terrain(const RandomTerrainParams& p, const TerrainExtent& extent) {
   RandomTerrain t{make_grid(extent), {}};
   HeightGrid& g = t.grid;
-  fill_plane(g, p.slope_deg, p.aspect_deg);
-  add_roughness(p, g);
-  const HeightGrid base = g;
   // Rocks centred up to dmax/2 outside the grid still reach into it.
   const double half = 0.5 * g.res_m(), margin = 0.5 * p.d_max_m;
   const double x0 = g.x0_m() - half, x1 = g.x_max_m() + half;
@@ -314,10 +311,13 @@ RandomTerrain make_random_terrain(const RandomTerrainParams& p, const TerrainExt
   const double expected = CfaModel{p.cfa}.rocks_per_m2(p.d_min_m, p.d_max_m) *
                           (x1 - x0 + 2 * margin) * (y1 - y0 + 2 * margin);
   if (expected > kMaxRocks) {
-    throw TerrainSpecError("terrain spec random:cfa=" + num(p.cfa) + ",...: about " +
-                           num(expected) + " rocks on this extent, more than " + num(kMaxRocks) +
-                           " (raise dmin or shrink the extent)");
+    throw TerrainSpecError("terrain extent: cfa " + num(p.cfa) + " with dmin " + num(p.d_min_m) +
+                           " m would draw about " + num(expected) + " rocks here, more than " +
+                           num(kMaxRocks) + " (raise dmin or shrink the extent)");
   }
+  fill_plane(g, p.slope_deg, p.aspect_deg);
+  add_roughness(p, g);
+  const HeightGrid base = g;
   for (const Rock& r : place_rocks(p, x0 - margin, x1 + margin, y0 - margin, y1 + margin)) {
     stamp_rock(r, base, g);
     if (r.x_m >= x0 && r.x_m < x1 && r.y_m >= y0 && r.y_m < y1) t.rocks.push_back(r);

@@ -38,7 +38,7 @@ endif()
 
 # ---- the corpus: compared with qemu-ppc -cpu 750 ---------------------------------------------
 set(RP_QEMU_CORPUS int_edge cr_xer fp_arith printf_doubles strings malloc_heavy setjmp_longjmp
-    asm_misc bench_integer bench_fp)
+    asm_misc self_modifying segfault random_ops bench_integer bench_fp)
 set(RP_QEMU_CORPUS_CXX cpp_exceptions cpp_virtual stl_containers eigen_small)
 foreach(name ${RP_QEMU_CORPUS})
   rp_guest(${name} ${RP_HERE}/programs/${name}.c)
@@ -48,6 +48,8 @@ foreach(name ${RP_QEMU_CORPUS_CXX})
 endforeach()
 rp_guest(trig ${RP_HERE}/programs/trig.c)
 rp_guest(clock_enosys ${RP_HERE}/programs/clock_enosys.c)  # emulated time: not comparable with qemu
+rp_guest(auxv_clock ${RP_HERE}/programs/auxv_clock.c)      # the 750 kernel's auxv, emulated time
+rp_guest(stdin_echo ${RP_HERE}/programs/stdin_echo.c)
 rp_guest(unimplemented ${RP_HERE}/programs/unimplemented.c)
 rp_guest(micro ${RP_HERE}/micro/micro.c)
 add_custom_target(differential_guests ALL DEPENDS ${RP_GUESTS})
@@ -76,10 +78,22 @@ add_test(NAME emu.rejects_missing_program
 add_test(NAME emu.rejects_unknown_profile
          COMMAND ${RP_HERE}/expect_failure.sh 2 "timing profile 'nosuch'"
                  ${RP_CLI} emu --profile nosuch ${RP_GUEST_DIR}/int_edge)
+add_test(NAME emu.segfault_is_reported
+         COMMAND ${RP_HERE}/expect_failure.sh 139
+                 "segmentation fault: guest address 0x00000000|in store_through"
+                 ${RP_CLI} emu ${RP_GUEST_DIR}/segfault)
 add_test(NAME emu.unimplemented_instruction_stops
          COMMAND ${RP_HERE}/expect_failure.sh 3
                  "unimplemented instruction at 0x|word 0xfc20102c|fsqrt f1, f2|in square_root_the_hard_way"
                  ${RP_CLI} emu ${RP_GUEST_DIR}/unimplemented)
+
+# ---- what the process sees: auxv, PVR, time base, clocks ------------------------------------
+add_test(NAME emu.auxv_pvr_timebase_clocks
+         COMMAND ${RP_HERE}/expect_output.sh ${RP_CLI} ${RP_HERE}/programs/auxv_clock.expected
+                 ${RP_GUEST_DIR}/auxv_clock)
+
+add_test(NAME emu.stdio_and_exit_status_pass_through
+         COMMAND ${RP_HERE}/stdio_passthrough.sh ${RP_CLI} ${RP_GUEST_DIR}/stdin_echo)
 
 # ---- stats, trace, determinism ---------------------------------------------------------------
 add_test(NAME emu.stats_and_trace COMMAND ${RP_HERE}/stats_keys.sh ${RP_CLI} ${RP_GUEST_DIR}/int_edge)
@@ -154,6 +168,6 @@ if(TARGET flight-cycle OR EXISTS ${RP_PPC_DIR}/flight/app/flight-cycle)
   if(RP_HOST_FLIGHT_CYCLE)
     add_test(NAME flight.emu.cycle_matches_host
              COMMAND ${RP_HERE}/flight_cycle.sh ${RP_CLI} ${RP_PLAN_CLI} ${RP_HOST_FLIGHT_CYCLE}
-                     ${RP_PPC_DIR}/flight/app/flight-cycle)
+                     ${RP_PPC_DIR}/flight/app/flight-cycle ${QEMU_PPC})
   endif()
 endif()

@@ -10,9 +10,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$cli" emu "$prog" "$@" >"$tmp/emu.out" 2>"$tmp/emu.err"
 emu_rc=$?
+# The references run with an empty environment, as `roverpil emu` gives its guest one: glibc's
+# start-up reads the environment, so the two runs would otherwise execute different code.
 case "$kind" in
-  qemu) "$ref" -cpu 750 "$prog" "$@" >"$tmp/ref.out" 2>"$tmp/ref.err" ;;
-  host) "$ref" "$@" >"$tmp/ref.out" 2>"$tmp/ref.err" ;;
+  qemu) env -i "$ref" -cpu 750 "$prog" "$@" >"$tmp/ref.out" 2>"$tmp/ref.err" ;;
+  host) env -i "$ref" "$@" >"$tmp/ref.out" 2>"$tmp/ref.err" ;;
   *) echo "compare.sh: unknown reference kind $kind" >&2; exit 2 ;;
 esac
 ref_rc=$?

@@ -14,13 +14,17 @@ int main(void) {
   __asm__ volatile(
       "lwarx %0,0,%3\n\taddi %0,%0,1\n\tstwcx. %0,0,%3\n\tmfcr %1\n\t"
       "stwcx. %0,0,%3\n\tmfcr %2"
-      : "=&r"(old), "=&r"(ok1), "=&r"(ok2) : "r"(&mem[0]) : "cr0", "memory");
+      : "=&r"(old), "=&r"(ok1), "=&r"(ok2)
+      : "r"(&mem[0])
+      : "cr0", "memory");
   printf("lwarx/stwcx. %u cr0 %x then %x mem %u\n", old, ok1 >> 28, ok2 >> 28, mem[0]);
 
   // Byte-reversed.
   uint32_t w = 0x11223344, lw, lh;
   __asm__ volatile("stwbrx %2,0,%3\n\tlwbrx %0,0,%3\n\tlhbrx %1,0,%3"
-                   : "=&r"(lw), "=&r"(lh) : "r"(w), "r"(&mem[1]) : "memory");
+                   : "=&r"(lw), "=&r"(lh)
+                   : "r"(w), "r"(&mem[1])
+                   : "memory");
   printf("brx mem=%08x lwbrx=%08x lhbrx=%08x\n", mem[1], lw, lh);
 
   // lswi / stswi: 7 bytes through r5..r6.
@@ -28,14 +32,18 @@ int main(void) {
   char dst[16] = {0};
   uint32_t r5, r6;
   __asm__ volatile("lswi 5,%2,7\n\tmr %0,5\n\tmr %1,6\n\tstswi 5,%3,7"
-                   : "=&r"(r5), "=&r"(r6) : "b"(src), "b"(dst) : "r5", "r6", "memory");
+                   : "=&r"(r5), "=&r"(r6)
+                   : "b"(src), "b"(dst)
+                   : "r5", "r6", "memory");
   printf("lswi %08x %08x stswi '%s'\n", r5, r6, dst);
 
   // lswx / stswx with the count in XER.
   char dst2[16] = {0};
   uint32_t n = 10;
   __asm__ volatile("mtxer %0\n\tlswx 5,0,%1\n\tstswx 5,0,%2"
-                   : : "r"(n), "r"(src), "r"(dst2) : "r5", "r6", "r7", "xer", "memory");
+                   :
+                   : "r"(n), "r"(src), "r"(dst2)
+                   : "r5", "r6", "r7", "xer", "memory");
   printf("lswx/stswx '%s'\n", dst2);
 
   // stmw / lmw of r29..r31.
@@ -46,7 +54,9 @@ int main(void) {
       "li 29,0\n\tli 30,0\n\tli 31,0\n\tlmw 29,0(%0)\n\t"
       "stw 29,0(%1)\n\tstw 30,4(%1)\n\tstw 31,8(%1)\n\t"
       "mr 29,10\n\tmr 30,11\n\tmr 31,12"
-      : : "b"(&mem[8]), "b"(out) : "r10", "r11", "r12", "memory");
+      :
+      : "b"(&mem[8]), "b"(out)
+      : "r10", "r11", "r12", "memory");
   printf("stmw/lmw %u %u %u mem %u %u %u\n", out[0], out[1], out[2], mem[8], mem[9], mem[10]);
 
   // dcbz zeroes the whole 32-byte line.
@@ -62,8 +72,9 @@ int main(void) {
       "lis %0,0xE000\n\tmtxer %0\n\tmcrxr 3\n\tmfcr %0\n\tmfxer %2\n\t"
       "lis %1,0x1234\n\tori %1,%1,0x5678\n\tmtcrf 0x5A,%1\n\tcreqv 0,1,2\n\tcrandc 5,6,7\n\t"
       "crorc 9,10,11\n\tcrnor 13,14,15\n\tmcrf 7,0\n\tmfcr %1"
-      : "=&r"(cr1), "=&r"(cr2), "=&r"(xer) : : "cr0", "cr1", "cr2", "cr3", "cr4", "cr5", "cr6",
-        "cr7", "xer");
+      : "=&r"(cr1), "=&r"(cr2), "=&r"(xer)
+      :
+      : "cr0", "cr1", "cr2", "cr3", "cr4", "cr5", "cr6", "cr7", "xer");
   printf("mcrxr cr=%08x xer=%08x mtcrf/crlogic cr=%08x\n", cr1 & 0x000F0000, xer, cr2);
 
   // mftb moves forward; mfpvr says 750 (kernel-emulated on real hardware).

@@ -45,7 +45,8 @@ int main(void) {
         C[i][j] = acc + r;
       }
   double e = 0;
-  for (int i = 0; i < kBodies; ++i) e += m[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+  for (int i = 0; i < kBodies; ++i)
+    e += m[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
   printf("energy %.12e x0 %.12f c %.3f %.3f\n", e, x[0][0], C[3][5], C[63][63]);
   return 0;
 }

@@ -9,7 +9,10 @@ static int live_guards = 0;
 struct Guard {
   int id;
   explicit Guard(int i) : id(i) { ++live_guards; }
-  ~Guard() { --live_guards; std::printf("~Guard %d\n", id); }
+  ~Guard() {
+    --live_guards;
+    std::printf("~Guard %d\n", id);
+  }
 };
 
 struct Custom : std::runtime_error {
@@ -21,11 +24,16 @@ static int thrower(int depth, int kind) {
   Guard g(depth);
   if (depth == 0) {
     switch (kind) {
-      case 0: throw std::out_of_range("index 7");
-      case 1: throw Custom("custom failure", 42);
-      case 2: throw 17;
-      case 3: throw std::string("a string");
-      default: return std::vector<int>(3).at(5);
+      case 0:
+        throw std::out_of_range("index 7");
+      case 1:
+        throw Custom("custom failure", 42);
+      case 2:
+        throw 17;
+      case 3:
+        throw std::string("a string");
+      default:
+        return std::vector<int>(3).at(5);
     }
   }
   return thrower(depth - 1, kind) + 1;

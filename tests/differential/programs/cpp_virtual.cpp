@@ -26,14 +26,23 @@ struct Circle : Shape {
   explicit Circle(double x) : r(x) {}
   double area() const override { return 3.14159265358979 * r * r; }
 };
-struct Named { virtual ~Named() = default; virtual int tag() const { return 1; } };
+struct Named {
+  virtual ~Named() = default;
+  virtual int tag() const { return 1; }
+};
 struct Both : Circle, Named {
   Both() : Circle(0.5) {}
   int tag() const override { return 2; }
   const char* name() const override { return "both"; }
 };
-struct VBase { int v = 10; virtual int get() const { return v; } virtual ~VBase() = default; };
-struct VLeft : virtual VBase { int get() const override { return v + 1; } };
+struct VBase {
+  int v = 10;
+  virtual int get() const { return v; }
+  virtual ~VBase() = default;
+};
+struct VLeft : virtual VBase {
+  int get() const override { return v + 1; }
+};
 struct VRight : virtual VBase {};
 struct Diamond : VLeft, VRight {};
 
@@ -41,10 +50,18 @@ int main() {
   std::vector<std::unique_ptr<Shape>> shapes;
   for (int i = 0; i < 12; ++i) {
     switch (i % 4) {
-      case 0: shapes.push_back(std::make_unique<Rect>(i, i + 1)); break;
-      case 1: shapes.push_back(std::make_unique<Square>(i)); break;
-      case 2: shapes.push_back(std::make_unique<Circle>(i * 0.5)); break;
-      default: shapes.push_back(std::make_unique<Both>()); break;
+      case 0:
+        shapes.push_back(std::make_unique<Rect>(i, i + 1));
+        break;
+      case 1:
+        shapes.push_back(std::make_unique<Square>(i));
+        break;
+      case 2:
+        shapes.push_back(std::make_unique<Circle>(i * 0.5));
+        break;
+      default:
+        shapes.push_back(std::make_unique<Both>());
+        break;
     }
   }
   double total = 0;
@@ -59,8 +76,7 @@ int main() {
   VBase* vb = &d;
   std::printf("diamond %d\n", vb->get());
   std::vector<std::function<int(int)>> fs = {[](int x) { return x * 2; },
-                                             [k = 5](int x) { return x + k; },
-                                             std::negate<int>()};
+                                             [k = 5](int x) { return x + k; }, std::negate<int>()};
   int acc = 1;
   for (int round = 0; round < 10; ++round)
     for (auto& f : fs) acc = f(acc) % 100003;

@@ -15,8 +15,8 @@ int main() {
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(12, -1.0, 1.0);
   const Eigen::VectorXd x = a.partialPivLu().solve(b);
   const Eigen::VectorXd y = a.llt().solve(b);
-  std::printf("lu residual %.3e llt-lu %.3e x0 %.15g x11 %.15g\n", (a * x - b).norm(), (x - y).norm(),
-              x(0), x(11));
+  std::printf("lu residual %.3e llt-lu %.3e x0 %.15g x11 %.15g\n", (a * x - b).norm(),
+              (x - y).norm(), x(0), x(11));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
   std::printf("eigen min %.12g max %.12g\n", eig.eigenvalues()(0), eig.eigenvalues()(11));
   Eigen::Matrix<double, 20, 3> pts;
@@ -25,7 +25,8 @@ int main() {
   const Eigen::Matrix3d cov = (pts.rowwise() - mean).transpose() * (pts.rowwise() - mean) / 19.0;
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU);
   std::printf("plane normal %.10f %.10f %.10f sv %.10g\n", std::abs(svd.matrixU()(0, 2)),
-              std::abs(svd.matrixU()(1, 2)), std::abs(svd.matrixU()(2, 2)), svd.singularValues()(2));
+              std::abs(svd.matrixU()(1, 2)), std::abs(svd.matrixU()(2, 2)),
+              svd.singularValues()(2));
   const Eigen::Quaterniond qa = Eigen::Quaterniond(0.8, 0.0, 0.0, 0.6).normalized();
   const Eigen::Quaterniond qb = Eigen::Quaterniond(0.7, -0.7, 0.1, 0.0).normalized();
   const Eigen::Quaterniond qs = (qa * qb.conjugate()).normalized();

@@ -8,14 +8,46 @@
 #include <stdio.h>
 #include <string.h>
 
-static uint64_t bits(double d) { uint64_t b; memcpy(&b, &d, 8); return b; }
-static uint32_t fbits(float f) { uint32_t b; memcpy(&b, &f, 4); return b; }
-static double from_bits(uint64_t b) { double d; memcpy(&d, &b, 8); return d; }
+static uint64_t bits(double d) {
+  uint64_t b;
+  memcpy(&b, &d, 8);
+  return b;
+}
+static uint32_t fbits(float f) {
+  uint32_t b;
+  memcpy(&b, &f, 4);
+  return b;
+}
+static double from_bits(uint64_t b) {
+  double d;
+  memcpy(&d, &b, 8);
+  return d;
+}
 
-static volatile double kD[] = {0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3.0, 2.5, -2.5, 3.5, 1e308,
-                               -1e308, 4.9e-324, 2.2250738585072014e-308, 1e-310, 123456789.123,
-                               2147483647.5, -2147483648.6, 4294967296.0, INFINITY, -INFINITY,
-                               NAN, 16777217.0, 0.5, 1.5};
+static volatile double kD[] = {0.0,
+                               -0.0,
+                               1.0,
+                               -1.0,
+                               0.1,
+                               1.0 / 3.0,
+                               2.5,
+                               -2.5,
+                               3.5,
+                               1e308,
+                               -1e308,
+                               4.9e-324,
+                               2.2250738585072014e-308,
+                               1e-310,
+                               123456789.123,
+                               2147483647.5,
+                               -2147483648.6,
+                               4294967296.0,
+                               INFINITY,
+                               -INFINITY,
+                               NAN,
+                               16777217.0,
+                               0.5,
+                               1.5};
 #define ND (sizeof kD / sizeof kD[0])
 
 static void flags(const char* what) {
@@ -32,13 +64,41 @@ static uint32_t fpscr(void) {
   return (uint32_t)bits(d);
 }
 
-static double asm_fmadd(double a, double c, double b) { double r; __asm__("fmadd %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b)); return r; }
-static double asm_fnmsub(double a, double c, double b) { double r; __asm__("fnmsub %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b)); return r; }
-static double asm_fmadds(double a, double c, double b) { double r; __asm__("fmadds %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b)); return r; }
-static double asm_fsel(double a, double c, double b) { double r; __asm__("fsel %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b)); return r; }
-static double asm_fctiw(double b) { double r; __asm__("fctiw %0,%1" : "=f"(r) : "f"(b)); return r; }
-static double asm_fctiwz(double b) { double r; __asm__("fctiwz %0,%1" : "=f"(r) : "f"(b)); return r; }
-static double asm_frsp(double b) { double r; __asm__("frsp %0,%1" : "=f"(r) : "f"(b)); return r; }
+static double asm_fmadd(double a, double c, double b) {
+  double r;
+  __asm__("fmadd %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b));
+  return r;
+}
+static double asm_fnmsub(double a, double c, double b) {
+  double r;
+  __asm__("fnmsub %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b));
+  return r;
+}
+static double asm_fmadds(double a, double c, double b) {
+  double r;
+  __asm__("fmadds %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b));
+  return r;
+}
+static double asm_fsel(double a, double c, double b) {
+  double r;
+  __asm__("fsel %0,%1,%2,%3" : "=f"(r) : "f"(a), "f"(c), "f"(b));
+  return r;
+}
+static double asm_fctiw(double b) {
+  double r;
+  __asm__("fctiw %0,%1" : "=f"(r) : "f"(b));
+  return r;
+}
+static double asm_fctiwz(double b) {
+  double r;
+  __asm__("fctiwz %0,%1" : "=f"(r) : "f"(b));
+  return r;
+}
+static double asm_frsp(double b) {
+  double r;
+  __asm__("frsp %0,%1" : "=f"(r) : "f"(b));
+  return r;
+}
 
 static void arithmetic(void) {
   for (unsigned i = 0; i < ND; ++i) {
@@ -72,7 +132,8 @@ static void conversions(void) {
            (fabs(d) < 9e18) ? (long long)d : 0LL);
     flags("conv");
   }
-  for (long long v = -5; v <= 5; ++v) printf("%g %g ", (double)(v * 1234567891234LL), (double)(unsigned long long)(v * 977));
+  for (long long v = -5; v <= 5; ++v)
+    printf("%g %g ", (double)(v * 1234567891234LL), (double)(unsigned long long)(v * 977));
   printf("\n");
 }
 
@@ -83,13 +144,13 @@ static void rounding(void) {
     fesetround(modes[m]);
     volatile double one = 1.0, three = 3.0, big = 1e308;
     volatile float fone = 1.0f, fthree = 3.0f;
-    printf("%s: fegetround=%d 1/3=%016llx -1/3=%016llx 1f/3f=%08x big*10=%016llx rint(2.5)=%g "
-           "rint(-2.5)=%g nearbyint(3.5)=%g lrint(-1.5)=%ld fctiw(2.5)=%d sqrt2=%016llx\n",
-           names[m], fegetround() == modes[m], (unsigned long long)bits(one / three),
-           (unsigned long long)bits(-one / three), fbits(fone / fthree),
-           (unsigned long long)bits(big * 10), rint(2.5), rint(-2.5), nearbyint(3.5),
-           lrint(-1.5), (int)(uint32_t)bits(asm_fctiw(2.5)),
-           (unsigned long long)bits(sqrt(2.0)));
+    printf(
+        "%s: fegetround=%d 1/3=%016llx -1/3=%016llx 1f/3f=%08x big*10=%016llx rint(2.5)=%g "
+        "rint(-2.5)=%g nearbyint(3.5)=%g lrint(-1.5)=%ld fctiw(2.5)=%d sqrt2=%016llx\n",
+        names[m], fegetround() == modes[m], (unsigned long long)bits(one / three),
+        (unsigned long long)bits(-one / three), fbits(fone / fthree),
+        (unsigned long long)bits(big * 10), rint(2.5), rint(-2.5), nearbyint(3.5), lrint(-1.5),
+        (int)(uint32_t)bits(asm_fctiw(2.5)), (unsigned long long)bits(sqrt(2.0)));
     printf("  fpscr=%08x\n", fpscr() & 0xFFF800FF);
     feclearexcept(FE_ALL_EXCEPT);
   }
@@ -101,24 +162,38 @@ static void special(void) {
   const uint64_t snan_bits = 0x7FF4000000000000ull;
   volatile double snan = from_bits(snan_bits);
   feclearexcept(FE_ALL_EXCEPT);
-  printf("0/0 %016llx\n", (unsigned long long)bits(zero / zero)); flags("0/0");
-  printf("inf-inf %016llx\n", (unsigned long long)bits(inf - inf)); flags("inf-inf");
-  printf("inf*0 %016llx\n", (unsigned long long)bits(inf * zero)); flags("inf*0");
-  printf("inf/inf %016llx\n", (unsigned long long)bits(inf / inf)); flags("inf/inf");
-  printf("1/0 %016llx\n", (unsigned long long)bits(1.0 / zero)); flags("1/0");
-  printf("nan+1 %016llx\n", (unsigned long long)bits(nan + 1.0)); flags("nan+1");
-  printf("snan+1 %016llx\n", (unsigned long long)bits(snan + 1.0)); flags("snan+1");
-  printf("1+snan %016llx\n", (unsigned long long)bits(1.0 + snan)); flags("1+snan");
-  printf("-nan %016llx\n", (unsigned long long)bits(-nan)); flags("-nan");
-  printf("tiny/2 %016llx\n", (unsigned long long)bits(tiny / 2)); flags("tiny/2");
-  printf("tiny*0.75 %016llx\n", (unsigned long long)bits(tiny * 0.75)); flags("tiny*.75");
-  printf("denorm float %08x\n", fbits((float)1e-40)); flags("denorm float");
-  printf("max*2 %016llx\n", (unsigned long long)bits(DBL_MAX * 2)); flags("max*2");
-  printf("nan<1 %d nan==nan %d inf>max %d isnan %d isinf %d signbit(-0) %d\n", nan < 1.0,
-         nan == nan, inf > DBL_MAX, isnan(nan), isinf(-inf), signbit(-zero));
+  printf("0/0 %016llx\n", (unsigned long long)bits(zero / zero));
+  flags("0/0");
+  printf("inf-inf %016llx\n", (unsigned long long)bits(inf - inf));
+  flags("inf-inf");
+  printf("inf*0 %016llx\n", (unsigned long long)bits(inf * zero));
+  flags("inf*0");
+  printf("inf/inf %016llx\n", (unsigned long long)bits(inf / inf));
+  flags("inf/inf");
+  printf("1/0 %016llx\n", (unsigned long long)bits(1.0 / zero));
+  flags("1/0");
+  printf("nan+1 %016llx\n", (unsigned long long)bits(nan + 1.0));
+  flags("nan+1");
+  printf("snan+1 %016llx\n", (unsigned long long)bits(snan + 1.0));
+  flags("snan+1");
+  printf("1+snan %016llx\n", (unsigned long long)bits(1.0 + snan));
+  flags("1+snan");
+  printf("-nan %016llx\n", (unsigned long long)bits(-nan));
+  flags("-nan");
+  printf("tiny/2 %016llx\n", (unsigned long long)bits(tiny / 2));
+  flags("tiny/2");
+  printf("tiny*0.75 %016llx\n", (unsigned long long)bits(tiny * 0.75));
+  flags("tiny*.75");
+  printf("denorm float %08x\n", fbits((float)1e-40));
+  flags("denorm float");
+  printf("max*2 %016llx\n", (unsigned long long)bits(DBL_MAX * 2));
+  flags("max*2");
+  printf("nan<1 %d nan==nan %d inf>max %d isnan %d isinf %d signbit(-0) %d\n",
+         nan<1.0, nan == nan, inf> DBL_MAX, isnan(nan), isinf(-inf), signbit(-zero));
   flags("compare");
   printf("fmod %g %g floor %g ceil %g trunc %g round %g sqrt %.17g %.17g\n", fmod(10.5, 3.0),
-         fmod(-7.0, 2.5), floor(-2.5), ceil(-2.5), trunc(-2.7), round(2.5), sqrt(3.0), sqrt(1e-300));
+         fmod(-7.0, 2.5), floor(-2.5), ceil(-2.5), trunc(-2.7), round(2.5), sqrt(3.0),
+         sqrt(1e-300));
   flags("libm");
   printf("frexp/ldexp %g %g hypot %.17g copysign %g\n", ldexp(0.75, 10), ldexp(1.0, -1074),
          hypot(3e200, 4e200), copysign(3.0, -0.0));
@@ -127,14 +202,24 @@ static void special(void) {
 
 // Record forms put FPSCR[FX, FEX, VX, OX] in CR1.
 static void record_forms(void) {
-  const double cases[][2] = {{1.0, 2.0}, {1e308, 1e308}, {INFINITY, -INFINITY}, {1.0, 3.0}, {0.0, 0.0}};
+  const double cases[][2] = {
+      {1.0, 2.0}, {1e308, 1e308}, {INFINITY, -INFINITY}, {1.0, 3.0}, {0.0, 0.0}};
   for (unsigned i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     double r1, r2, r3;
     uint32_t cr1, cr2, cr3;
     feclearexcept(FE_ALL_EXCEPT);
-    __asm__ volatile("fadd. %0,%3,%4\n\tmfcr %1" : "=f"(r1), "=r"(cr1) : "f"(r1), "f"(cases[i][0]), "f"(cases[i][1]) : "cr1");
-    __asm__ volatile("fmul. %0,%3,%4\n\tmfcr %1" : "=f"(r2), "=r"(cr2) : "f"(r2), "f"(cases[i][0]), "f"(cases[i][1]) : "cr1");
-    __asm__ volatile("fdivs. %0,%3,%4\n\tmfcr %1" : "=f"(r3), "=r"(cr3) : "f"(r3), "f"(cases[i][0]), "f"(cases[i][1]) : "cr1");
+    __asm__ volatile("fadd. %0,%3,%4\n\tmfcr %1"
+                     : "=f"(r1), "=r"(cr1)
+                     : "f"(r1), "f"(cases[i][0]), "f"(cases[i][1])
+                     : "cr1");
+    __asm__ volatile("fmul. %0,%3,%4\n\tmfcr %1"
+                     : "=f"(r2), "=r"(cr2)
+                     : "f"(r2), "f"(cases[i][0]), "f"(cases[i][1])
+                     : "cr1");
+    __asm__ volatile("fdivs. %0,%3,%4\n\tmfcr %1"
+                     : "=f"(r3), "=r"(cr3)
+                     : "f"(r3), "f"(cases[i][0]), "f"(cases[i][1])
+                     : "cr1");
     printf("record %u: %016llx cr1=%x %016llx cr1=%x %016llx cr1=%x fpscr=%08x\n", i,
            (unsigned long long)bits(r1), (cr1 >> 24) & 0xF, (unsigned long long)bits(r2),
            (cr2 >> 24) & 0xF, (unsigned long long)bits(r3), (cr3 >> 24) & 0xF,

@@ -36,7 +36,10 @@ int main() {
     words[key.str()] += i;
     names[i % 777] = key.str();
     reals.insert(i / 7.0);
-    if (i % 2) dq.push_front(i); else dq.push_back(i);
+    if (i % 2)
+      dq.push_front(i);
+    else
+      dq.push_back(i);
     lst.push_back(i % 13);
   }
   lst.sort();
@@ -46,8 +49,8 @@ int main() {
   std::cout << "unordered " << names.size() << ' ' << names[5] << ' ' << names.count(800) << '\n';
   std::cout << "set " << reals.size() << ' ' << std::setprecision(10) << *reals.lower_bound(100.0)
             << '\n';
-  std::cout << "deque " << dq.front() << ' ' << dq.back() << ' ' << dq[1500] << " list " << lst.size()
-            << '\n';
+  std::cout << "deque " << dq.front() << ' ' << dq.back() << ' ' << dq[1500] << " list "
+            << lst.size() << '\n';
   std::string s = "The RAD750 flies on Mars";
   std::reverse(s.begin(), s.end());
   std::transform(s.begin(), s.end(), s.begin(), [](char c) { return c == ' ' ? '_' : c; });

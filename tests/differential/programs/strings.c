@@ -30,7 +30,9 @@ int main(void) {
       memset(dst + off, (int)len, len);
       const uint32_t h3 = hash(dst, 1024);
       printf("%zu %zu %08x %08x %08x %d\n", off, len, h1, h2, h3,
-             memcmp(dst, buf, len) > 0 ? 1 : memcmp(dst, buf, len) < 0 ? -1 : 0);
+             memcmp(dst, buf, len) > 0   ? 1
+             : memcmp(dst, buf, len) < 0 ? -1
+                                         : 0);
     }
   }
   memset(dst, 0, sizeof dst);  // large: dcbz path
@@ -64,6 +66,7 @@ int main(void) {
   printf("qsort %d %d %d %08x\n", arr[0], arr[250], arr[499], hash(arr, sizeof arr));
   int key = arr[123];
   int* found = bsearch(&key, arr, 500, sizeof arr[0], cmp_int);
-  printf("bsearch %d toupper %c isdigit %d\n", found ? *found : -1, toupper('q'), isdigit('7') != 0);
+  printf("bsearch %d toupper %c isdigit %d\n", found ? *found : -1, toupper('q'),
+         isdigit('7') != 0);
   return 0;
 }

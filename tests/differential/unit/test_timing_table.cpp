@@ -54,7 +54,8 @@ TEST(TimingTable, MatchesFactsSection6) {
 
 TEST(TimingTable, IsTotal) {
   for (int i = 0; i < rp::emu::kInsnCount; ++i) {
-    EXPECT_GT(timing_of(static_cast<Insn>(i)).latency, 0) << rp::emu::mnemonic(static_cast<Insn>(i));
+    EXPECT_GT(timing_of(static_cast<Insn>(i)).latency, 0)
+        << rp::emu::mnemonic(static_cast<Insn>(i));
   }
 }
 
@@ -63,7 +64,7 @@ TEST(Cache, EightWayPseudoLruKeepsRecentLines) {
   const uint32_t set_stride = 128;  // 128 sets: lines 128 apart share a set
   for (uint32_t i = 0; i < 8; ++i) EXPECT_FALSE(c.access(i * set_stride, false).hit);
   for (uint32_t i = 0; i < 8; ++i) EXPECT_TRUE(c.access(i * set_stride, false).hit);
-  c.access(0, false);                                // line 0 most recent
+  c.access(0, false);                                 // line 0 most recent
   EXPECT_FALSE(c.access(8 * set_stride, false).hit);  // evicts someone, never line 0
   EXPECT_TRUE(c.access(0, false).hit);
   // Nine lines cycled through one 8-way set: pseudo-LRU misses every time.

@@ -99,14 +99,32 @@ TEST(Planner, WallAheadLeavesNoFeasiblePath) {
 }
 
 TEST(Planner, RockStraightAheadIsAvoided) {
-  // A 0.5 m tall block 3 m ahead: the straight path is ranked first but fails ACE.
+  // A 0.5 m tall block 3 m ahead: whether the costmap ranks the straight path down or ACE rejects
+  // it, the selected path must keep the rover's body (half-width 1.35 m) off the block.
   const auto rock = [](double x, double y) { return std::fabs(x - 3.0) < 0.3 && std::fabs(y) < 0.3 ? 0.5 : 0.0; };
-  const CycleResult r = plan_on(rock, PlannerParams{}, 20, 0);
+  Planner* planner = nullptr;
+  const CycleResult r = plan_on(rock, PlannerParams{}, 20, 0, &planner);
   ASSERT_EQ(r.outcome, CycleOutcome::kPathFound);
-  EXPECT_GT(r.stats.verdicts[static_cast<int>(AceVerdict::kClearance)] +
-                r.stats.verdicts[static_cast<int>(AceVerdict::kWheelDrop)],
-            0);
-  EXPECT_FALSE(r.path.turn == 0 && r.path.arc[0] == 0 && r.path.arc[1] == 0);
+  Pose2 poses[256];
+  const int n = planner->path_poses(r.path, Pose2{}, poses, 256);
+  double closest = 1e9;
+  for (int i = 0; i < n; ++i) closest = std::fmin(closest, std::sqrt((poses[i].x - 3) * (poses[i].x - 3) + poses[i].y * poses[i].y));
+  delete planner;
+  EXPECT_GT(closest, 1.3);
+}
+
+TEST(Planner, StepThroughTheGoalCircleStopsClosestToTheGoal) {
+  // A tree of one straight path; the goal 0.9 m to the side of its 0.6 m point, tolerance 1 m:
+  // the 1 m step would pass the goal, so it stops at 0.6 m, inside the circle.
+  PlannerParams p;
+  p.tree.n_turns = 1;
+  p.tree.n_arcs = 1;
+  const CycleResult r = plan_on([](double, double) { return 0.0; }, p, 0.6, 0.9);
+  ASSERT_EQ(r.outcome, CycleOutcome::kPathFound);
+  EXPECT_EQ(r.maneuver.kind, Maneuver::Kind::kArc);
+  EXPECT_NEAR(r.maneuver.length_m, 0.6, 1e-12);
+  // Far goals keep the full 1 m step.
+  EXPECT_EQ(plan_on([](double, double) { return 0.0; }, p, 20, 0).maneuver.length_m, 1.0);
 }
 
 TEST(Planner, GoalWithinToleranceIsReached) {

@@ -44,6 +44,7 @@ TEST(RoverSettle, FlatGroundGivesNominalState) {
   EXPECT_NEAR(s.bogie_left_rad, 0.0, 1e-9);
   EXPECT_NEAR(s.bogie_right_rad, 0.0, 1e-9);
   EXPECT_NEAR(s.belly_clearance_m, 0.60, 1e-9);  // FACTS §3: nominal clearance ~0.60 m
+  for (int w = 0; w < rg::kWheels; ++w) EXPECT_EQ(s.wheel_drop_m[w], 0.0);
   for (int w = 0; w < rg::kWheels; ++w) EXPECT_NEAR(s.axle_m[w].z, 0.2625, 1e-9);
   expect_all_in_contact(s);
 }
@@ -99,6 +100,7 @@ TEST(RoverSettle, StepUnderFrontWheelsGivesHandComputedAngles) {
   EXPECT_NEAR(s.bogie_right_rad, gamma, 1e-6);
   EXPECT_NEAR(s.axle_m[rg::kLeftFront].z, h + 0.2625, 1e-6);
   EXPECT_NEAR(s.axle_m[rg::kLeftRear].z, 0.2625, 1e-6);
+  EXPECT_FLOAT_EQ(s.wheel_drop_m[rg::kLeftFront], 0.0f);  // on the flat top, away from the edge
   expect_all_in_contact(s);
 }
 
@@ -160,6 +162,39 @@ TEST(RoverSettle, WheelUpAWallHasNoSettledState) {
   }
   // The same settler still works afterwards.
   EXPECT_NEAR(settler.settle(rg::make_terrain("flat", extent()), {0, 0, 0}).z_m, 0.0, 1e-9);
+}
+
+TEST(RoverSettle, WheelDropIsTheHeightRangeUnderTheFootprint) {
+  // Step edge under the middle of the left front wheel's footprint: range = the step.
+  const rg::HeightGrid g = rg::make_terrain("step:0.1@1.19", extent());
+  EXPECT_FLOAT_EQ(rg::footprint_height_range(rg::RoverGeometry{}, g, 1.185, 1.0625, 0.0), 0.1f);
+  EXPECT_FLOAT_EQ(rg::footprint_height_range(rg::RoverGeometry{}, g, 0.0, 1.0625, 0.0), 0.0f);
+  // Turned 90 degrees the footprint is 0.33 m along x: still straddles the edge.
+  EXPECT_FLOAT_EQ(rg::footprint_height_range(rg::RoverGeometry{}, g, 1.185, 1.0625, 1.5708), 0.1f);
+}
+
+// Driving over a 0.2 m step (shorter than the wheel radius): every pose from all six wheels
+// below to all six on top settles, and the attitude changes without jumping to another branch.
+// A wheel meeting the edge rises steeply at first (its contact height grows like a square root),
+// so the bound is loose: 6 deg of pitch between poses 5 cm apart.
+TEST(RoverSettle, DrivesOverAStep) {
+  const rg::HeightGrid g = rg::make_terrain("step:0.2@0", extent());
+  rg::RoverSettler settler;
+  double prev_pitch = 0;
+  for (int i = 0; i <= 80; ++i) {
+    const double x = -2.0 + 0.05 * i;
+    const rg::SettledState s = settler.settle(g, {x, 0.1, 0});
+    if (i > 0) {
+      EXPECT_LT(std::fabs(s.pitch_rad - prev_pitch), 6 * kDeg) << "x = " << x;
+    }
+    prev_pitch = s.pitch_rad;
+    if (x < -1.5) {
+      EXPECT_NEAR(s.z_m, 0.0, 1e-6);  // front wheels still short of the edge
+    }
+    if (x > 1.4) {
+      EXPECT_NEAR(s.z_m, 0.2, 1e-6);  // rear wheels past it
+    }
+  }
 }
 
 TEST(RoverSettle, OffTheGridIsAnError) {

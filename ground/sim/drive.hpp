@@ -1,0 +1,66 @@
+#pragma once
+// A blind operator drive: a fixed sequence executed on the true terrain with the safety referee
+// watching, and the files every such run writes (docs/ground-sim.md, "roverpil drive").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ground/dynamics/motion.hpp"
+#include "ground/sim/referee.hpp"
+#include "ground/sim/sequence.hpp"
+#include "ground/terrain/height_grid.hpp"
+
+namespace rp::ground {
+
+struct DriveConfig {
+  Pose2 start;  // world pose at t = 0
+  std::uint64_t seed = 1;
+  MotionParams motion;
+  SlipParams slip;
+  SettleParams settle;
+  SafetyLimits limits;
+  bool stop_at_violation = true;  // the referee ends the trial (ARCHITECTURE, "sim/")
+};
+
+struct DriveRow {  // one trajectory sample with what the referee measured there
+  TrajectorySample sample;
+  SafetyMeasure measure;
+};
+
+struct DriveResult {
+  std::string outcome;  // "sequence_complete" or "safety_violation"
+  int commands = 0, commands_executed = 0;
+  std::vector<DriveRow> rows;
+  SafetySummary safety;
+  long cvode_steps = 0;
+};
+
+// Executes `steps` from config.start on `terrain`; the referee checks every sample.
+DriveResult run_drive(const HeightGrid& terrain, const std::vector<SequenceCommand>& steps,
+                      const DriveConfig& config);
+
+// The nominal (slip-free) end points of the sequence's maneuvers from `start`: bounds for the
+// terrain a drive needs.
+std::vector<Pose2> nominal_waypoints(const Pose2& start, const std::vector<SequenceCommand>& steps);
+
+// Provenance written into safety.json.
+struct DriveProvenance {
+  std::string terrain, sequence;
+  std::uint64_t seed = 1;
+};
+
+// Writes OUT/trajectory.csv, OUT/path.png and OUT/safety.json under temporary names
+// (.partial-*) and renames them only when all three are complete. Throws std::runtime_error
+// naming the file on a write failure.
+void write_drive_outputs(const std::string& out_dir, const HeightGrid& terrain,
+                         const std::vector<SequenceCommand>& steps, const DriveConfig& config,
+                         const DriveResult& result, const DriveProvenance& provenance);
+
+// Removes the three outputs (and any leftover .partial-* of them) from out_dir, so that a run that
+// fails before writing cannot leave an older run's files looking like its own.
+void remove_drive_outputs(const std::string& out_dir);
+
+// The CSV header (documented in docs/ground-sim.md).
+const char* trajectory_csv_header();
+
+}  // namespace rp::ground

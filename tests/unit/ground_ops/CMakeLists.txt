@@ -1,0 +1,5 @@
+add_executable(ground_ops_tests test_scenario.cpp)
+target_link_libraries(ground_ops_tests PRIVATE rp_ground GTest::gtest_main)
+target_compile_definitions(ground_ops_tests PRIVATE ROVERPIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(ground_ops_tests TEST_PREFIX "ground_ops.")
