@@ -1,5 +1,7 @@
-// roverpil bench flight [BENCHMARK_ARGS...]: runs the flight planner benchmarks (Google Benchmark)
-// built beside this CLI. Figures go to docs/performance.md by hand, with the machine and date.
+// roverpil bench flight [BENCHMARK_ARGS...]: the flight planner benchmarks (Google Benchmark).
+// roverpil bench emulator [CYCLE_RECORD]: the emulator with the rad750 model, with --timing off
+// and under qemu-ppc, on the compute-heavy corpus and (given a recorded cycle) one planning cycle.
+// Figures go to docs/performance.md by hand, with the machine and the date.
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "emulator/bench/bench.hpp"
 #include "tools/command.hpp"
 
 namespace {
@@ -24,8 +27,16 @@ std::string build_dir() {
 }
 
 int cmd_bench(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "emulator") == 0) {
+    if (argc > 3) {
+      std::fprintf(stderr, "usage: roverpil bench emulator [CYCLE_RECORD]\n");
+      return rp::tools::kBadInput;
+    }
+    return rp::emu::bench_emulator(rp::emu::default_bench_programs(build_dir(), argc == 3 ? argv[2] : ""),
+                                   rp::emu::default_qemu_path());
+  }
   if (argc < 2 || std::strcmp(argv[1], "flight") != 0) {
-    std::fprintf(stderr, "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...]\n");
+    std::fprintf(stderr, "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...] | emulator [CYCLE_RECORD]\n");
     return rp::tools::kBadInput;
   }
   const std::string exe = build_dir() + "/tests/benchmark/flight_bench";
@@ -39,4 +50,4 @@ int cmd_bench(int argc, char** argv) {
 
 } // namespace
 
-RP_REGISTER_COMMAND("bench", "run benchmarks: flight", cmd_bench);
+RP_REGISTER_COMMAND("bench", "run benchmarks: flight | emulator", cmd_bench);

@@ -212,8 +212,9 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
       const float rest_lo = greater(b.lo, b.inner_hi);
       lo[side * 3 + w] = rest_lo - m + rad;
       hi[side * 3 + w] = b.hi + m + rad;
-      if (b.foot_hi >= b.foot_lo)
-        r.wheel_drop_max_m = std::fmax(r.wheel_drop_max_m, double(b.foot_hi) - b.foot_lo);
+      // The wheel may stand anywhere in its box, so the drop it could meet is the box's range
+      // (the nominal footprint alone missed drops the settled rover met: tests/property).
+      r.wheel_drop_max_m = greater(r.wheel_drop_max_m, double(b.hi) - b.lo + 2.0 * m);
     }
   }
   if (r.wheel_drop_max_m > p_.max_wheel_drop_m) return infeasible(r, AceVerdict::kWheelDrop);

@@ -26,7 +26,7 @@ struct AceParams {
   double turn_step_deg = 10.0;        // FACTS §1: spacing along turns in place
   double min_clearance_m = 0.25;      // FACTS §2
   double max_tilt_deg = 30.0;         // FACTS §2
-  double max_wheel_drop_m = 0.35;     // FACTS §2: height range under a wheel's nominal footprint
+  double max_wheel_drop_m = 0.35;     // FACTS §2: height range in a wheel box (+ margins)
   double max_rocker_deg = 25.0;       // FACTS §2 [A]: differential angle limit
   double max_bogie_deg = 25.0;        // FACTS §2 [A]: bogie-to-rocker angle limit
   double perception_margin_m = 0.015; // FACTS §2 [S]

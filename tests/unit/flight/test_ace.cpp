@@ -141,7 +141,7 @@ TEST(Ace, StepUnderOneWheelBoundsContainTheHandComputedState) {
   const SideState up = k.solve(rr, rr + h, rr);
   EXPECT_GE(r.bogie_max_deg + 1e-9, std::fabs(up.bogie_rad) / kDeg);
   EXPECT_GE(r.rocker_max_deg + 1e-9, 0.5 * std::fabs(up.rocker_rad) / kDeg);
-  EXPECT_NEAR(r.wheel_drop_max_m, 0.0, 1e-6);  // the block covers the whole wheel box
+  EXPECT_NEAR(r.wheel_drop_max_m, 0.0, 1e-6);  // the block covers the whole wheel box (margin 0)
   EXPECT_GT(r.bogie_max_deg, 10.0);
 }
 
@@ -175,8 +175,13 @@ TEST(Ace, UnmappedGroundUnderTheWheelsIsInfeasible) {
 }
 
 TEST(Ace, SteepSlopeViolatesTheTiltLimit) {
-  const double g = fm::tan(31 * kDeg);  // footprint drop 0.525·tan 31° = 0.32 m: under the limit
-  EXPECT_EQ(ace_on([&](double x, double) { return g * x; }).verdict, AceVerdict::kTilt);
+  // 31 deg: the wheel boxes' height range (0.825·tan 31° = 0.50 m) alone already fails the
+  // wheel-drop limit, so lift that limit to see the tilt check on its own.
+  AceParams p;
+  p.max_wheel_drop_m = 1.0;
+  const double g = fm::tan(31 * kDeg);
+  EXPECT_EQ(ace_on([&](double x, double) { return g * x; }, p).verdict, AceVerdict::kTilt);
+  EXPECT_EQ(ace_on([&](double x, double) { return g * x; }).verdict, AceVerdict::kWheelDrop);
 }
 
 TEST(Ace, CostGrowsTowardTheLimits) {
