@@ -156,7 +156,7 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
     return out;
   }
   st.dijkstra_expanded = ctg_.compute(costmap_, in.goal, p_.ranking.base_s_per_m());
-  st.ranking = ranking_.rank(costmap_, ctg_, start, in.current_curvature);
+  st.ranking = ranking_.rank(costmap_, ctg_, start, in.current_curvature, in.goal);
   lap(kPhaseRanking);
 
   reset_memo();

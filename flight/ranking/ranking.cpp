@@ -20,28 +20,41 @@ Ranking::Ranking(const RankingParams& params, const PathTree& tree)
   level1_end_.resize(t * a);
   level2_cost_.resize(t * a * a);
   level2_end_.resize(t * a * a);
+  level1_goal_.resize(t * a);
+  level2_goal_.resize(t * a * a);
   best_arc2_.resize(t * a);
 }
 
-double Ranking::arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
-                         const Costmap& costmap) const {
+Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
+                                   const Costmap& costmap, const Goal& goal) const {
   Pose2 samples[kMaxArcSteps];
   const int n = tree_.arc_poses(a, start, 1, samples);
-  double map_cost = 0.0;
-  for (int k = 0; k < n; ++k) map_cost += costmap.cost_at(samples[k].x, samples[k].y);
-  if (std::isinf(map_cost)) return kInf;
   const bool steer = prev_is_turn || tree_.curvature(a) != prev_curvature;
-  return tree_.arc_length() / p_.drive_speed_mps + (steer ? p_.steer_time_s : 0.0) +
-         p_.costmap_weight * map_cost * tree_.step_m(1);
+  const double fixed = steer ? p_.steer_time_s : 0.0, ds = tree_.step_m(1);
+  const double tol2 = goal.tolerance_m * goal.tolerance_m;
+  ArcCost out{kInf, kInf};
+  double map_cost = 0.0;
+  for (int k = 0; k < n; ++k) {
+    map_cost += costmap.cost_at(samples[k].x, samples[k].y);
+    const double dx = samples[k].x - goal.x, dy = samples[k].y - goal.y;
+    if (std::isinf(out.to_goal) && dx * dx + dy * dy <= tol2 && !std::isinf(map_cost))
+      out.to_goal = fixed + (k + 1) * ds / p_.drive_speed_mps + p_.costmap_weight * map_cost * ds;
+  }
+  if (!std::isinf(map_cost))
+    out.full = fixed + tree_.arc_length() / p_.drive_speed_mps + p_.costmap_weight * map_cost * ds;
+  return out;
 }
 
 RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Pose2& start,
-                           double initial_curvature) {
+                           double initial_curvature, const Goal& goal) {
   const int T = tree_.turns(), A = tree_.arcs();
   const double base = p_.base_s_per_m();
   auto end_cost = [&](const Pose2& end) {
     return p_.cost_to_go_weight * ctg.estimate(costmap, end.x, end.y, base);
   };
+  // A path that passes through the goal circle costs what it takes to get there: paths are 6 m
+  // long, and ranking a goal nearer than that by where the path ends would circle it for ever.
+  auto total = [](double to_goal, double full, double ctg_end) { return std::isinf(to_goal) ? full + ctg_end : to_goal; };
   RankingStats stats;
   count_ = 0;
   for (int t = 0; t < T; ++t) {
@@ -52,14 +65,18 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
     const Pose2 after_turn = tree_.turn_end(t, start);
     for (int a1 = 0; a1 < A; ++a1) {
       const int id1 = t * A + a1;
-      level1_cost_[id1] = turn_cost + arc_cost(a1, after_turn, initial_curvature, turned, costmap);
+      const ArcCost c1 = arc_cost(a1, after_turn, initial_curvature, turned, costmap, goal);
+      level1_cost_[id1] = turn_cost + c1.full;
+      level1_goal_[id1] = turn_cost + c1.to_goal;
       level1_end_[id1] = tree_.arc_end(a1, after_turn);
       for (int a2 = 0; a2 < A; ++a2) {
         const int id2 = id1 * A + a2;
-        level2_cost_[id2] = level1_cost_[id1] +
-                            arc_cost(a2, level1_end_[id1], tree_.curvature(a1), false, costmap);
+        const ArcCost c2 = arc_cost(a2, level1_end_[id1], tree_.curvature(a1), false, costmap, goal);
+        level2_cost_[id2] = level1_cost_[id1] + c2.full;
+        level2_goal_[id2] = std::fmin(level1_goal_[id1], level1_cost_[id1] + c2.to_goal);
         level2_end_[id2] = tree_.arc_end(a2, level1_end_[id1]);
-        if (tree_.depth() == 2) sorted_[count_++] = {level2_cost_[id2] + end_cost(level2_end_[id2]), id2};
+        if (tree_.depth() == 2)
+          sorted_[count_++] = {total(level2_goal_[id2], level2_cost_[id2], end_cost(level2_end_[id2])), id2};
       }
     }
   }
@@ -70,7 +87,7 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
       double best_cost = kInf;
       for (int a2 = 0; a2 < A; ++a2) {
         const int id2 = id1 * A + a2;
-        const double c = level2_cost_[id2] + end_cost(level2_end_[id2]);
+        const double c = total(level2_goal_[id2], level2_cost_[id2], end_cost(level2_end_[id2]));
         if (c < best_cost) {
           best_cost = c;
           best = a2;
@@ -79,9 +96,10 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
       best_arc2_[id1] = static_cast<std::uint8_t>(best);
       const int id2 = id1 * A + best;
       for (int a3 = 0; a3 < A; ++a3) {
-        const double c = level2_cost_[id2] +
-                         arc_cost(a3, level2_end_[id2], tree_.curvature(best), false, costmap);
-        sorted_[count_++] = {c + end_cost(tree_.arc_end(a3, level2_end_[id2])), id1 * A + a3};
+        const ArcCost c3 = arc_cost(a3, level2_end_[id2], tree_.curvature(best), false, costmap, goal);
+        const double to_goal = std::fmin(level2_goal_[id2], level2_cost_[id2] + c3.to_goal);
+        sorted_[count_++] = {total(to_goal, level2_cost_[id2] + c3.full, end_cost(tree_.arc_end(a3, level2_end_[id2]))),
+                             id1 * A + a3};
       }
     }
   }

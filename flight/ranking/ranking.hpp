@@ -50,19 +50,24 @@ public:
   Ranking(const RankingParams& params, const PathTree& tree);
 
   RankingStats rank(const Costmap& costmap, const CostToGo& ctg, const Pose2& start,
-                    double initial_curvature);
+                    double initial_curvature, const Goal& goal);
   int count() const { return count_; }
   const RankedPath& at(int rank) const { return sorted_[rank]; }
   PathId path(std::int32_t index) const;
 
 private:
-  double arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
-                  const Costmap& costmap) const;
+  struct ArcCost {
+    double full;     // the whole arc [s]; +inf through a lethal cell
+    double to_goal;  // up to its first sample inside the goal circle; +inf if none
+  };
+  ArcCost arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
+                   const Costmap& costmap, const Goal& goal) const;
   RankingParams p_;
   const PathTree& tree_;
   int count_ = 0;
   std::vector<RankedPath> sorted_;
   std::vector<double> level1_cost_, level2_cost_;
+  std::vector<double> level1_goal_, level2_goal_;  // cost to reach the goal circle, +inf if never
   std::vector<Pose2> level1_end_, level2_end_;
   std::vector<std::uint8_t> best_arc2_;  // deep tree: kept second arc per first-level node
 };

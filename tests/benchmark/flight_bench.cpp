@@ -72,7 +72,7 @@ void BM_Ranking1694(benchmark::State& state) {
   Ranking ranking(p.ranking, tree);
   for (auto _ : state) {
     ctg.compute(planner.costmap(), scene().input().goal, p.ranking.base_s_per_m());
-    benchmark::DoNotOptimize(ranking.rank(planner.costmap(), ctg, Pose2{}, 0.0));
+    benchmark::DoNotOptimize(ranking.rank(planner.costmap(), ctg, Pose2{}, 0.0, scene().input().goal));
   }
   state.counters["paths"] = ranking.count();
 }

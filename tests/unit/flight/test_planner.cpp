@@ -127,6 +127,20 @@ TEST(Planner, StepThroughTheGoalCircleStopsClosestToTheGoal) {
   EXPECT_EQ(plan_on([](double, double) { return 0.0; }, p, 20, 0).maneuver.length_m, 1.0);
 }
 
+TEST(Planner, NearGoalIsRankedByReachingItNotByWherePathsEnd) {
+  // Goal 3 m to the left: every 6 m path ends beyond it. The best-ranked path must pass through
+  // the goal circle (ranking by the end point alone made the rover circle the goal).
+  Planner* planner = nullptr;
+  const CycleResult r = plan_on([](double, double) { return 0.0; }, PlannerParams{}, 0.0, 3.0, &planner);
+  ASSERT_EQ(r.outcome, CycleOutcome::kPathFound);
+  Pose2 poses[256];
+  const int n = planner->path_poses(planner->ranking().path(planner->ranking().at(0).index), Pose2{}, poses, 256);
+  double closest = 1e9;
+  for (int i = 0; i < n; ++i) closest = std::fmin(closest, std::sqrt(poses[i].x * poses[i].x + (poses[i].y - 3) * (poses[i].y - 3)));
+  delete planner;
+  EXPECT_LE(closest, 1.0);
+}
+
 TEST(Planner, GoalWithinToleranceIsReached) {
   const CycleResult r = plan_on([](double, double) { return 0.0; }, PlannerParams{}, 0.5, 0);
   EXPECT_EQ(r.outcome, CycleOutcome::kGoalReached);
