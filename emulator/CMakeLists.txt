@@ -22,10 +22,11 @@ add_library(rp_emulator STATIC
   timing/model.cpp
   core/emulator.cpp
   core/stats_json.cpp
-  bench/bench.cpp)
+  bench/bench.cpp
+  pil/pil_bridge.cpp)
 target_include_directories(rp_emulator PUBLIC ${RP_REPO_ROOT})
 target_include_directories(rp_emulator SYSTEM PRIVATE ${CAPSTONE_INCLUDE_DIR})
-target_link_libraries(rp_emulator PRIVATE ${CAPSTONE_LIBRARY} PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(rp_emulator PRIVATE ${CAPSTONE_LIBRARY} PUBLIC nlohmann_json::nlohmann_json rp_link)
 # The emulator's own arithmetic must not be contracted into FMAs, nor moved across the MXCSR
 # rounding-mode changes (-frounding-math): guest FP results depend on both.
 target_compile_options(rp_emulator PRIVATE -ffp-contract=off -frounding-math -fno-strict-aliasing)

@@ -1,7 +1,9 @@
-# The demo: about 20 m of AutoNav on moderate terrain (CFA 8 %, 5 deg slope).
+# The demo: about 20 m of AutoNav on moderate terrain (CFA 8 %, 5 deg slope), the flight on the
+# emulated RAD750 (the regression suite runs it natively).
 version: 1
 name: demo
 seed: 10
+flight: emulated
 terrain: "random:cfa=0.08,slope=5,seed=10,clear=3"
 start: {x: 0, y: 0, heading_deg: 0}
 planner: {heuristic: none, tree: baseline, min_evaluations: 250}

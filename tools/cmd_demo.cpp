@@ -1,6 +1,6 @@
-// roverpil demo: the demo scenario as a processor-in-the-loop run (ground and flight as two
-// processes over DDS; the flight native until the emulator's PIL bridge lands), then one planning
-// cycle with and without the gradient heuristic with the paper's Figure 2 panels.
+// roverpil demo: the demo scenario as a processor-in-the-loop run — the ground in this process,
+// the flight (PowerPC build) under the emulated RAD750 in a second one, linked over DDS — then one
+// planning cycle with and without the gradient heuristic with the paper's Figure 2 panels.
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -29,13 +29,19 @@ void print_run_summary(const std::string& dir) {
   std::printf("overthink: %.0f %% of cycles by ACE count (> 275), %.0f %% by time (rover stopped %.0f s)\n",
               100 * j["overthink_rate_ace"].get<double>(), 100 * j["overthink_rate_time"].get<double>(),
               j["stopped_time_s"].get<double>());
+  std::ifstream pf(dir + "/performance.json");
+  const auto p = nlohmann::json::parse(pf, nullptr, false);
+  if (!p.is_discarded() && j.contains("emulator"))
+    std::printf("emulator: %.0f M instructions, %.1f MIPS, real-time factor %.2f (emulated s per host s)\n",
+                j["emulator"]["instructions"].get<double>() * 1e-6, p["emulator_mips"].get<double>(),
+                p["realtime_factor"].get<double>());
 }
 
 int cmd_demo(int argc, char** argv) {
   try {
     rp::tools::Args a(argc, argv, {"out"}, {});
     const std::string out = a.get("out", "out/demo");
-    std::printf("== scenarios/demo.yaml: ground + native flight over DDS (loopback) ==\n");
+    std::printf("== scenarios/demo.yaml: ground + flight on the emulated RAD750, over DDS (loopback) ==\n");
     rp::tools::ScenarioRunOptions ro;
     ro.out_dir = out + "/run";
     const int rc = rp::tools::run_scenario_file("scenarios/demo.yaml", ro, "demo");

@@ -3,10 +3,12 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "emulator/core/emulator.hpp"
 #include "emulator/core/stats_json.hpp"
+#include "emulator/pil/pil_bridge.hpp"
 #include "tools/command.hpp"
 
 namespace {
@@ -15,14 +17,18 @@ using rp::tools::UsageError;
 
 constexpr const char* kUsage =
     "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
-    "                    [--env NAME=VALUE]... PROGRAM [ARGS...]\n"
+    "                    [--env NAME=VALUE]... [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
     "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
-    "and exit status are passed through. The guest's environment holds only the --env entries.\n";
+    "and exit status are passed through. The guest's environment holds only the --env entries.\n"
+    "--pil-domain N serves the guest's fd 3 (frames) and fd 4 (commands) over DDS domain N with the\n"
+    "emulated clock held at each frame's t_ready (the processor-in-the-loop flight, docs/link.md).\n";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
   std::string profile = "rad750-200";
   std::string stats_path;
+  int pil_domain = -1;
+  double pil_watchdog_s = 120.0;
 };
 
 EmuArgs parse(int argc, char** argv) {
@@ -40,6 +46,10 @@ EmuArgs parse(int argc, char** argv) {
       a.stats_path = value("--stats");
     else if (f == "--trace")
       a.options.trace_path = value("--trace");
+    else if (f == "--pil-domain")
+      a.pil_domain = std::stoi(value("--pil-domain"));
+    else if (f == "--pil-watchdog")
+      a.pil_watchdog_s = std::stod(value("--pil-watchdog"));
     else if (f == "--env")
       a.options.process.env.push_back(value("--env"));
     else if (f == "--timing") {
@@ -84,7 +94,12 @@ static int cmd_emu(int argc, char** argv) {
     return rp::tools::kBadInput;
   }
   rp::emu::RunResult result;
+  std::unique_ptr<rp::emu::PilBridge> pil;
   try {
+    if (args.pil_domain >= 0) {
+      pil = std::make_unique<rp::emu::PilBridge>(static_cast<std::uint32_t>(args.pil_domain), args.pil_watchdog_s);
+      args.options.devices = {{3, pil->frames()}, {4, pil->commands()}};
+    }
     rp::emu::Emulator emulator(args.options);
     result = emulator.run();
   } catch (const rp::emu::BadProgram& e) {
@@ -95,6 +110,7 @@ static int cmd_emu(int argc, char** argv) {
     return rp::tools::kInfrastructure;
   }
   std::fflush(stdout);
+  if (pil && !pil->error().empty()) std::fprintf(stderr, "roverpil emu: PIL bridge: %s\n", pil->error().c_str());
   if (!write_stats(args.stats_path, result)) {
     std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.stats_path.c_str());
     return rp::tools::kInfrastructure;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "flight/app/cycle_record.hpp"
 #include "ground/ops/run.hpp"
@@ -50,6 +51,29 @@ std::string write_flight_params(const rp::ground::Scenario& sc, const std::strin
   return path;
 }
 
+// The emulator's counts join summary.json (deterministic: instructions, cycles, emulated
+// seconds); its host-time figures (MIPS, real-time factor) go to performance.json, so that
+// summary.json stays byte-identical between runs.
+void merge_emulator_stats(const std::string& dir) {
+  std::ifstream sf(dir + "/emulator_stats.json"), jf(dir + "/summary.json");
+  const auto stats = nlohmann::json::parse(sf, nullptr, false);
+  auto summary = nlohmann::ordered_json::parse(jf, nullptr, false);
+  if (stats.is_discarded() || summary.is_discarded()) return;
+  // busy_emulated_seconds: time the emulated CPU spent executing (the waits for frames excluded).
+  summary["emulator"] = {{"instructions", stats.value("instructions", std::uint64_t{0})},
+                         {"cycles", stats.value("cycles", std::uint64_t{0})},
+                         {"busy_emulated_seconds", stats.value("emulated_seconds", 0.0)},
+                         {"profile", stats.value("profile", "")},
+                         {"host_figures", "performance.json"}};
+  std::ofstream(dir + "/summary.json.partial") << summary.dump(2) << "\n";
+  std::filesystem::rename(dir + "/summary.json.partial", dir + "/summary.json");
+  const nlohmann::ordered_json perf = {{"emulator_mips", stats.value("mips", 0.0)},
+                                       {"emulator_mips_cpu", stats.value("mips_cpu", 0.0)},
+                                       {"realtime_factor", stats.value("realtime_factor", 0.0)},
+                                       {"host_seconds", stats.value("host_seconds", 0.0)}};
+  std::ofstream(dir + "/performance.json") << perf.dump(2) << "\n";
+}
+
 } // namespace
 
 int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, const char* cmd, std::string* out_dir) {
@@ -71,16 +95,23 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
     if (out_dir) *out_dir = opt.out_dir;
     std::filesystem::create_directories(opt.out_dir);
     const std::string params = write_flight_params(sc, opt.out_dir);
+    const std::string exe = self_exe();
     if (sc.flight == "emulated") {
-      std::fprintf(stderr,
-                   "roverpil %s: emulated flight needs the emulator's PIL bridge (emulator/pil), "
-                   "which is not built yet; run with --flight native\n", cmd);
-      return kInfrastructure;
+      // flight-nav, the PowerPC build, under the RAD750 emulator with the PIL bridge on fds 3/4.
+      const std::string build = exe.substr(0, exe.rfind("/tools/"));
+      const std::string nav = build + "/ppc/flight/app/flight-nav";
+      if (access(nav.c_str(), X_OK) != 0) throw std::runtime_error("the PowerPC flight " + nav + " is not built");
+      opt.flight_command = {exe, "emu", "--profile", sc.emulator_profile, "--pil-domain", std::to_string(opt.domain),
+                            "--pil-watchdog", std::to_string(sc.timing.watchdog_s), "--stats",
+                            opt.out_dir + "/emulator_stats.json", nav, params};
+    } else {
+      opt.flight_command = {exe, "flight", "--domain", std::to_string(opt.domain), "--params", params,
+                            "--ace-seconds", std::to_string(sc.timing.ace_seconds), "--overhead-seconds",
+                            std::to_string(sc.timing.overhead_seconds)};
     }
-    opt.flight_command = {self_exe(), "flight", "--domain", std::to_string(opt.domain), "--params", params,
-                          "--ace-seconds", std::to_string(sc.timing.ace_seconds), "--overhead-seconds",
-                          std::to_string(sc.timing.overhead_seconds)};
-    return rp::ground::run_scenario(sc, terrain, opt);
+    const int rc = rp::ground::run_scenario(sc, terrain, opt);
+    if (sc.flight == "emulated") merge_emulator_stats(opt.out_dir);
+    return rc;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "roverpil %s: %s\n", cmd, e.what.c_str());
     return kBadInput;

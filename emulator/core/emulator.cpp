@@ -68,6 +68,7 @@ class Emulator::Impl final : public CpuEnvironment {
       if (!trace_) throw std::runtime_error("cannot write trace file " + options_.trace_path);
     }
     lookup_.assign(kLookupSlots, {1, nullptr});
+    for (const auto& [fd, device] : options_.devices) process_.attach_device(fd, device);
     process_.start(cpu_, program_, options_.process);
   }
 

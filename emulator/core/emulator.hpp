@@ -18,6 +18,8 @@ struct EmulatorOptions {
   bool timing = true;             // --timing rad750 (true) or off
   timing::TimingProfile profile;  // used when timing is on; also gives the clock when off
   std::string trace_path;         // --trace FILE: one line per instruction
+  // Guest descriptors served by the host (the PIL bridge); the devices outlive the run.
+  std::vector<std::pair<int32_t, GuestDevice*>> devices;
 };
 
 // Exited: exit/exit_group. Signalled: the guest killed itself (abort). Unimplemented: an

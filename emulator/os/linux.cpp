@@ -422,21 +422,43 @@ int64_t LinuxProcess::sys_munmap(uint32_t addr, uint32_t len) {
   return 0;
 }
 
+int64_t LinuxProcess::device_read(GuestDevice* d, uint32_t buf, uint32_t count) {
+  uint64_t wake_at = 0;
+  const uint64_t now = now_ns_() + sleep_ns_;
+  const int64_t n = d->read(mem_.host(buf), count, now, &wake_at);
+  if (wake_at > now) sleep_ns_ += wake_at - now;  // the data exists only from wake_at on
+  return n;
+}
+
 int64_t LinuxProcess::sys_read(int32_t fd, uint32_t buf, uint32_t count) {
+  if (GuestDevice* d = device(fd)) return device_read(d, buf, count);
   if (!guest_owns(fd)) return -EBADF;
   const ssize_t n = read(fd, mem_.host(buf), count);
   return n < 0 ? neg_errno() : n;
 }
 
 int64_t LinuxProcess::sys_write(int32_t fd, uint32_t buf, uint32_t count) {
+  if (GuestDevice* d = device(fd)) return d->write(mem_.host(buf), count, now_ns_() + sleep_ns_);
   if (!guest_owns(fd)) return -EBADF;
   const ssize_t n = write(fd, mem_.host(buf), count);
   return n < 0 ? neg_errno() : n;
 }
 
 int64_t LinuxProcess::sys_iov(int32_t fd, uint32_t iov, uint32_t count, bool is_write) {
-  if (!guest_owns(fd)) return -EBADF;
   if (count > 1024) return -EINVAL;
+  if (GuestDevice* d = device(fd)) {
+    int64_t total = 0;
+    for (uint32_t i = 0; i < count; ++i) {
+      const uint32_t base = mem_.read32(iov + 8 * i), len = mem_.read32(iov + 8 * i + 4);
+      if (len == 0) continue;
+      const int64_t n = is_write ? d->write(mem_.host(base), len, now_ns_() + sleep_ns_) : device_read(d, base, len);
+      if (n < 0) return total ? total : n;
+      total += n;
+      if (static_cast<uint32_t>(n) < len) break;
+    }
+    return total;
+  }
+  if (!guest_owns(fd)) return -EBADF;
   std::vector<iovec> host(count);
   for (uint32_t i = 0; i < count; ++i) {
     host[i].iov_base = mem_.host(mem_.read32(iov + 8 * i));

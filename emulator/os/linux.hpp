@@ -19,6 +19,18 @@ struct ProcessImage {
   std::vector<std::string> env;   // NAME=VALUE, in order
 };
 
+// A file descriptor served by the host program instead of a host file: the PIL bridge's frame
+// and command streams (emulator/pil). read() may ask the clock to advance to wake_at_ns before
+// the guest sees the data (a frame is not available before its disparity is ready).
+class GuestDevice {
+ public:
+  virtual ~GuestDevice() = default;
+  // Returns bytes read (0 = end of file) or -errno; sets *wake_at_ns (0 = no constraint).
+  virtual int64_t read(uint8_t* dst, uint32_t n, uint64_t now_ns, uint64_t* wake_at_ns) = 0;
+  // Returns bytes written or -errno.
+  virtual int64_t write(const uint8_t* src, uint32_t n, uint64_t now_ns) = 0;
+};
+
 class LinuxProcess {
  public:
   // now_ns: emulated nanoseconds since the program started (the timing model's clock).
@@ -36,6 +48,8 @@ class LinuxProcess {
   uint64_t unimplemented_syscalls() const { return unimplemented_count_; }
   const std::map<uint32_t, uint64_t>& unimplemented_by_number() const { return unimplemented_; }
   uint64_t sleep_ns() const { return sleep_ns_; }
+  // Serves guest fd `fd` with `device` (not owned) instead of a host descriptor.
+  void attach_device(int32_t fd, GuestDevice* device) { devices_[fd] = device; }
 
  private:
   int64_t dispatch(Cpu& cpu, uint32_t nr, const uint32_t* a);
@@ -66,6 +80,11 @@ class LinuxProcess {
   std::string guest_string(uint32_t addr) const;
   uint64_t realtime_ns() const;
   bool guest_owns(int32_t fd) const { return fd >= 0 && (fd <= 2 || open_fds_.count(fd)); }
+  GuestDevice* device(int32_t fd) const {
+    const auto it = devices_.find(fd);
+    return it == devices_.end() ? nullptr : it->second;
+  }
+  int64_t device_read(GuestDevice* d, uint32_t buf, uint32_t count);
 
   GuestMemory& mem_;
   std::function<uint64_t()> now_ns_;
@@ -73,6 +92,7 @@ class LinuxProcess {
   uint32_t brk_start_ = 0, brk_ = 0;
   std::map<uint32_t, uint32_t> free_maps_;  // mmap area: start -> length of free ranges
   std::set<int32_t> open_fds_;
+  std::map<int32_t, GuestDevice*> devices_;
   uint64_t random_state_ = 0x853C49E6748FEA9Bull;  // deterministic getrandom/AT_RANDOM
   uint64_t sleep_ns_ = 0;
   bool exited_ = false;
