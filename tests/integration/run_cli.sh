@@ -8,13 +8,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 
 # 1. The scenario reaches its goal and meets its expectations (exit 0).
-"$cli" run "$scenario" --out "$work/a" --quiet --domain 201 >/dev/null || fail "run exited $?"
+"$cli" run "$scenario" --flight native --out "$work/a" --quiet --domain 201 >/dev/null || fail "run exited $?"
 [ "$(field "$work/a/summary.json" outcome)" = reached_goal ] || fail "outcome $(field "$work/a/summary.json" outcome)"
 [ "$(field "$work/a/summary.json" complete)" = True ] || fail "summary not complete"
 head -1 "$work/a/cycles.csv" | grep -q '^cycle,t_capture_s,t_ready_s,t_issue_s,planning_time_s,budget_s' || fail "cycles.csv header"
 
 # 2. Determinism: the same scenario again (another DDS domain) gives byte-identical results.
-"$cli" run "$scenario" --out "$work/b" --quiet --domain 202 >/dev/null || fail "second run exited $?"
+"$cli" run "$scenario" --flight native --out "$work/b" --quiet --domain 202 >/dev/null || fail "second run exited $?"
 cmp "$work/a/summary.json" "$work/b/summary.json" || fail "summary.json differs between runs"
 cmp "$work/a/cycles.csv" "$work/b/cycles.csv" || fail "cycles.csv differs between runs"
 cmp "$work/a/trajectory.csv" "$work/b/trajectory.csv" || fail "trajectory.csv differs between runs"
@@ -29,7 +29,7 @@ echo "$err" | grep -q "bad.yaml:4: key 'autonav_to.tolerence': unknown key" || f
 [ ! -e "$work/bad/summary.json" ] || fail "a malformed scenario left a summary"
 
 # 4. The flight killed mid-run: flight_unresponsive, exit 3, summary marked incomplete.
-"$cli" run "$scenario" --out "$work/kill" --quiet --domain 203 >/dev/null 2>&1 &
+"$cli" run "$scenario" --flight native --out "$work/kill" --quiet --domain 203 >/dev/null 2>&1 &
 run=$!
 for _ in $(seq 100); do
   pid=$(pgrep -f -- "flight --domain 203" || true)
