@@ -7,12 +7,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "flight/ace/ace.hpp"
 #include "ground/rover/settle.hpp"
+#include "ground/sensors/stereo.hpp"
 #include "ground/terrain/terrain.hpp"
 
 namespace {
@@ -109,4 +111,73 @@ TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
   EXPECT_GE(t.poses, 2000);
   EXPECT_EQ(t.false_negative, 0);
   EXPECT_GT(t.truth_unsafe, 0) << "the terrains must contain unsafe poses for the check to mean anything";
+}
+
+// The same referee, but ACE on the heightmap the flight builds from simulated NavCam stereo (per
+// cell mean of noisy points, occluded cells unknown): this measures the risk perception adds.
+// Every false negative here must come from perception: at the same pose, ACE on the truth map
+// (per-cell maximum) must call it unsafe.
+TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
+  const char* terrains[] = {"random:cfa=0.10,slope=5,seed=201",  "random:cfa=0.15,slope=10,seed=202",
+                            "random:cfa=0.20,slope=3,seed=203",  "random:cfa=0.12,slope=12,aspect=30,seed=204",
+                            "random:cfa=0.20,slope=8,seed=205",  "random:cfa=0.08,slope=15,aspect=200,seed=206",
+                            "random:cfa=0.15,slope=6,seed=207",  "random:cfa=0.10,slope=18,aspect=90,seed=208"};
+  const int kPosesPerTerrain = 300;
+  rp::ground::TerrainExtent extent;
+  extent.x_min_m = -10;
+  extent.x_max_m = 20;
+  extent.y_min_m = -12;
+  extent.y_max_m = 12;
+  const rp::flight::AceParams ace_params;
+  const rp::flight::Ace ace(ace_params, rp::flight::RoverGeometry{});
+  rp::ground::RoverSettler settler;
+  const rp::ground::StereoCamera camera(rp::ground::StereoParams{}, 9);
+  std::mt19937_64 rng(11);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53; };
+  int poses = 0, truth_unsafe = 0, fn = 0, fn_unattributed = 0, fp = 0, unknown = 0;
+  std::map<std::string, int> fn_by_limit;
+  for (const char* spec : terrains) {
+    const auto truth = rp::ground::make_terrain(spec, extent);
+    // One NavCam frame from the rover settled at the origin, heading +x, into the flight's map.
+    const auto frame = camera.capture(truth, settler.settle(truth, {0.0, 0.0, 0.0}), 1);
+    rp::flight::Heightmap stereo(rp::flight::MapParams{});
+    stereo.recentre(4.0, 0.0);
+    std::vector<rp::flight::Point3f> pts;
+    for (const auto& p : frame.points) pts.push_back({p.x, p.y, p.z});
+    stereo.fold(pts.data(), static_cast<int>(pts.size()), rp::flight::Pose2{});
+    const auto exact = max_resampled(truth, 4.0, 0.0);
+    for (int i = 0; i < kPosesPerTerrain; ++i) {
+      // Poses inside the imaged wedge, 3-8 m ahead.
+      const double x = uniform(3.0, 8.0), y = uniform(-0.5, 0.5) * x, h = uniform(-3.14159, 3.14159);
+      const rp::flight::AceResult a = ace.evaluate(stereo, {x, y, h});
+      std::string why;
+      try {
+        why = truth_violation(settler.settle(truth, {x, y, h}), ace_params);
+      } catch (const rp::ground::SettleError&) {
+        why = "no settled state";
+      }
+      ++poses;
+      unknown += a.verdict == rp::flight::AceVerdict::kUnknownTerrain;
+      truth_unsafe += !why.empty();
+      if (a.feasible() && !why.empty()) {
+        ++fn;
+        ++fn_by_limit[why.substr(0, why.find(' '))];
+        if (ace.evaluate(exact, {x, y, h}).feasible()) {
+          ++fn_unattributed;
+          ADD_FAILURE() << spec << " (" << x << ", " << y << ", " << h / kDeg << " deg): " << why
+                        << " missed on both the stereo and the exact map";
+        }
+      }
+      if (!a.feasible() && why.empty()) ++fp;
+    }
+  }
+  std::string breakdown;
+  for (const auto& [k, n] : fn_by_limit) breakdown += " " + k + "=" + std::to_string(n);
+  std::printf("ACE on the stereo map vs settled rover: %d poses, %d unsafe, %d false negatives (%s ),"
+              " %d false positives (%.1f %% of %d safe; %d of all poses unknown terrain)\n",
+              poses, truth_unsafe, fn, breakdown.c_str(), fp, 100.0 * fp / (poses - truth_unsafe),
+              poses - truth_unsafe, unknown);
+  EXPECT_GE(poses, 2000);
+  EXPECT_GT(truth_unsafe, 0);
+  EXPECT_EQ(fn_unattributed, 0);
 }
