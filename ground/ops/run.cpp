@@ -13,7 +13,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "ground/dynamics/motion.hpp"
+#include "ground/rover/settle.hpp"
+#include "ground/sensors/stereo.hpp"
 #include "ground/sensors/truth_scan.hpp"
+#include "ground/sim/referee.hpp"
 #include "interfaces/dds/link.hpp"
 
 namespace rp::ground {
@@ -34,6 +38,8 @@ struct Maneuver {
 
 struct TrajectoryRow {
   double t, x, y, h;
+  double roll_deg, pitch_deg, clearance_m, slip;
+  bool settled;
 };
 
 struct CycleRow {
@@ -44,39 +50,6 @@ struct CycleRow {
   msg::DriveCommand command;
   Pose at_capture;
 };
-
-double duration(const Maneuver& m, const Scenario::Timing& t) {
-  if (m.kind == 1) return std::fabs(m.turn_rad) / (t.turn_rate_deg_s * kDeg);
-  if (m.kind == 2) return m.length_m / t.drive_speed_mps;
-  return 0.0;
-}
-
-// Exact constant-curvature kinematics, sampled every 0.25 m or 5 deg into the trajectory.
-// (The CVODE dynamics of ground/dynamics replace this once they land.)
-Pose drive(const Maneuver& m, Pose p, double t0, const Scenario::Timing& tm, std::vector<TrajectoryRow>& out) {
-  const double T = duration(m, tm);
-  const int n = m.kind == 1 ? std::max(1, int(std::ceil(std::fabs(m.turn_rad) / (5 * kDeg))))
-                            : std::max(1, int(std::ceil(m.length_m / 0.25)));
-  const Pose start = p;
-  for (int i = 1; i <= n && m.kind != 0; ++i) {
-    const double f = double(i) / n;
-    if (m.kind == 1) {
-      p.h = start.h + f * m.turn_rad;
-    } else {
-      const double d = f * m.length_m, k = m.curvature;
-      if (k == 0.0) {
-        p.x = start.x + d * std::cos(start.h);
-        p.y = start.y + d * std::sin(start.h);
-      } else {
-        p.x = start.x + (std::sin(start.h + k * d) - std::sin(start.h)) / k;
-        p.y = start.y - (std::cos(start.h + k * d) - std::cos(start.h)) / k;
-        p.h = start.h + k * d;
-      }
-    }
-    out.push_back({t0 + f * T, p.x, p.y, p.h});
-  }
-  return p;
-}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -137,6 +110,7 @@ private:
 };
 
 struct Run {
+  Run(const Scenario& s, const HeightGrid& t, const RunOptions& o) : sc(s), terrain(t), opt(o) {}
   const Scenario& sc;
   const HeightGrid& terrain;
   const RunOptions& opt;
@@ -148,7 +122,44 @@ struct Run {
   std::string detail;
   bool complete = true;
   std::chrono::steady_clock::time_point last_progress{};
+  // The ground's models: KINSOL settling, CVODE motion with slip, the safety referee, NavCam stereo.
+  RoverSettler* settler = nullptr;
+  RoverMotion* motion = nullptr;
+  SafetyReferee* referee = nullptr;
+  const StereoCamera* camera = nullptr;
+  const std::vector<StereoCamera>* panorama = nullptr;
 };
+
+// Drives a maneuver with the dynamics, feeding every sample to the trajectory and the referee.
+// Returns false at a safety violation (the run's outcome is then set).
+bool drive(Run& r, const Maneuver& m) {
+  if (m.kind == 0) return true;
+  const ground::Maneuver dm = m.kind == 1 ? ground::Maneuver::turn(m.turn_rad) : ground::Maneuver::arc(m.curvature, m.length_m);
+  bool safe = true;
+  r.motion->execute(dm, [&](const TrajectorySample& s) {
+    r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad,
+                            s.settled ? s.state.roll_rad / kDeg : 0.0, s.settled ? -s.state.pitch_rad / kDeg : 0.0,
+                            s.settled ? s.state.belly_clearance_m : 0.0, s.slip, s.settled});
+    const auto v = r.referee->check(s);
+    if (v.empty()) return true;
+    r.outcome = "safety_violation";
+    r.detail = v.front().why;
+    safe = false;
+    return false;
+  });
+  const MotionState& st = r.motion->state();
+  r.pose = {st.pose.x_m, st.pose.y_m, st.pose.heading_rad};
+  r.path_length += m.kind == 2 ? std::fabs(m.length_m) : 0.0;
+  r.t = st.t_s;
+  return safe;
+}
+
+// The rover stands still until t (waiting for a command): restart the integrator there.
+void wait_until(Run& r, double t) {
+  if (t <= r.t) return;
+  r.motion->reset({r.pose.x, r.pose.y, r.pose.h}, t);
+  r.t = t;
+}
 
 Maneuver from_command(const msg::DriveCommand& c) { return {c.kind, c.turn_rad, c.curvature, c.length_m}; }
 
@@ -183,7 +194,18 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     f.goal_y_m = goal.y_m;
     f.goal_tolerance_m = goal.tolerance_m;
     f.current_curvature = executing.kind == 2 ? executing.curvature : 0.0;
-    for (const auto& p : truth_scan(r.terrain, r.pose.x, r.pose.y, r.pose.h)) f.points.push_back({p.x, p.y, p.z});
+    const SettledState at = r.settler->settle(r.terrain, {r.pose.x, r.pose.y, r.pose.h});
+    for (const auto& p : r.camera->capture(r.terrain, at, row.cycle).points) f.points.push_back({p.x, p.y, p.z});
+    if (first) {
+      // Standing at the start of a segment the rover takes a NavCam panorama, and it knows the
+      // ground it stands on (the cameras cannot see under the body): without them every first
+      // pose would be unmapped ground under a wheel.
+      for (const auto& cam : *r.panorama)
+        for (const auto& p : cam.capture(r.terrain, at, row.cycle).points) f.points.push_back({p.x, p.y, p.z});
+      TruthScanParams under;
+      under.range_m = 2.5;
+      for (const auto& p : truth_scan(r.terrain, r.pose.x, r.pose.y, r.pose.h, under)) f.points.push_back({p.x, p.y, p.z});
+    }
     frames.write(f);
     bool got = false;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
@@ -198,17 +220,16 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     // The CPU share given to navigation stretches planning time.
     row.t_issue = row.t_ready + (row.command.t_issue_s - row.t_ready) / r.sc.timing.nav_cpu_share;
     row.planning = row.t_issue - row.t_ready;
-    const double t_end = row.t_capture + duration(executing, r.sc.timing);
-    row.budget = t_end - row.t_ready;
-    row.stopped = std::max(0.0, row.t_issue - t_end);
     row.counted = !first;
+    const bool safe = drive(r, executing);  // maneuver k, with slip: it may end after t_end
+    row.budget = r.t - row.t_ready;
+    row.stopped = std::max(0.0, row.t_issue - r.t);
     if (row.counted) r.stopped_total += row.stopped;
-    r.pose = drive(executing, r.pose, r.t, r.sc.timing, r.trajectory);
-    r.path_length += executing.kind == 2 ? executing.length_m : 0.0;
     r.cycles.push_back(row);
     progress(r, goal.x_m, goal.y_m, row.planning);
+    if (!safe) return false;
     first = false;
-    r.t = std::max(t_end, row.t_issue);
+    wait_until(r, row.t_issue);
     if (row.command.outcome == 2) return true;  // goal reached (from the flight's pose estimate)
     if (row.command.outcome == 1) {
       r.outcome = "no_feasible_path";
@@ -229,9 +250,7 @@ bool blind(Run& r, const SequenceStep& s) {
   if (s.kind == SequenceStep::Kind::kTurn) m = {1, s.turn_deg * kDeg, 0, 0};
   else if (s.kind == SequenceStep::Kind::kStraight) m = {2, 0, 0, s.length_m};
   else m = {2, 0, s.curvature_1pm, s.length_m};
-  r.pose = drive(m, r.pose, r.t, r.sc.timing, r.trajectory);
-  r.t += duration(m, r.sc.timing);
-  r.path_length += m.kind == 2 ? m.length_m : 0.0;
+  if (!drive(r, m)) return false;
   if (r.t > r.sc.time_limit_s) {
     r.outcome = "timeout";
     return false;
@@ -263,8 +282,10 @@ std::string cycles_csv(const Run& r) {
 std::string trajectory_csv(const Run& r) {
   std::ostringstream o;
   o.precision(17);
-  o << "t_s,x_m,y_m,heading_deg\n";
-  for (const auto& p : r.trajectory) o << p.t << ',' << p.x << ',' << p.y << ',' << p.h / kDeg << '\n';
+  o << "t_s,x_m,y_m,heading_deg,roll_deg,pitch_up_deg,clearance_m,slip,settled\n";
+  for (const auto& p : r.trajectory)
+    o << p.t << ',' << p.x << ',' << p.y << ',' << p.h / kDeg << ',' << p.roll_deg << ',' << p.pitch_deg << ','
+      << p.clearance_m << ',' << p.slip << ',' << (p.settled ? 1 : 0) << '\n';
   return o.str();
 }
 
@@ -314,6 +335,13 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
   j["phase_time_s"] = {{"map", phase_mean[0]}, {"terrain_analysis", phase_mean[1]}, {"ranking", phase_mean[2]},
                        {"ace", phase_mean[3]}};
   j["budget_s"] = {{"p50", percentile(budgets, 0.5)}, {"min", budgets.empty() ? 0.0 : budget_min}};
+  const SafetySummary& safety = r.referee->summary();
+  nlohmann::ordered_json violations = nlohmann::json::array();
+  for (const auto& v : safety.violations)
+    violations.push_back({{"t_s", v.t_s}, {"x_m", v.x_m}, {"y_m", v.y_m}, {"limit", v.limit}, {"why", v.why}});
+  j["safety"] = {{"min_clearance_m", safety.min_clearance_m}, {"max_tilt_deg", safety.max_tilt_deg},
+                 {"max_wheel_drop_m", safety.max_wheel_drop_m}, {"max_rocker_deg", safety.max_rocker_deg},
+                 {"max_bogie_deg", safety.max_bogie_deg}, {"samples", safety.samples}, {"violations", violations}};
   j["expectations_met"] = expectations_met;
   j["expectations_failed"] = failed;
   return j;
@@ -323,9 +351,31 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
 
 int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions& opt) {
   std::filesystem::create_directories(opt.out_dir);
-  Run r{sc, terrain, opt};
+  Run r(sc, terrain, opt);
   r.pose = {sc.start_x_m, sc.start_y_m, sc.start_heading_deg * kDeg};
-  r.trajectory.push_back({0.0, r.pose.x, r.pose.y, r.pose.h});
+  RoverSettler settler;
+  MotionParams mp;
+  mp.wheel_speed_max_mps = sc.timing.drive_speed_mps;
+  mp.turn_rate_max_dps = sc.timing.turn_rate_deg_s;
+  RoverMotion motion(settle_on(settler, terrain), mp, SlipParams{}, sc.seed);
+  SafetyReferee referee(terrain);
+  const StereoCamera camera(StereoParams{}, sc.seed);
+  std::vector<StereoCamera> panorama;
+  for (double pan : {60.0, -60.0, 120.0, -120.0, 180.0}) {
+    StereoParams sp;
+    sp.pan_deg = pan;
+    panorama.emplace_back(sp, sc.seed + static_cast<std::uint64_t>(pan + 360));
+  }
+  r.panorama = &panorama;
+  r.settler = &settler;
+  r.motion = &motion;
+  r.referee = &referee;
+  r.camera = &camera;
+  motion.reset({r.pose.x, r.pose.y, r.pose.h}, 0.0, [&](const TrajectorySample& s) {
+    r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad, 0, 0,
+                            s.settled ? s.state.belly_clearance_m : 0.0, 0, s.settled});
+    return referee.check(s).empty();
+  });
   const Pose start = r.pose;
   double straight = 0.0;
   Pose from = start;
