@@ -1,4 +1,5 @@
 // roverpil run SCENARIO.yaml [--flight native|emulated] [--seed N] [--out DIR] [--domain N] [--quiet]
+//                            [--record-frames FILE]
 // Starts the ground (this process) and the flight (a second process) over DDS and runs the
 // scenario in lockstep (ground/ops/run.hpp). Exit codes: 0 met expectations, 1 did not,
 // 2 bad input, 3 infrastructure (e.g. the flight stopped answering).
@@ -14,7 +15,7 @@ int cmd_run(int argc, char** argv) {
   rp::tools::ScenarioRunOptions o;
   std::string path;
   try {
-    rp::tools::Args a(argc, argv, {"flight", "seed", "out", "domain"}, {"quiet"});
+    rp::tools::Args a(argc, argv, {"flight", "seed", "out", "domain", "record-frames"}, {"quiet"});
     if (a.positional().size() != 1) throw rp::tools::UsageError{"expected one SCENARIO.yaml"};
     path = a.positional()[0];
     o.flight = a.get("flight", "");
@@ -22,6 +23,7 @@ int cmd_run(int argc, char** argv) {
     o.seed = static_cast<long long>(a.number("seed", -1));
     o.domain = static_cast<long long>(a.number("domain", -1));
     o.quiet = a.flag("quiet");
+    o.record_frames = a.get("record-frames", "");
   } catch (const rp::tools::UsageError& e) {
     std::fprintf(stderr, "roverpil run: %s\n", e.what.c_str());
     return rp::tools::kBadInput;

@@ -92,6 +92,7 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
     opt.out_dir = o.out_dir.empty() ? "out/" + (sc.name.empty() ? std::string("run") : sc.name) : o.out_dir;
     opt.domain = static_cast<std::uint32_t>(o.domain >= 0 ? o.domain : 1 + getpid() % 200);
     opt.progress = !o.quiet;
+    opt.record_frames = o.record_frames;
     if (out_dir) *out_dir = opt.out_dir;
     std::filesystem::create_directories(opt.out_dir);
     const std::string params = write_flight_params(sc, opt.out_dir);

@@ -12,6 +12,7 @@ struct ScenarioRunOptions {
   long long seed = -1;     // < 0 = the scenario's own
   long long domain = -1;   // < 0 = derived from the process id
   bool quiet = false;
+  std::string record_frames;  // every SensorFrame, framed, to this file (for replays)
 };
 
 // Returns a tools::Exit code; errors are reported on stderr as "roverpil CMD: ...".

@@ -128,6 +128,7 @@ struct Run {
   SafetyReferee* referee = nullptr;
   const StereoCamera* camera = nullptr;
   const std::vector<StereoCamera>* panorama = nullptr;
+  std::ofstream* frame_log = nullptr;  // RunOptions::record_frames
 };
 
 // Drives a maneuver with the dynamics, feeding every sample to the trajectory and the referee.
@@ -207,6 +208,10 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
       for (const auto& p : truth_scan(r.terrain, r.pose.x, r.pose.y, r.pose.h, under)) f.points.push_back({p.x, p.y, p.z});
     }
     frames.write(f);
+    if (r.frame_log) {
+      const auto bytes = msg::encode(f);
+      r.frame_log->write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    }
     bool got = false;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
     while (!got && std::chrono::steady_clock::now() < deadline && flight.alive()) got = commands.take(row.command, 0.2);
@@ -367,6 +372,11 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
     panorama.emplace_back(sp, sc.seed + static_cast<std::uint64_t>(pan + 360));
   }
   r.panorama = &panorama;
+  std::ofstream frame_log;
+  if (!opt.record_frames.empty()) {
+    frame_log.open(opt.record_frames, std::ios::binary);
+    r.frame_log = &frame_log;
+  }
   r.settler = &settler;
   r.motion = &motion;
   r.referee = &referee;

@@ -18,6 +18,7 @@ struct RunOptions {
   std::uint32_t domain = 0;                  // DDS domain of this run (parallel runs differ)
   std::vector<std::string> flight_command;   // argv of the flight process to start
   bool progress = true;                      // progress on stderr, at most once a second
+  std::string record_frames;                 // if set: every SensorFrame sent, framed, to this file
 };
 
 // Runs the scenario; writes summary.json, cycles.csv and trajectory.csv into out_dir.

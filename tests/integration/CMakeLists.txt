@@ -60,5 +60,6 @@ set_tests_properties(regression.suite PROPERTIES TIMEOUT 600)
 # The processor-in-the-loop run under the RAD750 emulator: goal, determinism, same decisions as native.
 add_test(NAME integration.run_emulated
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_emulated.sh $<TARGET_FILE:roverpil-cli>
-                 ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml ${CMAKE_CURRENT_BINARY_DIR}/run_emulated)
+                 ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml ${CMAKE_CURRENT_BINARY_DIR}/run_emulated
+                 $<TARGET_FILE:flight_nav_harness> $<TARGET_FILE:flight-nav>)
 set_tests_properties(integration.run_emulated PROPERTIES TIMEOUT 900)

@@ -2,6 +2,8 @@
 // ideal sensor on a generated terrain, the rover moved exactly along each commanded maneuver.
 // Prints one line per cycle, so two flight builds (host, PowerPC under qemu) can be compared.
 //   flight_nav_harness TERRAIN_SPEC CYCLES WORKDIR -- FLIGHT_COMMAND...
+//   flight_nav_harness --replay FRAMES_FILE PARAMS_RECORD WORKDIR -- FLIGHT_COMMAND...
+// The replay form feeds recorded frames (roverpil run --record-frames) instead, open loop.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -68,15 +70,33 @@ void apply(const rp::msg::DriveCommand& c, double* x, double* y, double* h) {
 
 } // namespace
 
+// Reads the next framed SensorFrame from a recording; false at its end.
+bool next_recorded(std::FILE* f, rp::msg::SensorFrame& out) {
+  std::uint8_t h[rp::msg::kHeaderSize];
+  if (std::fread(h, 1, sizeof h, f) != sizeof h) return false;
+  rp::msg::FrameHeader fh;
+  std::string err;
+  if (!rp::msg::parse_header(h, fh, err)) return false;
+  std::vector<std::uint8_t> body(fh.payload_length + 4);
+  return std::fread(body.data(), 1, body.size(), f) == body.size() && rp::msg::decode(body.data(), body.size(), out, err);
+}
+
 int main(int argc, char** argv) {
+  const bool replay = argc >= 2 && std::strcmp(argv[1], "--replay") == 0;
+  if (replay) {
+    ++argv;
+    --argc;
+  }
   if (argc < 6 || std::strcmp(argv[4], "--") != 0) {
     std::fprintf(stderr, "usage: flight_nav_harness SPEC CYCLES WORKDIR -- FLIGHT_COMMAND...\n");
     return 2;
   }
-  const auto terrain = rp::ground::make_terrain(argv[1], rp::ground::TerrainExtent{});
-  const int cycles = std::atoi(argv[2]);
-  const std::string params = std::string(argv[3]) + "/params.rpcy";
-  {
+  std::FILE* recorded = replay ? std::fopen(argv[1], "rb") : nullptr;
+  if (replay && !recorded) return 2;
+  const auto terrain = replay ? rp::ground::HeightGrid{} : rp::ground::make_terrain(argv[1], rp::ground::TerrainExtent{});
+  const int cycles = replay ? 1 << 30 : std::atoi(argv[2]);
+  const std::string params = replay ? std::string(argv[2]) : std::string(argv[3]) + "/params.rpcy";
+  if (!replay) {
     rp::flight::CycleRecord rec;
     const auto bytes = rp::flight::encode_record(rec);
     std::ofstream(params, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
@@ -100,6 +120,9 @@ int main(int argc, char** argv) {
   double x = 0, y = 0, h = 0;
   for (int k = 1; k <= cycles; ++k) {
     rp::msg::SensorFrame f;
+    if (replay) {
+      if (!next_recorded(recorded, f)) break;
+    } else {
     f.cycle = static_cast<std::uint32_t>(k);
     f.t_capture_s = f.t_ready_s = 30.0 * k;
     f.x_m = x;
@@ -108,6 +131,7 @@ int main(int argc, char** argv) {
     f.goal_x_m = 30.0;
     f.goal_y_m = 5.0;
     for (const auto& p : rp::ground::truth_scan(terrain, x, y, h)) f.points.push_back({p.x, p.y, p.z});
+    }
     rp::msg::DriveCommand c;
     rp::msg::CycleReport r;
     if (!write_all(out, rp::msg::encode(f)) || !read_message(in, c) || !read_message(in, r)) {
@@ -116,7 +140,7 @@ int main(int argc, char** argv) {
     }
     std::printf("cycle %u outcome %u kind %u turn %a curvature %a length %a ace %d ranked %d\n", c.cycle,
                 c.outcome, c.kind, c.turn_rad, c.curvature, c.length_m, r.ace_evaluations, r.paths_ranked);
-    if (c.outcome != 0) break;
+    if (c.outcome != 0 && !replay) break;
     apply(c, &x, &y, &h);
   }
   write_all(out, rp::msg::encode_shutdown());
