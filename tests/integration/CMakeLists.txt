@@ -63,3 +63,11 @@ add_test(NAME integration.run_emulated
                  ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml ${CMAKE_CURRENT_BINARY_DIR}/run_emulated
                  $<TARGET_FILE:flight_nav_harness> $<TARGET_FILE:flight-nav>)
 set_tests_properties(integration.run_emulated PROPERTIES TIMEOUT 900)
+
+# A corrupted frame is rejected by the flight with its reason (exit 2), not planned on.
+add_test(NAME integration.flight_nav_rejects_corrupted_frame
+         COMMAND ${CMAKE_COMMAND} -E env RP_CORRUPT_CYCLE=2
+                 $<TARGET_FILE:flight_nav_harness> flat 3 ${CMAKE_CURRENT_BINARY_DIR} -- $<TARGET_FILE:flight-nav>)
+set_tests_properties(integration.flight_nav_rejects_corrupted_frame PROPERTIES
+  WILL_FAIL OFF
+  PASS_REGULAR_EXPRESSION "flight-nav: SensorFrame: CRC mismatch \\(corrupted frame\\).*the flight rejected cycle 2's frame")

@@ -3,6 +3,8 @@
 // Prints one line per cycle, so two flight builds (host, PowerPC under qemu) can be compared.
 //   flight_nav_harness TERRAIN_SPEC CYCLES WORKDIR -- FLIGHT_COMMAND...
 //   flight_nav_harness --replay FRAMES_FILE PARAMS_RECORD WORKDIR -- FLIGHT_COMMAND...
+// With RP_CORRUPT_CYCLE=K in the environment, one payload byte of cycle K's frame is flipped: the
+// flight must reject it (exit 2 with its reason), which the harness reports as exit 4.
 // The replay form feeds recorded frames (roverpil run --record-frames) instead, open loop.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -134,7 +136,17 @@ int main(int argc, char** argv) {
     }
     rp::msg::DriveCommand c;
     rp::msg::CycleReport r;
-    if (!write_all(out, rp::msg::encode(f)) || !read_message(in, c) || !read_message(in, r)) {
+    auto bytes = rp::msg::encode(f);
+    const char* corrupt = std::getenv("RP_CORRUPT_CYCLE");
+    if (corrupt && std::atoi(corrupt) == k) bytes[rp::msg::kHeaderSize + 40] ^= 0x10;
+    if (!write_all(out, bytes) || !read_message(in, c) || !read_message(in, r)) {
+      close(out);
+      int status = 0;
+      waitpid(child, &status, 0);
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+        std::fprintf(stderr, "flight_nav_harness: the flight rejected cycle %d's frame\n", k);
+        return 4;
+      }
       std::fprintf(stderr, "flight_nav_harness: the flight stopped answering at cycle %d\n", k);
       return 3;
     }
