@@ -17,7 +17,11 @@
 #include "ground/rover/settle.hpp"
 #include "ground/sensors/stereo.hpp"
 #include "ground/sensors/truth_scan.hpp"
+#include "ground/sim/drive.hpp"
 #include "ground/sim/referee.hpp"
+#include "ground/terrain/terrain_io.hpp"
+
+#include <opencv2/imgproc.hpp>
 #include "interfaces/dds/link.hpp"
 
 namespace rp::ground {
@@ -263,6 +267,39 @@ bool blind(Run& r, const SequenceStep& s) {
   return true;
 }
 
+// Planning time per cycle (bars) against the budget (line), emulated or modelled seconds.
+cv::Mat planning_chart(const Run& r) {
+  const int w = 900, h = 360, left = 50, bottom = 30;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  double top = 1.0;
+  for (const auto& c : r.cycles) top = std::max({top, c.planning, c.budget});
+  const int n = std::max<int>(1, static_cast<int>(r.cycles.size()));
+  const double bw = double(w - left - 10) / n;
+  auto y = [&](double v) { return static_cast<int>(h - bottom - (h - bottom - 35) * std::max(0.0, v) / top); };
+  for (int i = 0; i < static_cast<int>(r.cycles.size()); ++i) {
+    const auto& c = r.cycles[i];
+    const int x0 = left + static_cast<int>(i * bw), x1 = left + static_cast<int>((i + 1) * bw) - 1;
+    const cv::Scalar colour = c.stopped > 0 && c.counted ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 140, 40);
+    cv::rectangle(img, cv::Point(x0, y(c.planning)), cv::Point(std::max(x0, x1 - 1), h - bottom), colour, cv::FILLED);
+    cv::line(img, cv::Point(x0, y(c.budget)), cv::Point(x1, y(c.budget)), cv::Scalar(0, 0, 0), 2);
+  }
+  cv::line(img, cv::Point(left, h - bottom), cv::Point(w - 10, h - bottom), cv::Scalar(0, 0, 0), 1);
+  cv::putText(img, "planning time per cycle (bars; red = rover stopped) vs budget (black), max " +
+                       std::to_string(static_cast<int>(std::ceil(top))) + " s",
+              cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  return img;
+}
+
+void write_pngs(const Run& r) {
+  DriveResult dr;
+  for (const auto& s : r.motion->samples()) dr.rows.push_back({s, {}});
+  dr.safety = r.referee->summary();
+  if (!dr.rows.empty()) save_png(path_image(r.terrain, RoverGeometry{}, dr), r.opt.out_dir + "/path.png.partial.png");
+  save_png(planning_chart(r), r.opt.out_dir + "/planning_time.png.partial.png");
+  if (!dr.rows.empty()) std::filesystem::rename(r.opt.out_dir + "/path.png.partial.png", r.opt.out_dir + "/path.png");
+  std::filesystem::rename(r.opt.out_dir + "/planning_time.png.partial.png", r.opt.out_dir + "/planning_time.png");
+}
+
 std::string cycles_csv(const Run& r) {
   std::ostringstream o;
   o.precision(17);
@@ -427,6 +464,7 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   j["expectations_failed"] = failed;
   write_atomically(opt.out_dir + "/cycles.csv", cycles_csv(r));
   write_atomically(opt.out_dir + "/trajectory.csv", trajectory_csv(r));
+  write_pngs(r);
   write_atomically(opt.out_dir + "/summary.json", j.dump(2) + "\n");
   if (!r.complete) code = 3;
   else if (!failed.empty()) code = 1;

@@ -115,6 +115,9 @@ json safety_json(const std::vector<SequenceCommand>& steps, const DriveConfig& c
 }
 
 // The driven path on the shaded terrain around it (map orientation: +x right, +y up).
+
+}  // namespace
+
 cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const DriveResult& r) {
   double x0 = r.rows.front().sample.pose.x_m, x1 = x0;
   double y0 = r.rows.front().sample.pose.y_m, y1 = y0;
@@ -173,8 +176,6 @@ cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const Dri
               cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   return img;
 }
-
-}  // namespace
 
 const char* trajectory_csv_header() {
   return "t_s,maneuver,x_m,y_m,z_m,heading_deg,roll_deg,pitch_deg,tilt_deg,clearance_m,"

@@ -1,4 +1,5 @@
 #pragma once
+#include <opencv2/core.hpp>
 // A blind operator drive: a fixed sequence executed on the true terrain with the safety referee
 // watching, and the files every such run writes (docs/ground-sim.md, "roverpil drive").
 #include <cstdint>
@@ -34,6 +35,10 @@ struct DriveResult {
   SafetySummary safety;
   long cvode_steps = 0;
 };
+
+// The driven path on the shaded terrain, start and end marked, violations circled, the rover's
+// footprint where it ended (used by `roverpil drive` and `roverpil run`).
+cv::Mat path_image(const HeightGrid& terrain, const RoverGeometry& geometry, const DriveResult& result);
 
 // Executes `steps` from config.start on `terrain`; the referee checks every sample.
 DriveResult run_drive(const HeightGrid& terrain, const std::vector<SequenceCommand>& steps,
