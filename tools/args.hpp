@@ -12,7 +12,7 @@
 namespace rp::tools {
 
 class Args {
-public:
+ public:
   // `with_value` and `flags` list the accepted option names (without the leading --).
   Args(int argc, char** argv, std::set<std::string> with_value, std::set<std::string> flags) {
     for (int i = 1; i < argc; ++i) {
@@ -58,10 +58,10 @@ public:
     *b = parse_number(what, text.substr(comma + 1));
   }
 
-private:
+ private:
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;
   std::vector<std::string> positional_;
 };
 
-} // namespace rp::tools
+}  // namespace rp::tools

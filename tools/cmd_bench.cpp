@@ -32,11 +32,14 @@ int cmd_bench(int argc, char** argv) {
       std::fprintf(stderr, "usage: roverpil bench emulator [CYCLE_RECORD]\n");
       return rp::tools::kBadInput;
     }
-    return rp::emu::bench_emulator(rp::emu::default_bench_programs(build_dir(), argc == 3 ? argv[2] : ""),
-                                   rp::emu::default_qemu_path());
+    return rp::emu::bench_emulator(
+        rp::emu::default_bench_programs(build_dir(), argc == 3 ? argv[2] : ""),
+        rp::emu::default_qemu_path());
   }
   if (argc < 2 || std::strcmp(argv[1], "flight") != 0) {
-    std::fprintf(stderr, "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...] | emulator [CYCLE_RECORD]\n");
+    std::fprintf(
+        stderr,
+        "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...] | emulator [CYCLE_RECORD]\n");
     return rp::tools::kBadInput;
   }
   const std::string exe = build_dir() + "/tests/benchmark/flight_bench";
@@ -48,6 +51,6 @@ int cmd_bench(int argc, char** argv) {
   return rp::tools::kInfrastructure;
 }
 
-} // namespace
+}  // namespace
 
 RP_REGISTER_COMMAND("bench", "run benchmarks: flight | emulator", cmd_bench);

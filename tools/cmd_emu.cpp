@@ -17,11 +17,14 @@ using rp::tools::UsageError;
 
 constexpr const char* kUsage =
     "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
-    "                    [--env NAME=VALUE]... [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
+    "                    [--env NAME=VALUE]... [--pil-domain N [--pil-watchdog S]] PROGRAM "
+    "[ARGS...]\n"
     "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
     "and exit status are passed through. The guest's environment holds only the --env entries.\n"
-    "--pil-domain N serves the guest's fd 3 (frames) and fd 4 (commands) over DDS domain N with the\n"
-    "emulated clock held at each frame's t_ready (the processor-in-the-loop flight, docs/link.md).\n";
+    "--pil-domain N serves the guest's fd 3 (frames) and fd 4 (commands) over DDS domain N with "
+    "the\n"
+    "emulated clock held at each frame's t_ready (the processor-in-the-loop flight, "
+    "docs/link.md).\n";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
@@ -97,7 +100,8 @@ static int cmd_emu(int argc, char** argv) {
   std::unique_ptr<rp::emu::PilBridge> pil;
   try {
     if (args.pil_domain >= 0) {
-      pil = std::make_unique<rp::emu::PilBridge>(static_cast<std::uint32_t>(args.pil_domain), args.pil_watchdog_s);
+      pil = std::make_unique<rp::emu::PilBridge>(static_cast<std::uint32_t>(args.pil_domain),
+                                                 args.pil_watchdog_s);
       args.options.devices = {{3, pil->frames()}, {4, pil->commands()}};
     }
     rp::emu::Emulator emulator(args.options);
@@ -110,7 +114,8 @@ static int cmd_emu(int argc, char** argv) {
     return rp::tools::kInfrastructure;
   }
   std::fflush(stdout);
-  if (pil && !pil->error().empty()) std::fprintf(stderr, "roverpil emu: PIL bridge: %s\n", pil->error().c_str());
+  if (pil && !pil->error().empty())
+    std::fprintf(stderr, "roverpil emu: PIL bridge: %s\n", pil->error().c_str());
   if (!write_stats(args.stats_path, result)) {
     std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.stats_path.c_str());
     return rp::tools::kInfrastructure;

@@ -18,7 +18,7 @@
 namespace {
 
 class DdsPort final : public rp::flight::FlightPort {
-public:
+ public:
   DdsPort(std::uint32_t domain, double ace_s, double overhead_s)
       : participant_(domain),
         frames_(participant_, rp::link::Topic::kSensorFrame),
@@ -33,7 +33,8 @@ public:
     for (;;) {
       if (frames_.take(frame, 0.2)) {
         if (have_last_ && frame.cycle <= last_) {
-          error = "frame for cycle " + std::to_string(frame.cycle) + " after cycle " + std::to_string(last_);
+          error = "frame for cycle " + std::to_string(frame.cycle) + " after cycle " +
+                  std::to_string(last_);
           return false;
         }
         have_last_ = true;
@@ -57,7 +58,7 @@ public:
     return f.t_ready_s + r.stats.ace_evaluations * ace_s_ + overhead_s_;
   }
 
-private:
+ private:
   rp::link::Participant participant_;
   rp::link::Reader frames_, shutdown_;
   rp::link::Writer commands_, reports_;
@@ -71,10 +72,12 @@ private:
 int cmd_flight(int argc, char** argv) {
   try {
     rp::tools::Args a(argc, argv, {"domain", "params", "ace-seconds", "overhead-seconds"}, {});
-    if (!a.has("domain") || !a.has("params")) throw rp::tools::UsageError{"--domain N and --params FILE are required"};
+    if (!a.has("domain") || !a.has("params"))
+      throw rp::tools::UsageError{"--domain N and --params FILE are required"};
     const std::string path = a.get("params", "");
     std::ifstream f(path, std::ios::binary);
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                          std::istreambuf_iterator<char>());
     if (!f.good() && !f.eof()) throw rp::tools::UsageError{"cannot read '" + path + "'"};
     rp::flight::CycleRecord record;
     std::string error;
@@ -95,6 +98,7 @@ int cmd_flight(int argc, char** argv) {
   }
 }
 
-} // namespace
+}  // namespace
 
-RP_REGISTER_COMMAND("flight", "the native flight process over DDS (started by roverpil run)", cmd_flight);
+RP_REGISTER_COMMAND("flight", "the native flight process over DDS (started by roverpil run)",
+                    cmd_flight);

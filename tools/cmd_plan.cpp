@@ -17,13 +17,15 @@ const char* kUsage =
 int cmd_plan(int argc, char** argv) {
   using rp::tools::Args;
   try {
-    Args a(argc, argv, {"terrain", "goal", "heading", "heuristic", "tree", "min-evals", "figures", "record"},
+    Args a(argc, argv,
+           {"terrain", "goal", "heading", "heuristic", "tree", "min-evals", "figures", "record"},
            {"json", "first-feasible", "help"});
     if (a.flag("help")) {
       std::fputs(kUsage, stdout);
       return rp::tools::kOk;
     }
-    if (!a.positional().empty()) throw rp::tools::UsageError{"unexpected argument '" + a.positional()[0] + "'"};
+    if (!a.positional().empty())
+      throw rp::tools::UsageError{"unexpected argument '" + a.positional()[0] + "'"};
     if (!a.has("goal")) throw rp::tools::UsageError{"--goal X,Y is required"};
     rp::tools::PlanOptions o;
     o.terrain = a.get("terrain", "flat");
@@ -33,7 +35,8 @@ int cmd_plan(int argc, char** argv) {
     o.tree = a.get("tree", "baseline");
     if (a.has("min-evals")) {
       const double m = a.number("min-evals", 0);
-      if (m < 0 || m != static_cast<int>(m)) throw rp::tools::UsageError{"--min-evals: must be a whole number >= 0"};
+      if (m < 0 || m != static_cast<int>(m))
+        throw rp::tools::UsageError{"--min-evals: must be a whole number >= 0"};
       o.min_evals = static_cast<int>(m);
     }
     o.first_feasible = a.flag("first-feasible");
@@ -47,6 +50,6 @@ int cmd_plan(int argc, char** argv) {
   }
 }
 
-} // namespace
+}  // namespace
 
 RP_REGISTER_COMMAND("plan", "run one planning cycle on a generated terrain", cmd_plan);

@@ -1,4 +1,5 @@
-// roverpil run SCENARIO.yaml [--flight native|emulated] [--seed N] [--out DIR] [--domain N] [--quiet]
+// roverpil run SCENARIO.yaml [--flight native|emulated] [--seed N] [--out DIR] [--domain N]
+// [--quiet]
 //                            [--record-frames FILE]
 // Starts the ground (this process) and the flight (a second process) over DDS and runs the
 // scenario in lockstep (ground/ops/run.hpp). Exit codes: 0 met expectations, 1 did not,
@@ -30,11 +31,14 @@ int cmd_run(int argc, char** argv) {
   }
   std::string out;
   const int rc = rp::tools::run_scenario_file(path, o, "run", &out);
-  if (rc == rp::tools::kOk || rc == rp::tools::kExpectationFailed || rc == rp::tools::kInfrastructure)
-    if (!out.empty()) std::printf("%s: wrote %s/{summary.json,cycles.csv,trajectory.csv}\n", path.c_str(), out.c_str());
+  if (rc == rp::tools::kOk || rc == rp::tools::kExpectationFailed ||
+      rc == rp::tools::kInfrastructure)
+    if (!out.empty())
+      std::printf("%s: wrote %s/{summary.json,cycles.csv,trajectory.csv}\n", path.c_str(),
+                  out.c_str());
   return rc;
 }
 
-} // namespace
+}  // namespace
 
 RP_REGISTER_COMMAND("run", "run a scenario: ground and flight as two processes over DDS", cmd_run);

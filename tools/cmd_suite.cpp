@@ -27,14 +27,16 @@ struct Entry {
   nlohmann::json summary;
 };
 
-std::vector<std::string> load_suite(const std::string& path, std::string* name, std::string* flight) {
+std::vector<std::string> load_suite(const std::string& path, std::string* name,
+                                    std::string* flight) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw rp::tools::UsageError{path + ": cannot read the file"};
   } catch (const YAML::Exception& e) {
-    throw rp::tools::UsageError{path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg};
+    throw rp::tools::UsageError{path + ":" + std::to_string(e.mark.line + 1) +
+                                ": malformed YAML: " + e.msg};
   }
   if (!root.IsMap()) throw rp::tools::UsageError{path + ": expected a mapping"};
   std::vector<std::string> list;
@@ -44,15 +46,19 @@ std::vector<std::string> load_suite(const std::string& path, std::string* name, 
     const int line = kv.first.Mark().line + 1;
     const std::string where = path + ":" + std::to_string(line) + ": key '" + key + "': ";
     if (key == "version") {
-      if (kv.second.as<std::string>() != "1") throw rp::tools::UsageError{where + "this build reads version 1"};
+      if (kv.second.as<std::string>() != "1")
+        throw rp::tools::UsageError{where + "this build reads version 1"};
     } else if (key == "name") {
       *name = kv.second.as<std::string>();
     } else if (key == "flight") {
       *flight = kv.second.as<std::string>();
-      if (*flight != "native" && *flight != "emulated") throw rp::tools::UsageError{where + "native or emulated"};
+      if (*flight != "native" && *flight != "emulated")
+        throw rp::tools::UsageError{where + "native or emulated"};
     } else if (key == "scenarios") {
-      if (!kv.second.IsSequence()) throw rp::tools::UsageError{where + "expected a list of scenario files"};
-      for (const auto& s : kv.second) list.push_back((base / s.as<std::string>()).lexically_normal().string());
+      if (!kv.second.IsSequence())
+        throw rp::tools::UsageError{where + "expected a list of scenario files"};
+      for (const auto& s : kv.second)
+        list.push_back((base / s.as<std::string>()).lexically_normal().string());
     } else {
       throw rp::tools::UsageError{where + "unknown key"};
     }
@@ -72,7 +78,8 @@ pid_t start(const Entry& e, const std::string& flight, int domain) {
   const pid_t pid = fork();
   if (pid == 0) {
     const std::string exe = self_exe(), d = std::to_string(domain);
-    std::vector<std::string> args = {exe, "run", e.scenario, "--out", e.out, "--domain", d, "--quiet"};
+    std::vector<std::string> args = {exe,   "run",      e.scenario, "--out",
+                                     e.out, "--domain", d,          "--quiet"};
     if (!flight.empty()) args.insert(args.end(), {"--flight", flight});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -88,11 +95,16 @@ pid_t start(const Entry& e, const std::string& flight, int domain) {
 std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
   }
   return o;
 }
@@ -107,21 +119,27 @@ std::string verdict(const Entry& e) {
 void write_junit(const std::string& path, const std::string& suite, const std::vector<Entry>& all) {
   int failures = 0, errors = 0;
   for (const auto& e : all) {
-    if (e.exit_code == 1) ++failures;
-    else if (e.exit_code != 0) ++errors;
+    if (e.exit_code == 1)
+      ++failures;
+    else if (e.exit_code != 0)
+      ++errors;
   }
   std::ofstream f(path + ".partial");
-  f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"" << xml_escape(suite) << "\" tests=\""
-    << all.size() << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
+  f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"" << xml_escape(suite)
+    << "\" tests=\"" << all.size() << "\" failures=\"" << failures << "\" errors=\"" << errors
+    << "\">\n";
   for (const auto& e : all) {
-    f << "  <testcase classname=\"" << xml_escape(suite) << "\" name=\"" << xml_escape(e.name) << "\">";
+    f << "  <testcase classname=\"" << xml_escape(suite) << "\" name=\"" << xml_escape(e.name)
+      << "\">";
     const std::string outcome = e.summary.is_object() ? e.summary.value("outcome", "") : "";
     if (e.exit_code == 1) {
       std::string why;
       for (const auto& w : e.summary["expectations_failed"]) why += w.get<std::string>() + "; ";
-      f << "<failure message=\"" << xml_escape(why) << "\">outcome " << xml_escape(outcome) << "</failure>";
+      f << "<failure message=\"" << xml_escape(why) << "\">outcome " << xml_escape(outcome)
+        << "</failure>";
     } else if (e.exit_code != 0) {
-      f << "<error message=\"exit code " << e.exit_code << "\">" << xml_escape(outcome) << "</error>";
+      f << "<error message=\"exit code " << e.exit_code << "\">" << xml_escape(outcome)
+        << "</error>";
     }
     f << "</testcase>\n";
   }
@@ -163,15 +181,17 @@ int cmd_suite(int argc, char** argv) {
       std::ifstream f(e.out + "/summary.json");
       e.summary = nlohmann::json::parse(f, nullptr, false);
     }
-    std::printf("%-22s %-10s %-20s %7s %9s %9s %9s\n", "scenario", "verdict", "outcome", "cycles", "ACE mean",
-                "plan p95", "overthink");
+    std::printf("%-22s %-10s %-20s %7s %9s %9s %9s\n", "scenario", "verdict", "outcome", "cycles",
+                "ACE mean", "plan p95", "overthink");
     int worst = rp::tools::kOk;
     for (const auto& e : all) {
       const auto& s = e.summary;
       const bool ok = s.is_object() && s.contains("planning_time_s");
-      std::printf("%-22s %-10s %-20s %7d %9.0f %8.2fs %8.0f%%\n", e.name.c_str(), verdict(e).c_str(),
-                  ok ? s["outcome"].get<std::string>().c_str() : "-", ok ? s["cycles"].get<int>() : 0,
-                  ok ? s["ace_evaluations_mean"].get<double>() : 0.0, ok ? s["planning_time_s"]["p95"].get<double>() : 0.0,
+      std::printf("%-22s %-10s %-20s %7d %9.0f %8.2fs %8.0f%%\n", e.name.c_str(),
+                  verdict(e).c_str(), ok ? s["outcome"].get<std::string>().c_str() : "-",
+                  ok ? s["cycles"].get<int>() : 0,
+                  ok ? s["ace_evaluations_mean"].get<double>() : 0.0,
+                  ok ? s["planning_time_s"]["p95"].get<double>() : 0.0,
                   ok ? 100 * s["overthink_rate_time"].get<double>() : 0.0);
       if (e.exit_code == 1 && worst == rp::tools::kOk) worst = rp::tools::kExpectationFailed;
       if (e.exit_code > 1) worst = rp::tools::kInfrastructure;
@@ -184,6 +204,8 @@ int cmd_suite(int argc, char** argv) {
   }
 }
 
-} // namespace
+}  // namespace
 
-RP_REGISTER_COMMAND("suite", "run a suite of scenarios in parallel; table, JUnit XML, exit 1 on regression", cmd_suite);
+RP_REGISTER_COMMAND("suite",
+                    "run a suite of scenarios in parallel; table, JUnit XML, exit 1 on regression",
+                    cmd_suite);

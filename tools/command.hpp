@@ -28,7 +28,9 @@ struct UsageError {
   std::string what;
 };
 
-} // namespace rp::tools
+}  // namespace rp::tools
 
-#define RP_REGISTER_COMMAND(NAME, SUMMARY, FN) \
-  static const ::rp::tools::Registrar rp_registrar_##FN{NAME, SUMMARY, FN}
+#define RP_REGISTER_COMMAND(NAME, SUMMARY, FN)            \
+  static const ::rp::tools::Registrar rp_registrar_##FN { \
+    NAME, SUMMARY, FN                                     \
+  }

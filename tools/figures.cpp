@@ -35,8 +35,10 @@ cv::Mat colour_grid(const float* v, int n, int scale, int colormap) {
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix) {
       const float x = v[ix + iy * n];
-      if (std::isnan(x)) rgb.at<cv::Vec3b>(n - 1 - iy, ix) = {90, 90, 90};
-      else if (std::isinf(x)) rgb.at<cv::Vec3b>(n - 1 - iy, ix) = {0, 0, 0};
+      if (std::isnan(x))
+        rgb.at<cv::Vec3b>(n - 1 - iy, ix) = {90, 90, 90};
+      else if (std::isinf(x))
+        rgb.at<cv::Vec3b>(n - 1 - iy, ix) = {0, 0, 0};
     }
   cv::Mat big;
   cv::resize(rgb, big, cv::Size(n * scale, n * scale), 0, 0, cv::INTER_NEAREST);
@@ -59,12 +61,13 @@ std::vector<float> costmap_on_heightmap(const flight::Planner& p) {
   const int n = hm.size();
   std::vector<float> out(static_cast<std::size_t>(n) * n);
   for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix) out[ix + iy * n] = p.costmap().cost_at(hm.cell_x(ix), hm.cell_y(iy));
+    for (int ix = 0; ix < n; ++ix)
+      out[ix + iy * n] = p.costmap().cost_at(hm.cell_x(ix), hm.cell_y(iy));
   return out;
 }
 
-void draw_path(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start, const flight::PathId& id,
-               const cv::Scalar& colour, int thickness) {
+void draw_path(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start,
+               const flight::PathId& id, const cv::Scalar& colour, int thickness) {
   const flight::Heightmap& hm = p.heightmap();
   const int n = hm.size();
   auto pixel = [&](double x, double y) {
@@ -86,13 +89,15 @@ void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& sta
   const int count = std::min(top, p.ranking().count());
   for (int r = count - 1; r >= 0; --r)
     draw_path(img, p, start, p.ranking().path(p.ranking().at(r).index), cv::Scalar(255, 200, 0), 1);
-  if (result.selected_rank >= 0) draw_path(img, p, start, result.path, cv::Scalar(255, 255, 255), 2);
+  if (result.selected_rank >= 0)
+    draw_path(img, p, start, result.path, cv::Scalar(255, 255, 255), 2);
   const flight::Heightmap& hm = p.heightmap();
   const double fx = (start.x - hm.min_x()) / hm.cell_m(), fy = (start.y - hm.min_y()) / hm.cell_m();
-  cv::circle(img, cv::Point(int(fx * kScale), int((hm.size() - fy) * kScale)), 5, cv::Scalar(0, 0, 255), -1);
+  cv::circle(img, cv::Point(int(fx * kScale), int((hm.size() - fy) * kScale)), 5,
+             cv::Scalar(0, 0, 255), -1);
 }
 
-} // namespace
+}  // namespace
 
 std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
                                const flight::Pose2& start, const flight::CycleResult& result,
@@ -130,4 +135,4 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
   return err;
 }
 
-} // namespace rp::tools
+}  // namespace rp::tools

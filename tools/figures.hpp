@@ -13,4 +13,4 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& pl
                                const flight::Pose2& start, const flight::CycleResult& result,
                                int top_paths);
 
-} // namespace rp::tools
+}  // namespace rp::tools

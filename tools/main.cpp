@@ -1,9 +1,9 @@
 // Entry point of the built CLI; ./roverpil passes every subcommand it does not handle itself here.
-#include "tools/command.hpp"
-
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+
+#include "tools/command.hpp"
 
 namespace rp::tools {
 
@@ -12,13 +12,15 @@ static std::vector<Command>& registry() {
   return all;
 }
 
-const std::vector<Command>& commands() { return registry(); }
+const std::vector<Command>& commands() {
+  return registry();
+}
 
 Registrar::Registrar(const char* name, const char* summary, CommandFn run) {
   registry().push_back({name, summary, run});
 }
 
-} // namespace rp::tools
+}  // namespace rp::tools
 
 static void print_usage(FILE* out) {
   std::fprintf(out, "usage: roverpil COMMAND [ARGS...]\n\ncommands:\n");

@@ -17,22 +17,26 @@ namespace rp::tools {
 namespace {
 
 class HostClock final : public flight::Clock {
-public:
+ public:
   double now_s() override {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
   }
 };
 
 flight::PlannerParams params_from(const PlanOptions& o) {
   flight::PlannerParams p;
-  if (o.tree == "broad") p.tree = flight::PathTreeParams::broad();
+  if (o.tree == "broad")
+    p.tree = flight::PathTreeParams::broad();
   else if (o.tree == "deep") {
     p.tree = flight::PathTreeParams::deep();
     p.map.size_cells = 240;  // 9 m horizon + wheel boxes: a 24 m heightmap (FACTS §1 [A])
-  }
-  else if (o.tree != "baseline") throw UsageError{"--tree: '" + o.tree + "' is not baseline, broad or deep"};
-  if (o.heuristic == "gradient") p.gradient.enabled = true;
-  else if (o.heuristic != "none") throw UsageError{"--heuristic: '" + o.heuristic + "' is not none or gradient"};
+  } else if (o.tree != "baseline")
+    throw UsageError{"--tree: '" + o.tree + "' is not baseline, broad or deep"};
+  if (o.heuristic == "gradient")
+    p.gradient.enabled = true;
+  else if (o.heuristic != "none")
+    throw UsageError{"--heuristic: '" + o.heuristic + "' is not none or gradient"};
   if (o.min_evals >= 0) p.search.min_evaluations = o.min_evals;
   p.search.first_feasible = o.first_feasible;
   return p;
@@ -52,26 +56,29 @@ bool write_record(const std::string& path, const flight::CycleRecord& rec, const
   return true;
 }
 
-void print_summary(const flight::Planner& planner, const flight::CycleResult& r) {
+void print_summary(const flight::CycleResult& r) {
   const auto& s = r.stats;
   std::printf("outcome: %s\n", flight::to_string(r.outcome));
   if (r.outcome == flight::CycleOutcome::kPathFound) {
     const auto& m = r.maneuver;
     if (m.kind == flight::Maneuver::Kind::kTurn)
-      std::printf("selected: turn in place %.1f deg (path rank %d)\n", fm::rad2deg(m.turn_rad), r.selected_rank);
-    else
-      std::printf("selected: arc %.3f m at curvature %.4f 1/m (path rank %d)\n", m.length_m, m.curvature,
+      std::printf("selected: turn in place %.1f deg (path rank %d)\n", fm::rad2deg(m.turn_rad),
                   r.selected_rank);
+    else
+      std::printf("selected: arc %.3f m at curvature %.4f 1/m (path rank %d)\n", m.length_m,
+                  m.curvature, r.selected_rank);
   }
-  std::printf("paths ranked: %d (%d cross lethal costmap cells)\n", s.ranking.paths_ranked, s.ranking.paths_lethal);
-  std::printf("ACE: %d poses over %d paths, %d feasible\n", s.ace_evaluations, s.paths_evaluated, s.paths_feasible);
+  std::printf("paths ranked: %d (%d cross lethal costmap cells)\n", s.ranking.paths_ranked,
+              s.ranking.paths_lethal);
+  std::printf("ACE: %d poses over %d paths, %d feasible\n", s.ace_evaluations, s.paths_evaluated,
+              s.paths_feasible);
   std::printf("host time [ms]:");
-  for (int p = 0; p < flight::kPhaseCount; ++p) std::printf(" %s %.2f", flight::phase_name(p), 1e3 * s.phase_s[p]);
+  for (int p = 0; p < flight::kPhaseCount; ++p)
+    std::printf(" %s %.2f", flight::phase_name(p), 1e3 * s.phase_s[p]);
   std::printf("\n");
-  (void)planner;
 }
 
-} // namespace
+}  // namespace
 
 int run_plan(const PlanOptions& o, const char* cmd) {
   flight::CycleRecord rec;
@@ -88,7 +95,8 @@ int run_plan(const PlanOptions& o, const char* cmd) {
   rec.pose = {0.0, 0.0, fm::deg2rad(o.heading_deg)};
   rec.goal = {o.goal_x, o.goal_y, 1.0};
   ground::TruthScanParams scan;
-  scan.range_m = 0.5 * rec.params.map.size_cells * rec.params.map.cell_m - 0.1;  // fill the heightmap
+  scan.range_m =
+      0.5 * rec.params.map.size_cells * rec.params.map.cell_m - 0.1;  // fill the heightmap
   const auto cloud = ground::truth_scan(terrain, rec.pose.x, rec.pose.y, rec.pose.heading, scan);
   rec.points.reserve(cloud.size());
   for (const auto& p : cloud) rec.points.push_back({p.x, p.y, p.z});
@@ -105,7 +113,7 @@ int run_plan(const PlanOptions& o, const char* cmd) {
     opt.clock = "host";
     flight::write_cycle_json(stdout, planner, in, result, opt);
   } else {
-    print_summary(planner, result);
+    print_summary(result);
   }
   if (!o.figures_dir.empty()) {
     const std::string err = write_plan_figures(o.figures_dir, planner, rec.pose, result, 12);
@@ -117,4 +125,4 @@ int run_plan(const PlanOptions& o, const char* cmd) {
   return kOk;
 }
 
-} // namespace rp::tools
+}  // namespace rp::tools

@@ -13,11 +13,11 @@ struct PlanOptions {
   int min_evals = -1;              // -1: the planner's default
   bool first_feasible = false;
   bool json = false;
-  std::string figures_dir;         // "" = no figures
-  std::string record_path;         // "" = no record
+  std::string figures_dir;  // "" = no figures
+  std::string record_path;  // "" = no record
 };
 
 // Returns a tools::Exit code; reports on stdout (JSON or a summary), errors on stderr.
 int run_plan(const PlanOptions& options, const char* command);
 
-} // namespace rp::tools
+}  // namespace rp::tools

@@ -44,10 +44,12 @@ std::string write_flight_params(const rp::ground::Scenario& sc, const std::strin
   p.ranking.drive_speed_mps = sc.timing.drive_speed_mps;
   p.ranking.turn_rate_deg_s = sc.timing.turn_rate_deg_s;
   rp::flight::ParamError err;
-  if (!rp::flight::validate(p, err)) throw rp::tools::UsageError{sc.path + ": planner: " + err.message};
+  if (!rp::flight::validate(p, err))
+    throw rp::tools::UsageError{sc.path + ": planner: " + err.message};
   const std::string path = dir + "/flight_params.rpcy";
   const auto bytes = rp::flight::encode_record(rec);
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   return path;
 }
 
@@ -74,13 +76,15 @@ void merge_emulator_stats(const std::string& dir) {
   std::ofstream(dir + "/performance.json") << perf.dump(2) << "\n";
 }
 
-} // namespace
+}  // namespace
 
-int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, const char* cmd, std::string* out_dir) {
+int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, const char* cmd,
+                      std::string* out_dir) {
   try {
     rp::ground::Scenario sc = rp::ground::load_scenario(path);
     if (!o.flight.empty()) sc.flight = o.flight;
-    if (sc.flight != "native" && sc.flight != "emulated") throw UsageError{"--flight: native or emulated"};
+    if (sc.flight != "native" && sc.flight != "emulated")
+      throw UsageError{"--flight: native or emulated"};
     if (o.seed >= 0) sc.seed = static_cast<std::uint64_t>(o.seed);
     rp::ground::HeightGrid terrain;
     try {
@@ -89,7 +93,8 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
       throw UsageError{sc.path + ": terrain: " + e.what()};
     }
     rp::ground::RunOptions opt;
-    opt.out_dir = o.out_dir.empty() ? "out/" + (sc.name.empty() ? std::string("run") : sc.name) : o.out_dir;
+    opt.out_dir =
+        o.out_dir.empty() ? "out/" + (sc.name.empty() ? std::string("run") : sc.name) : o.out_dir;
     opt.domain = static_cast<std::uint32_t>(o.domain >= 0 ? o.domain : 1 + getpid() % 200);
     opt.progress = !o.quiet;
     opt.record_frames = o.record_frames;
@@ -101,13 +106,30 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
       // flight-nav, the PowerPC build, under the RAD750 emulator with the PIL bridge on fds 3/4.
       const std::string build = exe.substr(0, exe.rfind("/tools/"));
       const std::string nav = build + "/ppc/flight/app/flight-nav";
-      if (access(nav.c_str(), X_OK) != 0) throw std::runtime_error("the PowerPC flight " + nav + " is not built");
-      opt.flight_command = {exe, "emu", "--profile", sc.emulator_profile, "--pil-domain", std::to_string(opt.domain),
-                            "--pil-watchdog", std::to_string(sc.timing.watchdog_s), "--stats",
-                            opt.out_dir + "/emulator_stats.json", nav, params};
+      if (access(nav.c_str(), X_OK) != 0)
+        throw std::runtime_error("the PowerPC flight " + nav + " is not built");
+      opt.flight_command = {exe,
+                            "emu",
+                            "--profile",
+                            sc.emulator_profile,
+                            "--pil-domain",
+                            std::to_string(opt.domain),
+                            "--pil-watchdog",
+                            std::to_string(sc.timing.watchdog_s),
+                            "--stats",
+                            opt.out_dir + "/emulator_stats.json",
+                            nav,
+                            params};
     } else {
-      opt.flight_command = {exe, "flight", "--domain", std::to_string(opt.domain), "--params", params,
-                            "--ace-seconds", std::to_string(sc.timing.ace_seconds), "--overhead-seconds",
+      opt.flight_command = {exe,
+                            "flight",
+                            "--domain",
+                            std::to_string(opt.domain),
+                            "--params",
+                            params,
+                            "--ace-seconds",
+                            std::to_string(sc.timing.ace_seconds),
+                            "--overhead-seconds",
                             std::to_string(sc.timing.overhead_seconds)};
     }
     const int rc = rp::ground::run_scenario(sc, terrain, opt);
@@ -125,4 +147,4 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
   }
 }
 
-} // namespace rp::tools
+}  // namespace rp::tools

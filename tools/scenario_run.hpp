@@ -7,10 +7,10 @@
 namespace rp::tools {
 
 struct ScenarioRunOptions {
-  std::string flight;      // "" = the scenario's own; native | emulated
-  std::string out_dir;     // "" = out/NAME
-  long long seed = -1;     // < 0 = the scenario's own
-  long long domain = -1;   // < 0 = derived from the process id
+  std::string flight;     // "" = the scenario's own; native | emulated
+  std::string out_dir;    // "" = out/NAME
+  long long seed = -1;    // < 0 = the scenario's own
+  long long domain = -1;  // < 0 = derived from the process id
   bool quiet = false;
   std::string record_frames;  // every SensorFrame, framed, to this file (for replays)
 };
@@ -19,4 +19,4 @@ struct ScenarioRunOptions {
 int run_scenario_file(const std::string& path, const ScenarioRunOptions& options, const char* cmd,
                       std::string* out_dir = nullptr);
 
-} // namespace rp::tools
+}  // namespace rp::tools

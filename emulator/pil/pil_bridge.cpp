@@ -82,4 +82,4 @@ int64_t PilBridge::CommandOut::write(const uint8_t* src, uint32_t n, uint64_t) {
   return n;
 }
 
-} // namespace rp::emu
+}  // namespace rp::emu

@@ -19,31 +19,31 @@
 namespace rp::emu {
 
 class PilBridge {
-public:
+ public:
   PilBridge(std::uint32_t domain, double watchdog_s);
   GuestDevice* frames() { return &frames_; }
   GuestDevice* commands() { return &commands_; }
   const std::string& error() const { return error_; }
 
-private:
+ private:
   class FrameIn final : public GuestDevice {
-  public:
+   public:
     explicit FrameIn(PilBridge& b) : b_(b) {}
     int64_t read(uint8_t* dst, uint32_t n, uint64_t now_ns, uint64_t* wake_at_ns) override;
     int64_t write(const uint8_t*, uint32_t, uint64_t) override { return -9; /* EBADF */ }
 
-  private:
+   private:
     PilBridge& b_;
     std::vector<std::uint8_t> pending_;
     std::size_t at_ = 0;
   };
   class CommandOut final : public GuestDevice {
-  public:
+   public:
     explicit CommandOut(PilBridge& b) : b_(b) {}
     int64_t read(uint8_t*, uint32_t, uint64_t, uint64_t*) override { return -9; }
     int64_t write(const uint8_t* src, uint32_t n, uint64_t now_ns) override;
 
-  private:
+   private:
     PilBridge& b_;
     std::vector<std::uint8_t> buffer_;
   };
@@ -57,4 +57,4 @@ private:
   std::string error_;
 };
 
-} // namespace rp::emu
+}  // namespace rp::emu

@@ -10,25 +10,35 @@ namespace rp::flight {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double sq(double x) { return x * x; }
+double sq(double x) {
+  return x * x;
+}
 
 AceResult infeasible(AceResult r, AceVerdict why) {
   r.verdict = why;
   r.cost = kInf;
   return r;
 }
-} // namespace
+}  // namespace
 
 const char* to_string(AceVerdict v) {
   switch (v) {
-    case AceVerdict::kSafe: return "safe";
-    case AceVerdict::kUnknownTerrain: return "unknown_terrain";
-    case AceVerdict::kGeometry: return "geometry";
-    case AceVerdict::kWheelDrop: return "wheel_drop";
-    case AceVerdict::kBogie: return "bogie";
-    case AceVerdict::kRocker: return "rocker";
-    case AceVerdict::kTilt: return "tilt";
-    case AceVerdict::kClearance: return "clearance";
+    case AceVerdict::kSafe:
+      return "safe";
+    case AceVerdict::kUnknownTerrain:
+      return "unknown_terrain";
+    case AceVerdict::kGeometry:
+      return "geometry";
+    case AceVerdict::kWheelDrop:
+      return "wheel_drop";
+    case AceVerdict::kBogie:
+      return "bogie";
+    case AceVerdict::kRocker:
+      return "rocker";
+    case AceVerdict::kTilt:
+      return "tilt";
+    case AceVerdict::kClearance:
+      return "clearance";
   }
   return "?";
 }
@@ -153,7 +163,8 @@ Ace::Ace(const AceParams& params, const RoverGeometry& rover)
 // One pass over the cells under the pan: each cell raises the maximum of every patch it overlaps
 // (a cell's half-projection on the rover axes is 0.5h(|c|+|s|)). Unknown cells count against
 // max_unknown_fraction; patches with no known cell stay at -inf and cannot limit clearance.
-bool Ace::belly_patches(const Heightmap& map, const Pose2& pose, double c, double s, float* patch_h) const {
+bool Ace::belly_patches(const Heightmap& map, const Pose2& pose, double c, double s,
+                        float* patch_h) const {
   const int nu = patch_nu_, nv = patch_nv_;
   for (int k = 0; k < nu * nv; ++k) patch_h[k] = -std::numeric_limits<float>::infinity();
   const double h = map.cell_m(), grow = 0.5 * h * (std::fabs(c) + std::fabs(s));
@@ -162,7 +173,8 @@ bool Ace::belly_patches(const Heightmap& map, const Pose2& pose, double c, doubl
   const double uc = 0.5 * (patch_u_[0] + patch_u_[nu]), vc = 0.5 * (patch_v_[0] + patch_v_[nv]);
   const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]), hv = 0.5 * (patch_v_[nv] - patch_v_[0]);
   const double cx = pose.x + c * uc - s * vc, cy = pose.y + s * uc + c * vc;
-  const double ex = std::fabs(c) * hu + std::fabs(s) * hv, ey = std::fabs(s) * hu + std::fabs(c) * hv;
+  const double ex = std::fabs(c) * hu + std::fabs(s) * hv,
+               ey = std::fabs(s) * hu + std::fabs(c) * hv;
   const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
   const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
   const int n = map.size();
@@ -206,7 +218,8 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
     const double sign = side == 0 ? 1.0 : -1.0;  // 0 = left (+y), 1 = right
     for (int w = 0; w < 3; ++w) {
       const double lx = wheel_x_[w], ly = sign * wheel_y_[w];
-      const BoxHeights b = box_heights(map, pose.x + c * lx - s * ly, pose.y + s * lx + c * ly, c, s, wheel);
+      const BoxHeights b =
+          box_heights(map, pose.x + c * lx - s * ly, pose.y + s * lx + c * ly, c, s, wheel);
       if (b.known == 0 || b.total - b.known > p_.max_unknown_fraction * b.total)
         return infeasible(r, AceVerdict::kUnknownTerrain);
       const float rest_lo = greater(b.lo, b.inner_hi);
@@ -260,17 +273,21 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
       const double base = 0.5 * (L.pivot_z_m + R.pivot_z_m) - pan_depth_m_ * cp * cr - ox * sp;
       const double sv = sr * cp;
       double col_low[kMaxPatches], row_low[kMaxPatches];
-      for (int i = 0; i < patch_nu_; ++i) col_low[i] = lesser(patch_u_[i] * sp, patch_u_[i + 1] * sp);
-      for (int j = 0; j < patch_nv_; ++j) row_low[j] = lesser(patch_v_[j] * sv, patch_v_[j + 1] * sv);
+      for (int i = 0; i < patch_nu_; ++i)
+        col_low[i] = lesser(patch_u_[i] * sp, patch_u_[i + 1] * sp);
+      for (int j = 0; j < patch_nv_; ++j)
+        row_low[j] = lesser(patch_v_[j] * sv, patch_v_[j + 1] * sv);
       for (int j = 0; j < patch_nv_; ++j)
         for (int i = 0; i < patch_nu_; ++i)
-          min_clear = lesser(min_clear, base + col_low[i] + row_low[j] - patch_h[i + j * patch_nu_]);
+          min_clear =
+              lesser(min_clear, base + col_low[i] + row_low[j] - patch_h[i + j * patch_nu_]);
     }
   }
   r.roll_max_deg = fm::rad2deg(fm::asin(max_sin_roll));
   r.pitch_max_deg = fm::rad2deg(fm::asin(max_sin_pitch));
   r.rocker_max_deg = fm::rad2deg(max_diff);
-  r.tilt_max_deg = fm::rad2deg(fm::acos(std::sqrt(1.0 - sq(max_sin_roll)) * std::sqrt(1.0 - sq(max_sin_pitch))));
+  r.tilt_max_deg =
+      fm::rad2deg(fm::acos(std::sqrt(1.0 - sq(max_sin_roll)) * std::sqrt(1.0 - sq(max_sin_pitch))));
   r.clearance_min_m = min_clear;
   if (r.tilt_max_deg > p_.max_tilt_deg) return infeasible(r, AceVerdict::kTilt);
   if (r.rocker_max_deg > p_.max_rocker_deg) return infeasible(r, AceVerdict::kRocker);
@@ -278,7 +295,8 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
   if (!(r.clearance_min_m >= p_.min_clearance_m)) return infeasible(r, AceVerdict::kClearance);
 
   // 6. Cost from proximity to the limits.
-  const double susp = std::fmax(r.rocker_max_deg / p_.max_rocker_deg, r.bogie_max_deg / p_.max_bogie_deg);
+  const double susp =
+      std::fmax(r.rocker_max_deg / p_.max_rocker_deg, r.bogie_max_deg / p_.max_bogie_deg);
   r.cost = p_.tilt_weight_s * sq(r.tilt_max_deg / p_.max_tilt_deg) +
            p_.clearance_weight_s * sq(p_.min_clearance_m / r.clearance_min_m) +
            p_.suspension_weight_s * sq(susp) +
@@ -286,4 +304,4 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
   return r;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

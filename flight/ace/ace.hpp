@@ -22,22 +22,22 @@
 namespace rp::flight {
 
 struct AceParams {
-  double step_m = 0.25;               // FACTS §1: evaluation spacing along arcs
-  double turn_step_deg = 10.0;        // FACTS §1: spacing along turns in place
-  double min_clearance_m = 0.25;      // FACTS §2
-  double max_tilt_deg = 30.0;         // FACTS §2
-  double max_wheel_drop_m = 0.35;     // FACTS §2: height range in a wheel box (+ margins)
-  double max_rocker_deg = 25.0;       // FACTS §2 [A]: differential angle limit
-  double max_bogie_deg = 25.0;        // FACTS §2 [A]: bogie-to-rocker angle limit
-  double perception_margin_m = 0.015; // FACTS §2 [S]
-  double box_margin_x_m = 0.15;       // [A] wheel box growth along x: suspension travel + slip
-  double box_margin_y_m = 0.10;       // [A] wheel box growth along y: position uncertainty
-  double max_unknown_fraction = 0.5;  // [A] of a wheel box or of the belly area, else infeasible
-  double belly_patch_m = 0.25;        // [A] side of the ground patches under the belly pan
-  double tilt_weight_s = 1.0;         // cost [s] at the tilt limit, scaled by (tilt/limit)^2
-  double clearance_weight_s = 1.0;    // cost [s] at the clearance limit, by (limit/clearance)^2
-  double suspension_weight_s = 1.0;   // cost [s] at the suspension limits, by (angle/limit)^2
-  double drop_weight_s = 1.0;         // cost [s] at the wheel-drop limit, by (drop/limit)^2
+  double step_m = 0.25;                // FACTS §1: evaluation spacing along arcs
+  double turn_step_deg = 10.0;         // FACTS §1: spacing along turns in place
+  double min_clearance_m = 0.25;       // FACTS §2
+  double max_tilt_deg = 30.0;          // FACTS §2
+  double max_wheel_drop_m = 0.35;      // FACTS §2: height range in a wheel box (+ margins)
+  double max_rocker_deg = 25.0;        // FACTS §2 [A]: differential angle limit
+  double max_bogie_deg = 25.0;         // FACTS §2 [A]: bogie-to-rocker angle limit
+  double perception_margin_m = 0.015;  // FACTS §2 [S]
+  double box_margin_x_m = 0.15;        // [A] wheel box growth along x: suspension travel + slip
+  double box_margin_y_m = 0.10;        // [A] wheel box growth along y: position uncertainty
+  double max_unknown_fraction = 0.5;   // [A] of a wheel box or of the belly area, else infeasible
+  double belly_patch_m = 0.25;         // [A] side of the ground patches under the belly pan
+  double tilt_weight_s = 1.0;          // cost [s] at the tilt limit, scaled by (tilt/limit)^2
+  double clearance_weight_s = 1.0;     // cost [s] at the clearance limit, by (limit/clearance)^2
+  double suspension_weight_s = 1.0;    // cost [s] at the suspension limits, by (angle/limit)^2
+  double drop_weight_s = 1.0;          // cost [s] at the wheel-drop limit, by (drop/limit)^2
 
   template <class V>
   void visit(V& v) {
@@ -78,32 +78,32 @@ const char* to_string(AceVerdict v);
 
 struct AceResult {
   AceVerdict verdict = AceVerdict::kSafe;
-  double cost = 0;               // [s]; +inf when infeasible
+  double cost = 0;  // [s]; +inf when infeasible
   double roll_max_deg = 0;
   double pitch_max_deg = 0;
   double tilt_max_deg = 0;
   double clearance_min_m = 0;
   double wheel_drop_max_m = 0;
-  double rocker_max_deg = 0;     // |differential angle| bound
-  double bogie_max_deg = 0;      // |bogie relative to rocker| bound
+  double rocker_max_deg = 0;  // |differential angle| bound
+  double bogie_max_deg = 0;   // |bogie relative to rocker| bound
   bool feasible() const { return verdict == AceVerdict::kSafe; }
 };
 
 // Axle heights of one side → its suspension state (planar triangle kinematics, FACTS §2.3).
 struct SideState {
   bool valid = false;
-  double rocker_rad = 0;      // rotation of the rocker from nominal, nose up positive
-  double bogie_rad = 0;       // rotation of the bogie relative to the rocker, from nominal
+  double rocker_rad = 0;  // rotation of the rocker from nominal, nose up positive
+  double bogie_rad = 0;   // rotation of the bogie relative to the rocker, from nominal
   double sin_rocker = 0, cos_rocker = 1;
   double pivot_x_m = 0, pivot_z_m = 0;  // rocker pivot (rover frame x, height)
 };
 
 class SideKinematics {
-public:
+ public:
   explicit SideKinematics(const RoverGeometry& g);
   SideState solve(double front_axle_z, double middle_axle_z, double rear_axle_z) const;
 
-private:
+ private:
   double rear_x_, bogie_len_, bogie_sin0_, bogie_cos0_, rb_dx_, rb_dz_;
   double rocker_len_, rocker_sin0_, rocker_cos0_, bp_dx_, bp_dz_;
 };
@@ -122,25 +122,26 @@ struct BoxShape {
 };
 
 class Ace {
-public:
+ public:
   Ace(const AceParams& params, const RoverGeometry& rover);
   AceResult evaluate(const Heightmap& map, const Pose2& pose) const;
   const AceParams& params() const { return p_; }
 
-private:
+ private:
   static constexpr int kMaxPatches = 32;
-  bool belly_patches(const Heightmap& map, const Pose2& pose, double c, double s, float* patch_h) const;
+  bool belly_patches(const Heightmap& map, const Pose2& pose, double c, double s,
+                     float* patch_h) const;
   AceParams p_;
   RoverGeometry g_;
   SideKinematics side_;
   double wheel_x_[3], wheel_y_[3];  // front, middle, rear (left side; right mirrors y)
   int patch_nu_, patch_nv_;
   double patch_u_[kMaxPatches + 1], patch_v_[kMaxPatches + 1];  // patch edges, rover frame
-  double pan_depth_m_;  // rocker-pivot axis to pan bottom
-  double track_m_;      // lateral distance between the left and right wheel lines (mean)
+  double pan_depth_m_;                                          // rocker-pivot axis to pan bottom
+  double track_m_;  // lateral distance between the left and right wheel lines (mean)
 };
 
 BoxHeights box_heights(const Heightmap& map, double cx, double cy, double cos_h, double sin_h,
                        const BoxShape& shape);
 
-} // namespace rp::flight
+}  // namespace rp::flight

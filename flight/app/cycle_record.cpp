@@ -19,7 +19,7 @@ void put_name(codec::Writer& w, const char* name) {
 
 // Each field travels as (name, type, value), in the order the struct's visit() lists them.
 class ParamWriter {
-public:
+ public:
   explicit ParamWriter(codec::Writer& w) : w_(w) {}
   void operator()(const char* name, double& v, const char*, double, double) {
     put_name(w_, name);
@@ -43,13 +43,13 @@ public:
     for (int i = 0; i < n; ++i) w_.f64(values[i]);
   }
 
-private:
+ private:
   codec::Writer& w_;
 };
 
 // Strict: every field must appear, in order, with its name and type.
 class ParamReader {
-public:
+ public:
   ParamReader(codec::Reader& r, const char* subsystem, std::string& error)
       : r_(r), subsystem_(subsystem), error_(error) {}
   void operator()(const char* name, double& v, const char*, double, double) {
@@ -69,7 +69,7 @@ public:
     for (int i = 0; i < n; ++i) values[i] = r_.f64();
   }
 
-private:
+ private:
   bool expect(const char* name, std::uint8_t type) {
     if (!error_.empty()) return false;
     char got[256] = {0};
@@ -102,7 +102,7 @@ void put_pose(codec::Writer& w, const Pose2& p) {
   w.f64(p.heading);
 }
 
-} // namespace
+}  // namespace
 
 std::vector<std::uint8_t> encode_record(const CycleRecord& rec) {
   codec::Writer w;
@@ -138,7 +138,8 @@ std::vector<std::uint8_t> encode_record(const CycleRecord& rec) {
   return w.bytes();
 }
 
-bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& rec, std::string& error) {
+bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& rec,
+                   std::string& error) {
   codec::Reader r(data, size);
   char magic[4];
   for (char& c : magic) c = static_cast<char>(r.u8());
@@ -158,8 +159,8 @@ bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& rec,
     std::string got;
     for (int i = 0; i < len; ++i) got.push_back(static_cast<char>(r.u8()));
     if (got != name) {
-      error = "expected parameter section '" + std::string(name) + "', found '" + got + "' at byte " +
-              std::to_string(r.offset());
+      error = "expected parameter section '" + std::string(name) + "', found '" + got +
+              "' at byte " + std::to_string(r.offset());
       return;
     }
     ParamReader pr(r, name, error);
@@ -231,4 +232,4 @@ CycleInput make_input(const CycleRecord& rec) {
   return in;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -25,8 +25,9 @@ struct CycleRecord {
 
 std::vector<std::uint8_t> encode_record(const CycleRecord& record);
 // Decodes and validates; on failure returns false with `error` naming what and the byte offset.
-bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& record, std::string& error);
+bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& record,
+                   std::string& error);
 
 CycleInput make_input(const CycleRecord& record);
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -8,9 +8,12 @@ namespace {
 
 const char* kind_name(Maneuver::Kind k) {
   switch (k) {
-    case Maneuver::Kind::kTurn: return "turn";
-    case Maneuver::Kind::kArc: return "arc";
-    case Maneuver::Kind::kNone: break;
+    case Maneuver::Kind::kTurn:
+      return "turn";
+    case Maneuver::Kind::kArc:
+      return "arc";
+    case Maneuver::Kind::kNone:
+      break;
   }
   return "none";
 }
@@ -49,13 +52,14 @@ void write_selected(std::FILE* out, const Planner& planner, const CycleResult& r
   std::fputs("},\n", out);
 }
 
-} // namespace
+}  // namespace
 
 void write_cycle_json(std::FILE* out, const Planner& planner, const CycleInput& in,
                       const CycleResult& r, const ReportOptions& opt) {
   const CycleStats& s = r.stats;
   std::fprintf(out, "{\n  \"outcome\": \"%s\",\n", to_string(r.outcome));
-  std::fprintf(out, "  \"feasible\": %s,\n", r.outcome == CycleOutcome::kPathFound ? "true" : "false");
+  std::fprintf(out, "  \"feasible\": %s,\n",
+               r.outcome == CycleOutcome::kPathFound ? "true" : "false");
   std::fputs("  \"pose\": {\"x_m\": ", out);
   num(out, in.pose.x);
   std::fputs(", \"y_m\": ", out);
@@ -68,22 +72,28 @@ void write_cycle_json(std::FILE* out, const Planner& planner, const CycleInput& 
   num(out, in.goal.y);
   std::fputs("},\n", out);
   write_selected(out, planner, r);
-  std::fprintf(out, "  \"paths_ranked\": %d,\n  \"paths_lethal_costmap\": %d,\n", s.ranking.paths_ranked,
-               s.ranking.paths_lethal);
+  std::fprintf(out, "  \"paths_ranked\": %d,\n  \"paths_lethal_costmap\": %d,\n",
+               s.ranking.paths_ranked, s.ranking.paths_lethal);
   std::fprintf(out, "  \"paths_evaluated\": %d,\n  \"paths_feasible\": %d,\n", s.paths_evaluated,
                s.paths_feasible);
   std::fprintf(out, "  \"ace_evaluations\": %d,\n  \"ace_verdicts\": {", s.ace_evaluations);
   for (int v = 0; v < kVerdictCount; ++v)
-    std::fprintf(out, "%s\"%s\": %d", v ? ", " : "", to_string(static_cast<AceVerdict>(v)), s.verdicts[v]);
+    std::fprintf(out, "%s\"%s\": %d", v ? ", " : "", to_string(static_cast<AceVerdict>(v)),
+                 s.verdicts[v]);
   std::fputs("},\n", out);
-  std::fprintf(out, "  \"counts\": {\"points_in\": %d, \"points_used\": %d, \"heightmap_cells_updated\": %d, ",
-               s.map.points_in, s.map.points_used, s.map.cells_updated);
-  std::fprintf(out, "\"costmap_cells_analysed\": %d, \"costmap_cells_known\": %d, \"costmap_cells_lethal\": %d, ",
-               s.costmap.cells_analysed, s.costmap.cells_known, s.costmap.cells_lethal);
+  std::fprintf(
+      out,
+      "  \"counts\": {\"points_in\": %d, \"points_used\": %d, \"heightmap_cells_updated\": %d, ",
+      s.map.points_in, s.map.points_used, s.map.cells_updated);
+  std::fprintf(
+      out,
+      "\"costmap_cells_analysed\": %d, \"costmap_cells_known\": %d, \"costmap_cells_lethal\": %d, ",
+      s.costmap.cells_analysed, s.costmap.cells_known, s.costmap.cells_lethal);
   std::fprintf(out, "\"dijkstra_expanded\": %d},\n", s.dijkstra_expanded);
-  std::fprintf(out, "  \"heuristic\": \"%s\",\n  \"tree\": {\"turns\": %d, \"arcs\": %d, \"depth\": %d},\n",
-               planner.params().gradient.enabled ? "gradient" : "none", planner.tree().turns(),
-               planner.tree().arcs(), planner.tree().depth());
+  std::fprintf(
+      out, "  \"heuristic\": \"%s\",\n  \"tree\": {\"turns\": %d, \"arcs\": %d, \"depth\": %d},\n",
+      planner.params().gradient.enabled ? "gradient" : "none", planner.tree().turns(),
+      planner.tree().arcs(), planner.tree().depth());
   std::fprintf(out, "  \"min_evaluations\": %d,\n  \"first_feasible\": %s,\n",
                planner.params().search.min_evaluations,
                planner.params().search.first_feasible ? "true" : "false");
@@ -103,4 +113,4 @@ void write_cycle_json(std::FILE* out, const Planner& planner, const CycleInput& 
   std::fputs("\n}\n", out);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

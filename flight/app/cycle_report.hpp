@@ -16,4 +16,4 @@ struct ReportOptions {
 void write_cycle_json(std::FILE* out, const Planner& planner, const CycleInput& in,
                       const CycleResult& result, const ReportOptions& options);
 
-} // namespace rp::flight
+}  // namespace rp::flight

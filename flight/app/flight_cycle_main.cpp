@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "flight/app/cycle_record.hpp"
-#include "flight/app/posix_io.hpp"
 #include "flight/app/cycle_report.hpp"
+#include "flight/app/posix_io.hpp"
 
 namespace {
 
@@ -19,7 +19,7 @@ int usage() {
   return 2;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
@@ -28,8 +28,10 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--clock") && i + 1 < argc) {
       const char* c = argv[++i];
-      if (!std::strcmp(c, "monotonic")) timed = true;
-      else if (std::strcmp(c, "none")) return usage();
+      if (!std::strcmp(c, "monotonic"))
+        timed = true;
+      else if (std::strcmp(c, "none"))
+        return usage();
     } else {
       return usage();
     }

@@ -8,7 +8,8 @@ namespace rp::flight {
 // The frame's pose is where the rover was when the frame was captured, as the maneuver the flight
 // commanded last began; the new plan starts where that maneuver will end.
 Pose2 predict_end(const Pose2& at_capture, const Maneuver& m) {
-  if (m.kind == Maneuver::Kind::kTurn) return {at_capture.x, at_capture.y, at_capture.heading + m.turn_rad};
+  if (m.kind == Maneuver::Kind::kTurn)
+    return {at_capture.x, at_capture.y, at_capture.heading + m.turn_rad};
   if (m.kind != Maneuver::Kind::kArc) return at_capture;
   const double k = m.curvature, d = m.length_m;
   if (k == 0.0) return compose(at_capture, d, 0.0, 0.0);
@@ -61,4 +62,4 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error) {
   }
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

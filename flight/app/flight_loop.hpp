@@ -10,12 +10,13 @@
 namespace rp::flight {
 
 class FlightPort {
-public:
+ public:
   virtual ~FlightPort() = default;
   // Blocks for the next frame. Returns false at a shutdown (error empty) or on a bad frame
   // (error says what).
   virtual bool receive(msg::SensorFrame& frame, std::string& error) = 0;
-  virtual bool send(const msg::DriveCommand& command, const msg::CycleReport& report, std::string& error) = 0;
+  virtual bool send(const msg::DriveCommand& command, const msg::CycleReport& report,
+                    std::string& error) = 0;
   // The flight clock: emulated time under the emulator (the bridge holds it at >= t_ready while
   // a frame is delivered); for the native flight, a model clock (see NativeClock).
   virtual Clock& clock() = 0;
@@ -30,4 +31,4 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error);
 CycleInput input_from(const msg::SensorFrame& frame, const std::vector<Point3f>& points);
 Pose2 predict_end(const Pose2& at_capture, const Maneuver& m);
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "flight/app/cycle_record.hpp"
-#include "flight/app/posix_io.hpp"
 #include "flight/app/flight_loop.hpp"
+#include "flight/app/posix_io.hpp"
 
 namespace {
 
@@ -53,7 +53,7 @@ bool write_all(int fd, const std::vector<std::uint8_t>& b) {
 }
 
 class FdPort final : public rp::flight::FlightPort {
-public:
+ public:
   bool receive(rp::msg::SensorFrame& frame, std::string& error) override {
     std::uint8_t header[rp::msg::kHeaderSize];
     bool eof = false;
@@ -70,34 +70,40 @@ public:
     }
     if (h.type == rp::msg::Type::kShutdown) return false;
     if (h.type != rp::msg::Type::kSensorFrame) {
-      error = "frame input: expected a SensorFrame, got message type " + std::to_string(int(h.type));
+      error =
+          "frame input: expected a SensorFrame, got message type " + std::to_string(int(h.type));
       return false;
     }
     if (!rp::msg::decode(body_.data(), body_.size(), frame, error)) return false;
     if (have_last_ && frame.cycle <= last_cycle_) {
-      error = "frame input: cycle " + std::to_string(frame.cycle) + " after cycle " + std::to_string(last_cycle_);
+      error = "frame input: cycle " + std::to_string(frame.cycle) + " after cycle " +
+              std::to_string(last_cycle_);
       return false;
     }
     have_last_ = true;
     last_cycle_ = frame.cycle;
     return true;
   }
-  bool send(const rp::msg::DriveCommand& c, const rp::msg::CycleReport& r, std::string& error) override {
-    if (write_all(kCommandFd, rp::msg::encode(c)) && write_all(kCommandFd, rp::msg::encode(r))) return true;
+  bool send(const rp::msg::DriveCommand& c, const rp::msg::CycleReport& r,
+            std::string& error) override {
+    if (write_all(kCommandFd, rp::msg::encode(c)) && write_all(kCommandFd, rp::msg::encode(r)))
+      return true;
     error = std::string("command output: ") + std::strerror(errno);
     return false;
   }
   rp::flight::Clock& clock() override { return clock_; }
-  double issue_time(const rp::msg::SensorFrame&, const rp::flight::CycleResult&) override { return clock_.now_s(); }
+  double issue_time(const rp::msg::SensorFrame&, const rp::flight::CycleResult&) override {
+    return clock_.now_s();
+  }
 
-private:
+ private:
   rp::flight::MonotonicClock clock_;
   std::vector<std::uint8_t> body_;
   bool have_last_ = false;
   std::uint32_t last_cycle_ = 0;
 };
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {

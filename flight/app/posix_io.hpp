@@ -11,7 +11,7 @@
 namespace rp::flight {
 
 class MonotonicClock final : public Clock {
-public:
+ public:
   double now_s() override {
     timespec ts{};
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -30,4 +30,4 @@ inline bool read_file(const char* path, std::vector<std::uint8_t>& bytes) {
   return ok;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -17,7 +17,7 @@ struct ParamError {
 // Visitor that checks each field against its [lo, hi] range and records the first violation as
 // "SUBSYSTEM.FIELD = VALUE is outside [lo, hi] UNIT".
 class RangeValidator {
-public:
+ public:
   RangeValidator(const char* subsystem, ParamError& error) : subsystem_(subsystem), error_(error) {}
 
   void operator()(const char* name, double& v, const char* unit, double lo, double hi) {
@@ -32,10 +32,11 @@ public:
     (*this)(name, d, unit, lo, hi);
   }
   void operator()(const char*, bool&) {}
-  void list(const char* name, double* values, int& n, int max_n, const char* unit, double lo, double hi) {
+  void list(const char* name, double* values, int& n, int max_n, const char* unit, double lo,
+            double hi) {
     if (!error_.failed && (n < 0 || n > max_n)) {
-      std::snprintf(error_.message, sizeof error_.message, "%s.%s has %d entries; at most %d allowed",
-                    subsystem_, name, n, max_n);
+      std::snprintf(error_.message, sizeof error_.message,
+                    "%s.%s has %d entries; at most %d allowed", subsystem_, name, n, max_n);
       error_.failed = true;
     }
     for (int i = 0; i < n && !error_.failed; ++i) (*this)(name, values[i], unit, lo, hi);
@@ -49,7 +50,7 @@ public:
     }
   }
 
-private:
+ private:
   const char* subsystem_;
   ParamError& error_;
 };
@@ -62,4 +63,4 @@ bool validate_params(const char* subsystem, P& p, ParamError& error) {
   return !error.failed;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -10,7 +10,7 @@ namespace rp::flight {
 
 template <class T>
 class RollingGrid {
-public:
+ public:
   RollingGrid(double cell_m, int size_cells, T empty)
       : cell_(cell_m),
         n_(size_cells),
@@ -58,7 +58,7 @@ public:
     return true;
   }
 
-private:
+ private:
   double cell_;
   int n_;
   T empty_;
@@ -67,4 +67,4 @@ private:
   std::vector<T> v_, scratch_;
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -16,17 +16,17 @@ struct Point3f {
 };
 
 struct Goal {
-  double x = 0, y = 0;      // [m] world
-  double tolerance_m = 1.0; // reached when closer than this
+  double x = 0, y = 0;       // [m] world
+  double tolerance_m = 1.0;  // reached when closer than this
 };
 
 // The first maneuver of the selected path: what the rover drives before the next cycle.
 struct Maneuver {
   enum class Kind : std::uint8_t { kNone = 0, kTurn = 1, kArc = 2 };
   Kind kind = Kind::kNone;
-  double turn_rad = 0;     // kTurn: signed turn in place, counter-clockwise positive
-  double curvature = 0;    // kArc: [1/m], counter-clockwise positive; 0 = straight
-  double length_m = 0;     // kArc: distance along the arc
+  double turn_rad = 0;   // kTurn: signed turn in place, counter-clockwise positive
+  double curvature = 0;  // kArc: [1/m], counter-clockwise positive; 0 = straight
+  double length_m = 0;   // kArc: distance along the arc
 };
 
 // Keep-out zones given by the operators: convex or concave polygons in the world frame.
@@ -47,17 +47,17 @@ bool point_in_polygon(const Polygon& p, double x, double y);
 // The planner's only view of time: a port, so the same cycle runs under the host's clock, the
 // emulator's emulated clock or a test's fake. Seconds since an arbitrary epoch.
 class Clock {
-public:
+ public:
   virtual ~Clock() = default;
   virtual double now_s() = 0;
 };
 
 class NullClock final : public Clock {
-public:
+ public:
   double now_s() override { return 0.0; }
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight
 
 namespace rp::flight {
 // Plain comparisons for hot loops: std::fmin/fmax honour NaN rules that cost a library call on
@@ -70,4 +70,4 @@ template <class T>
 constexpr T greater(T a, T b) {
   return a < b ? b : a;
 }
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -6,7 +6,9 @@
 
 namespace rp::flight {
 
-float Heightmap::unknown() { return std::numeric_limits<float>::quiet_NaN(); }
+float Heightmap::unknown() {
+  return std::numeric_limits<float>::quiet_NaN();
+}
 
 Heightmap::Heightmap(const MapParams& params)
     : RollingGrid(params.cell_m, params.size_cells, unknown()),
@@ -44,4 +46,4 @@ MapUpdateStats Heightmap::fold(const Point3f* points, int count, const Pose2& po
   return stats;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

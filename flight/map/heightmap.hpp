@@ -12,9 +12,9 @@
 namespace rp::flight {
 
 struct MapParams {
-  double cell_m = 0.10;    // FACTS §1
-  int size_cells = 160;    // 16 m square; FACTS §1 [A]: >= 2 x (6 m horizon + 2 m envelope)
-  double recentre_m = 1.0; // roll the grid once the rover is this far from its centre
+  double cell_m = 0.10;     // FACTS §1
+  int size_cells = 160;     // 16 m square; FACTS §1 [A]: >= 2 x (6 m horizon + 2 m envelope)
+  double recentre_m = 1.0;  // roll the grid once the rover is this far from its centre
 
   template <class V>
   void visit(V& v) {
@@ -24,18 +24,19 @@ struct MapParams {
   }
   template <class V>
   void check(V& v) {
-    v.require(recentre_m < 0.25 * size_cells * cell_m, "recentre_m must be under a quarter of the map");
+    v.require(recentre_m < 0.25 * size_cells * cell_m,
+              "recentre_m must be under a quarter of the map");
   }
 };
 
 struct MapUpdateStats {
-  int points_in = 0;     // points offered
-  int points_used = 0;   // points that fell inside the map
-  int cells_updated = 0; // cells given a new mean this cycle
+  int points_in = 0;      // points offered
+  int points_used = 0;    // points that fell inside the map
+  int cells_updated = 0;  // cells given a new mean this cycle
 };
 
 class Heightmap : public RollingGrid<float> {
-public:
+ public:
   explicit Heightmap(const MapParams& params);
 
   void recentre(double x_m, double y_m) { RollingGrid::recentre(x_m, y_m, recentre_m_); }
@@ -47,11 +48,11 @@ public:
   bool known(int ix, int iy) const { return !std::isnan(get(ix, iy)); }
   static float unknown();
 
-private:
+ private:
   double recentre_m_;
-  std::vector<double> sum_; // per-cycle accumulators, reset after each fold
+  std::vector<double> sum_;  // per-cycle accumulators, reset after each fold
   std::vector<std::int32_t> count_;
   std::vector<std::int32_t> touched_;
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

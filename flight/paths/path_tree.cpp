@@ -8,7 +8,8 @@ namespace rp::flight {
 
 PathTreeParams PathTreeParams::broad() {
   PathTreeParams p;
-  const double turns[] = {0, 10, -10, 20, -20, 30, -30, 45, -45, 60, -60, 75, -75, 90, -90, 135, -135, 180};
+  const double turns[] = {0,  10,  -10, 20,  -20, 30,  -30, 45,   -45,
+                          60, -60, 75,  -75, 90,  -90, 135, -135, 180};
   const double arcs[] = {0, 5, -5, 10, -10, 15, -15, 20, -20, 30, -30, 45, -45, 60, -60};
   p.n_turns = 18;
   p.n_arcs = 15;
@@ -43,7 +44,7 @@ void arc_offset(double kappa, double d, double* dx, double* dy, double* dh) {
   *dx = s / kappa;
   *dy = (1.0 - c) / kappa;
 }
-} // namespace
+}  // namespace
 
 PathTree::PathTree(const PathTreeParams& params, double ace_step_m, double turn_step_deg,
                    double rank_step_m)
@@ -98,4 +99,4 @@ int PathTree::arc_poses(int a, const Pose2& start, int kind, Pose2* out) const {
   return steps_[kind];
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

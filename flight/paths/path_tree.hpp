@@ -15,11 +15,13 @@ constexpr int kMaxArcSteps = 64;
 
 struct PathTreeParams {
   int n_turns = 14;
-  double turns_deg[kMaxTurns] = {0, 10, -10, 20, -20, 30, -30, 45, -45, 60, -60, 90, -90, 180}; // FACTS §1
+  double turns_deg[kMaxTurns] = {0,  10,  -10, 20,  -20, 30,  -30,
+                                 45, -45, 60,  -60, 90,  -90, 180};  // FACTS §1
   int n_arcs = 11;
-  double arcs_deg[kMaxArcs] = {0, 10, -10, 20, -20, 30, -30, 45, -45, 60, -60}; // heading change per arc, FACTS §1
-  double arc_length_m = 3.0; // FACTS §1
-  int depth = 2;             // arcs per path: 2, or 3 for the deeper tree (with pruning)
+  double arcs_deg[kMaxArcs] = {0,   10, -10, 20, -20, 30,
+                               -30, 45, -45, 60, -60};  // heading change per arc, FACTS §1
+  double arc_length_m = 3.0;                            // FACTS §1
+  int depth = 2;  // arcs per path: 2, or 3 for the deeper tree (with pruning)
 
   static PathTreeParams baseline() { return {}; }
   // Paper exp. 3: four more choices per level (FACTS §1); the added ones fill the gaps.
@@ -49,8 +51,9 @@ struct PathId {
 // Relative geometry of every primitive, sampled once at construction (no trigonometry per cycle
 // beyond one sincos per segment start).
 class PathTree {
-public:
-  PathTree(const PathTreeParams& params, double ace_step_m, double turn_step_deg, double rank_step_m);
+ public:
+  PathTree(const PathTreeParams& params, double ace_step_m, double turn_step_deg,
+           double rank_step_m);
 
   const PathTreeParams& params() const { return p_; }
   int turns() const { return p_.n_turns; }
@@ -71,7 +74,7 @@ public:
   int arc_steps(int kind) const { return steps_[kind]; }
   double step_m(int kind) const { return step_[kind]; }
 
-private:
+ private:
   struct Offset {
     double dx, dy, dh;
   };
@@ -87,4 +90,4 @@ private:
 
 Pose2 compose(const Pose2& start, double dx, double dy, double dh);
 
-} // namespace rp::flight
+}  // namespace rp::flight

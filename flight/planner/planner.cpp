@@ -19,9 +19,12 @@ bool validate(PlannerParams& params, ParamError& error) {
 
 const char* to_string(CycleOutcome o) {
   switch (o) {
-    case CycleOutcome::kPathFound: return "path_found";
-    case CycleOutcome::kNoFeasiblePath: return "no_feasible_path";
-    case CycleOutcome::kGoalReached: return "goal_reached";
+    case CycleOutcome::kPathFound:
+      return "path_found";
+    case CycleOutcome::kNoFeasiblePath:
+      return "no_feasible_path";
+    case CycleOutcome::kGoalReached:
+      return "goal_reached";
   }
   return "?";
 }
@@ -74,7 +77,8 @@ bool Planner::evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats
 
 // Walks the path's segments, evaluating each (shared prefixes once: their results are memoised
 // per tree node), and stops at the first infeasible pose.
-bool Planner::evaluate_path(const PathId& id, const Pose2& start, double* ace_cost, CycleStats& stats) {
+bool Planner::evaluate_path(const PathId& id, const Pose2& start, double* ace_cost,
+                            CycleStats& stats) {
   const int A = tree_.arcs();
   Pose2 poses[kMaxArcSteps > 64 ? kMaxArcSteps : 64];
   double total = 0.0;
@@ -114,8 +118,9 @@ Maneuver Planner::first_maneuver(const PathId& id, const Pose2& start, const Goa
   double best_d2 = kInf, best_s = m.length_m;
   for (int i = 1; i <= kSamples; ++i) {
     const double s = m.length_m * i / kSamples, k = m.curvature;
-    const Pose2 p = k == 0.0 ? compose(start, s, 0.0, 0.0)
-                             : compose(start, fm::sin(k * s) / k, (1.0 - fm::cos(k * s)) / k, k * s);
+    const Pose2 p = k == 0.0
+                        ? compose(start, s, 0.0, 0.0)
+                        : compose(start, fm::sin(k * s) / k, (1.0 - fm::cos(k * s)) / k, k * s);
     const double d2 = (p.x - goal.x) * (p.x - goal.x) + (p.y - goal.y) * (p.y - goal.y);
     if (d2 < best_d2) {
       best_d2 = d2;
@@ -179,7 +184,8 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
       }
     }
     const bool have = out.selected_rank >= 0;
-    if (have && (p_.search.first_feasible || st.ace_evaluations >= p_.search.min_evaluations)) break;
+    if (have && (p_.search.first_feasible || st.ace_evaluations >= p_.search.min_evaluations))
+      break;
   }
   if (out.selected_rank >= 0) {
     out.outcome = CycleOutcome::kPathFound;
@@ -204,4 +210,4 @@ int Planner::path_poses(const PathId& id, const Pose2& start, Pose2* out, int ma
   return count;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

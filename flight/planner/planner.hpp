@@ -20,11 +20,11 @@
 namespace rp::flight {
 
 struct SearchParams {
-  int min_evaluations = 250;   // FACTS §1 [A]: stop at a feasible path once this many ACE poses ran
-  bool first_feasible = false; // paper exp. 2: stop at the first feasible path
-  int max_evaluations = 40000; // hard cap (the whole baseline tree needs ~22k)
-  double executed_turn_deg = 30.0; // FACTS §1: first 30 deg of a turn in place
-  double executed_arc_m = 1.0;     // FACTS §1: first 1 m of an arc
+  int min_evaluations = 250;  // FACTS §1 [A]: stop at a feasible path once this many ACE poses ran
+  bool first_feasible = false;      // paper exp. 2: stop at the first feasible path
+  int max_evaluations = 40000;      // hard cap (the whole baseline tree needs ~22k)
+  double executed_turn_deg = 30.0;  // FACTS §1: first 30 deg of a turn in place
+  double executed_arc_m = 1.0;      // FACTS §1: first 1 m of an arc
 
   template <class V>
   void visit(V& v) {
@@ -79,9 +79,9 @@ struct CycleStats {
   CostmapStats costmap;
   int dijkstra_expanded = 0;
   RankingStats ranking;
-  int paths_evaluated = 0;  // paths whose ACE evaluation was started
-  int paths_feasible = 0;   // of those, fully feasible
-  int ace_evaluations = 0;  // ACE poses evaluated (shared prefixes evaluated once)
+  int paths_evaluated = 0;            // paths whose ACE evaluation was started
+  int paths_feasible = 0;             // of those, fully feasible
+  int ace_evaluations = 0;            // ACE poses evaluated (shared prefixes evaluated once)
   int verdicts[kVerdictCount] = {0};  // per AceVerdict, over all evaluated poses
   double phase_s[kPhaseCount] = {0};  // per-phase time on the cycle's clock
 };
@@ -106,7 +106,7 @@ struct CycleInput {
 };
 
 class Planner {
-public:
+ public:
   explicit Planner(const PlannerParams& params);  // params must be validated
   CycleResult plan(const CycleInput& in, Clock& clock);
 
@@ -121,7 +121,7 @@ public:
   // Poses along a path (ACE spacing), for figures and tests. Returns the count.
   int path_poses(const PathId& path, const Pose2& start, Pose2* out, int max) const;
 
-private:
+ private:
   struct Memo {
     std::int8_t state = 0;  // 0 not evaluated, 1 feasible, -1 infeasible
     double cost = 0;
@@ -142,4 +142,4 @@ private:
   std::unique_ptr<Memo[]> memo_turn_, memo_arc1_, memo_arc2_, memo_arc3_;
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

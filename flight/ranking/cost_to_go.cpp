@@ -116,7 +116,8 @@ int CostToGo::compute(const Costmap& cm, const Goal& goal, double base) {
       }
     }
   }
-  return compute_grid(cm.cost_plane(), n, cm.cell_m(), base, seed_cells_.data(), seed_costs_.data(), seeds);
+  return compute_grid(cm.cost_plane(), n, cm.cell_m(), base, seed_cells_.data(), seed_costs_.data(),
+                      seeds);
 }
 
 double CostToGo::estimate(const Costmap& cm, double x, double y, double base) const {
@@ -136,4 +137,4 @@ double CostToGo::estimate(const Costmap& cm, double x, double y, double base) co
   return best;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -14,7 +14,7 @@
 namespace rp::flight {
 
 class CostToGo {
-public:
+ public:
   explicit CostToGo(int size_cells);
 
   // Returns the number of cells expanded.
@@ -29,7 +29,7 @@ public:
   double estimate(const Costmap& costmap, double x_m, double y_m, double base_s_per_m) const;
   const std::vector<double>& values() const { return value_; }
 
-private:
+ private:
   void push_or_decrease(std::int32_t cell, double key);
   std::int32_t pop();
   void sift_up(int i);
@@ -46,4 +46,4 @@ private:
   int heap_size_ = 0;
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -12,8 +12,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-Ranking::Ranking(const RankingParams& params, const PathTree& tree)
-    : p_(params), tree_(tree) {
+Ranking::Ranking(const RankingParams& params, const PathTree& tree) : p_(params), tree_(tree) {
   const std::size_t t = tree.turns(), a = tree.arcs();
   sorted_.resize(t * a * a);
   level1_cost_.resize(t * a);
@@ -25,8 +24,9 @@ Ranking::Ranking(const RankingParams& params, const PathTree& tree)
   best_arc2_.resize(t * a);
 }
 
-Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
-                                   const Costmap& costmap, const Goal& goal) const {
+Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvature,
+                                   bool prev_is_turn, const Costmap& costmap,
+                                   const Goal& goal) const {
   Pose2 samples[kMaxArcSteps];
   const int n = tree_.arc_poses(a, start, 1, samples);
   const bool steer = prev_is_turn || tree_.curvature(a) != prev_curvature;
@@ -54,7 +54,9 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
   };
   // A path that passes through the goal circle costs what it takes to get there: paths are 6 m
   // long, and ranking a goal nearer than that by where the path ends would circle it for ever.
-  auto total = [](double to_goal, double full, double ctg_end) { return std::isinf(to_goal) ? full + ctg_end : to_goal; };
+  auto total = [](double to_goal, double full, double ctg_end) {
+    return std::isinf(to_goal) ? full + ctg_end : to_goal;
+  };
   RankingStats stats;
   count_ = 0;
   for (int t = 0; t < T; ++t) {
@@ -71,12 +73,14 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
       level1_end_[id1] = tree_.arc_end(a1, after_turn);
       for (int a2 = 0; a2 < A; ++a2) {
         const int id2 = id1 * A + a2;
-        const ArcCost c2 = arc_cost(a2, level1_end_[id1], tree_.curvature(a1), false, costmap, goal);
+        const ArcCost c2 =
+            arc_cost(a2, level1_end_[id1], tree_.curvature(a1), false, costmap, goal);
         level2_cost_[id2] = level1_cost_[id1] + c2.full;
         level2_goal_[id2] = std::fmin(level1_goal_[id1], level1_cost_[id1] + c2.to_goal);
         level2_end_[id2] = tree_.arc_end(a2, level1_end_[id1]);
         if (tree_.depth() == 2)
-          sorted_[count_++] = {total(level2_goal_[id2], level2_cost_[id2], end_cost(level2_end_[id2])), id2};
+          sorted_[count_++] = {
+              total(level2_goal_[id2], level2_cost_[id2], end_cost(level2_end_[id2])), id2};
       }
     }
   }
@@ -96,16 +100,19 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
       best_arc2_[id1] = static_cast<std::uint8_t>(best);
       const int id2 = id1 * A + best;
       for (int a3 = 0; a3 < A; ++a3) {
-        const ArcCost c3 = arc_cost(a3, level2_end_[id2], tree_.curvature(best), false, costmap, goal);
+        const ArcCost c3 =
+            arc_cost(a3, level2_end_[id2], tree_.curvature(best), false, costmap, goal);
         const double to_goal = std::fmin(level2_goal_[id2], level2_cost_[id2] + c3.to_goal);
-        sorted_[count_++] = {total(to_goal, level2_cost_[id2] + c3.full, end_cost(tree_.arc_end(a3, level2_end_[id2]))),
+        sorted_[count_++] = {total(to_goal, level2_cost_[id2] + c3.full,
+                                   end_cost(tree_.arc_end(a3, level2_end_[id2]))),
                              id1 * A + a3};
       }
     }
   }
-  std::sort(sorted_.begin(), sorted_.begin() + count_, [](const RankedPath& x, const RankedPath& y) {
-    return x.cost < y.cost || (x.cost == y.cost && x.index < y.index);
-  });
+  std::sort(sorted_.begin(), sorted_.begin() + count_,
+            [](const RankedPath& x, const RankedPath& y) {
+              return x.cost < y.cost || (x.cost == y.cost && x.index < y.index);
+            });
   stats.paths_ranked = count_;
   for (int i = 0; i < count_; ++i) stats.paths_lethal += std::isinf(sorted_[i].cost) ? 1 : 0;
   return stats;
@@ -126,4 +133,4 @@ PathId Ranking::path(std::int32_t index) const {
   return id;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -13,12 +13,12 @@
 namespace rp::flight {
 
 struct RankingParams {
-  double drive_speed_mps = 0.042;   // FACTS §1: wheel speed max 4.2 cm/s
-  double turn_rate_deg_s = 1.5;     // FACTS §1: turn in place <= 1.5 deg/s
-  double steer_time_s = 10.0;       // [A] per change of steering (curvature)
-  double sample_m = 0.5;            // [A] costmap sample spacing along arcs
-  double costmap_weight = 1.0;      // weight of the sampled terrain cost
-  double cost_to_go_weight = 1.0;   // weight of the Dijkstra cost-to-go
+  double drive_speed_mps = 0.042;  // FACTS §1: wheel speed max 4.2 cm/s
+  double turn_rate_deg_s = 1.5;    // FACTS §1: turn in place <= 1.5 deg/s
+  double steer_time_s = 10.0;      // [A] per change of steering (curvature)
+  double sample_m = 0.5;           // [A] costmap sample spacing along arcs
+  double costmap_weight = 1.0;     // weight of the sampled terrain cost
+  double cost_to_go_weight = 1.0;  // weight of the Dijkstra cost-to-go
 
   double base_s_per_m() const { return 1.0 / drive_speed_mps; }
 
@@ -46,7 +46,7 @@ struct RankingStats {
 };
 
 class Ranking {
-public:
+ public:
   Ranking(const RankingParams& params, const PathTree& tree);
 
   RankingStats rank(const Costmap& costmap, const CostToGo& ctg, const Pose2& start,
@@ -55,7 +55,7 @@ public:
   const RankedPath& at(int rank) const { return sorted_[rank]; }
   PathId path(std::int32_t index) const;
 
-private:
+ private:
   struct ArcCost {
     double full;     // the whole arc [s]; +inf through a lethal cell
     double to_goal;  // up to its first sample inside the goal circle; +inf if none
@@ -72,4 +72,4 @@ private:
   std::vector<std::uint8_t> best_arc2_;  // deep tree: kept second arc per first-level node
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

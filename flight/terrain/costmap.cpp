@@ -18,7 +18,7 @@ CostCell unknown_cell(const TerrainParams& p) {
   c.state = CellState::kUnknown;
   return c;
 }
-} // namespace
+}  // namespace
 
 Costmap::Costmap(const TerrainParams& params)
     : RollingGrid(params.cell_m, params.size_cells, unknown_cell(params)),
@@ -70,9 +70,11 @@ CostCell Costmap::analyse(const Heightmap& map, double cx, double cy) const {
     }
   }
   cell.state = CellState::kKnown;
-  cell.tilt_deg = static_cast<float>(fm::rad2deg(fm::atan(std::sqrt(abc[1] * abc[1] + abc[2] * abc[2]))));
+  cell.tilt_deg =
+      static_cast<float>(fm::rad2deg(fm::atan(std::sqrt(abc[1] * abc[1] + abc[2] * abc[2]))));
   cell.roughness_m2 = static_cast<float>(sq / known);
-  cell.cost = static_cast<float>(params_.tilt_cost * cell.tilt_deg + params_.roughness_cost * cell.roughness_m2);
+  cell.cost = static_cast<float>(params_.tilt_cost * cell.tilt_deg +
+                                 params_.roughness_cost * cell.roughness_m2);
   if (cell.tilt_deg > params_.max_tilt_deg) {
     cell.cost = kInf;
     cell.state = CellState::kLethalTilt;
@@ -91,7 +93,8 @@ CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient
       const double cx = cell_x(ix);
       CostCell& out = at(ix, iy);
       bool keep = false;
-      for (int z = 0; z < keep_out.n && !keep; ++z) keep = point_in_polygon(keep_out.zone[z], cx, cy);
+      for (int z = 0; z < keep_out.n && !keep; ++z)
+        keep = point_in_polygon(keep_out.zone[z], cx, cy);
       if (keep) {
         out = unknown_cell_;
         out.cost = kInf;
@@ -132,4 +135,4 @@ bool point_in_polygon(const Polygon& p, double x, double y) {
   return in;
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -22,7 +22,7 @@ struct TerrainParams {
   double min_known_fraction = 0.3;  // of the fit disc, else the cell stays unknown (assumption)
   double max_tilt_deg = 30.0;       // lethal above; FACTS §2 tilt limit
   double tilt_cost = 0.5;           // [s/m per deg] (assumption)
-  double roughness_cost = 20000.0;   // [s/m per m^2] of mean squared residual (assumption)
+  double roughness_cost = 20000.0;  // [s/m per m^2] of mean squared residual (assumption)
   double unknown_cost = 12.0;       // [s/m]; known flat terrain costs 0 here (assumption)
   double recentre_m = 4.0;          // roll once the rover is this far from the centre
 
@@ -40,17 +40,18 @@ struct TerrainParams {
   }
   template <class V>
   void check(V& v) {
-    v.require(recentre_m < 0.25 * size_cells * cell_m, "recentre_m must be under a quarter of the map");
+    v.require(recentre_m < 0.25 * size_cells * cell_m,
+              "recentre_m must be under a quarter of the map");
   }
 };
 
 enum class CellState : std::uint8_t { kUnknown = 0, kKnown = 1, kLethalTilt, kLethalFit, kKeepOut };
 
 struct CostCell {
-  float cost = 0;           // [s/m] terrain cost; +inf when lethal
+  float cost = 0;  // [s/m] terrain cost; +inf when lethal
   float tilt_deg = 0;
   float roughness_m2 = 0;
-  float gradient = 0;       // G_c contribution [s/m] (0 when off or undefined)
+  float gradient = 0;  // G_c contribution [s/m] (0 when off or undefined)
   CellState state = CellState::kUnknown;
 };
 
@@ -61,23 +62,24 @@ struct CostmapStats {
 };
 
 class Costmap : public RollingGrid<CostCell> {
-public:
+ public:
   explicit Costmap(const TerrainParams& params);
 
   void recentre(double x_m, double y_m) { RollingGrid::recentre(x_m, y_m, params_.recentre_m); }
   // Re-analyses every cell whose centre lies on the heightmap; others keep what they had.
-  CostmapStats update(const Heightmap& map, const GradientLayer* gradient, const KeepOutZones& keep_out);
+  CostmapStats update(const Heightmap& map, const GradientLayer* gradient,
+                      const KeepOutZones& keep_out);
   // Terrain cost at a world point: unknown cost outside the map.
   float cost_at(double x_m, double y_m) const;
   const TerrainParams& params() const { return params_; }
   // The cells' costs as a plain row-major array (refreshed by update), for the cost-to-go.
   const float* cost_plane() const { return cost_plane_.data(); }
 
-private:
+ private:
   CostCell analyse(const Heightmap& map, double cx, double cy) const;
   TerrainParams params_;
   CostCell unknown_cell_;
   std::vector<float> cost_plane_;
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

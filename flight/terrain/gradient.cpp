@@ -15,7 +15,8 @@ Annulus rover_annulus(const RoverGeometry& g) {
     // the origin (clamp the origin into the rectangle).
     const double far_x = std::fabs(xs[w]) + hx, far_y = ys[w] + hy;
     a.outer_m = std::fmax(a.outer_m, std::sqrt(far_x * far_x + far_y * far_y));
-    const double near_x = std::fmax(0.0, std::fabs(xs[w]) - hx), near_y = std::fmax(0.0, ys[w] - hy);
+    const double near_x = std::fmax(0.0, std::fabs(xs[w]) - hx),
+                 near_y = std::fmax(0.0, ys[w] - hy);
     a.inner_m = std::fmin(a.inner_m, std::sqrt(near_x * near_x + near_y * near_y));
   }
   return a;
@@ -54,7 +55,7 @@ std::vector<std::uint8_t> GradientLayer::dense_kernel() const {
 void GradientLayer::compute_gsq(const Heightmap& map) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float* a = map.data();
-  const double norm = 1.0 / (8.0 * cell_); // (1/(2r)) · (1/4)
+  const double norm = 1.0 / (8.0 * cell_);  // (1/(2r)) · (1/4)
   for (int iy = 0; iy < n_; ++iy) {
     for (int ix = 0; ix < n_; ++ix) {
       const int k = ix + iy * n_;
@@ -65,10 +66,12 @@ void GradientLayer::compute_gsq(const Heightmap& map) {
       const float* up = a + k + n_;
       const float* mid = a + k;
       const float* dn = a + k - n_;
-      const double gx = ((double(up[1]) - up[-1]) + 2.0 * (double(mid[1]) - mid[-1]) +
-                         (double(dn[1]) - dn[-1])) * norm;
-      const double gy = ((double(up[-1]) - dn[-1]) + 2.0 * (double(up[0]) - dn[0]) +
-                         (double(up[1]) - dn[1])) * norm;
+      const double gx =
+          ((double(up[1]) - up[-1]) + 2.0 * (double(mid[1]) - mid[-1]) + (double(dn[1]) - dn[-1])) *
+          norm;
+      const double gy =
+          ((double(up[-1]) - dn[-1]) + 2.0 * (double(up[0]) - dn[0]) + (double(up[1]) - dn[1])) *
+          norm;
       if (std::isnan(gx) || std::isnan(gy)) continue;
       gx_[k] = static_cast<float>(gx);
       gy_[k] = static_cast<float>(gy);
@@ -105,4 +108,4 @@ void GradientLayer::compute_cost_map(float* out) const {
     for (int ix = 0; ix < n_; ++ix) out[ix + iy * n_] = static_cast<float>(cost_at_cell(ix, iy));
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

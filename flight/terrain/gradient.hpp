@@ -14,10 +14,10 @@ namespace rp::flight {
 
 struct GradientParams {
   bool enabled = false;
-  double cost_factor = 200.0;     // k [s/m per unit squared gradient] (assumption; tune per study)
-  double inner_radius_m = 0.0;    // annulus; 0 = derive from the wheel geometry
-  double outer_radius_m = 0.0;    // annulus; 0 = derive from the wheel geometry
-  double min_known_fraction = 0.5; // of the kernel, for G_c to be defined (else no contribution)
+  double cost_factor = 200.0;   // k [s/m per unit squared gradient] (assumption; tune per study)
+  double inner_radius_m = 0.0;  // annulus; 0 = derive from the wheel geometry
+  double outer_radius_m = 0.0;  // annulus; 0 = derive from the wheel geometry
+  double min_known_fraction = 0.5;  // of the kernel, for G_c to be defined (else no contribution)
 
   template <class V>
   void visit(V& v) {
@@ -42,7 +42,7 @@ struct Annulus {
 Annulus rover_annulus(const RoverGeometry& rover);
 
 class GradientLayer {
-public:
+ public:
   GradientLayer(const GradientParams& params, const RoverGeometry& rover, const MapParams& map);
 
   // Squared gradient magnitude of every heightmap cell; NaN where any of the 3x3 is unknown
@@ -63,7 +63,7 @@ public:
   int kernel_count() const { return static_cast<int>(offsets_.size()); }
   const Annulus& annulus() const { return annulus_; }
 
-private:
+ private:
   GradientParams params_;
   Annulus annulus_;
   int n_;
@@ -73,4 +73,4 @@ private:
   std::vector<float> gx_, gy_, gsq_;
 };
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "ground/dynamics/motion.hpp"
@@ -20,8 +21,6 @@
 #include "ground/sim/drive.hpp"
 #include "ground/sim/referee.hpp"
 #include "ground/terrain/terrain_io.hpp"
-
-#include <opencv2/imgproc.hpp>
 #include "interfaces/dds/link.hpp"
 
 namespace rp::ground {
@@ -35,8 +34,8 @@ struct Pose {
   double x = 0, y = 0, h = 0;
 };
 
-struct Maneuver {
-  int kind = 0;  // 0 none, 1 turn, 2 arc
+struct Command {  // a maneuver as the flight commands it (0 none, 1 turn, 2 arc)
+  int kind = 0;   // 0 none, 1 turn, 2 arc
   double turn_rad = 0, curvature = 0, length_m = 0;
 };
 
@@ -76,7 +75,7 @@ void write_atomically(const std::string& path, const std::string& text) {
 }
 
 class FlightProcess {
-public:
+ public:
   explicit FlightProcess(const std::vector<std::string>& argv) {
     pid_ = fork();
     if (pid_ < 0) throw std::runtime_error("cannot start the flight process");
@@ -109,7 +108,7 @@ public:
   }
   ~FlightProcess() { stop(0.0); }
 
-private:
+ private:
   pid_t pid_ = -1;
 };
 
@@ -126,7 +125,8 @@ struct Run {
   std::string detail;
   bool complete = true;
   std::chrono::steady_clock::time_point last_progress{};
-  // The ground's models: KINSOL settling, CVODE motion with slip, the safety referee, NavCam stereo.
+  // The ground's models: KINSOL settling, CVODE motion with slip, the safety referee, NavCam
+  // stereo.
   RoverSettler* settler = nullptr;
   RoverMotion* motion = nullptr;
   SafetyReferee* referee = nullptr;
@@ -137,13 +137,15 @@ struct Run {
 
 // Drives a maneuver with the dynamics, feeding every sample to the trajectory and the referee.
 // Returns false at a safety violation (the run's outcome is then set).
-bool drive(Run& r, const Maneuver& m) {
+bool drive(Run& r, const Command& m) {
   if (m.kind == 0) return true;
-  const ground::Maneuver dm = m.kind == 1 ? ground::Maneuver::turn(m.turn_rad) : ground::Maneuver::arc(m.curvature, m.length_m);
+  const ground::Maneuver dm = m.kind == 1 ? ground::Maneuver::turn(m.turn_rad)
+                                          : ground::Maneuver::arc(m.curvature, m.length_m);
   bool safe = true;
   r.motion->execute(dm, [&](const TrajectorySample& s) {
     r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad,
-                            s.settled ? s.state.roll_rad / kDeg : 0.0, s.settled ? -s.state.pitch_rad / kDeg : 0.0,
+                            s.settled ? s.state.roll_rad / kDeg : 0.0,
+                            s.settled ? -s.state.pitch_rad / kDeg : 0.0,
                             s.settled ? s.state.belly_clearance_m : 0.0, s.slip, s.settled});
     const auto v = r.referee->check(s);
     if (v.empty()) return true;
@@ -166,21 +168,23 @@ void wait_until(Run& r, double t) {
   r.t = t;
 }
 
-Maneuver from_command(const msg::DriveCommand& c) { return {c.kind, c.turn_rad, c.curvature, c.length_m}; }
+Command from_command(const msg::DriveCommand& c) {
+  return {c.kind, c.turn_rad, c.curvature, c.length_m};
+}
 
 void progress(Run& r, double goal_x, double goal_y, double planning) {
   if (!r.opt.progress) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - r.last_progress < std::chrono::seconds(1)) return;
   r.last_progress = now;
-  std::fprintf(stderr, "cycle %zu  t %.0f s  %.1f m to goal  planning %.2f s\n", r.cycles.size(), r.t,
-               std::hypot(goal_x - r.pose.x, goal_y - r.pose.y), planning);
+  std::fprintf(stderr, "cycle %zu  t %.0f s  %.1f m to goal  planning %.2f s\n", r.cycles.size(),
+               r.t, std::hypot(goal_x - r.pose.x, goal_y - r.pose.y), planning);
 }
 
 // One AutoNav segment: cycles until the flight reports the goal reached, or an end condition.
 bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reader& commands,
              link::Reader& reports, FlightProcess& flight) {
-  Maneuver executing;  // the rover stands at the start of a segment
+  Command executing;  // the rover stands at the start of a segment
   bool first = true;
   for (;;) {
     CycleRow row{};
@@ -200,29 +204,38 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     f.goal_tolerance_m = goal.tolerance_m;
     f.current_curvature = executing.kind == 2 ? executing.curvature : 0.0;
     const SettledState at = r.settler->settle(r.terrain, {r.pose.x, r.pose.y, r.pose.h});
-    for (const auto& p : r.camera->capture(r.terrain, at, row.cycle).points) f.points.push_back({p.x, p.y, p.z});
+    for (const auto& p : r.camera->capture(r.terrain, at, row.cycle).points)
+      f.points.push_back({p.x, p.y, p.z});
     if (first) {
       // Standing at the start of a segment the rover takes a NavCam panorama, and it knows the
       // ground it stands on (the cameras cannot see under the body): without them every first
       // pose would be unmapped ground under a wheel.
       for (const auto& cam : *r.panorama)
-        for (const auto& p : cam.capture(r.terrain, at, row.cycle).points) f.points.push_back({p.x, p.y, p.z});
+        for (const auto& p : cam.capture(r.terrain, at, row.cycle).points)
+          f.points.push_back({p.x, p.y, p.z});
       TruthScanParams under;
       under.range_m = 2.5;
-      for (const auto& p : truth_scan(r.terrain, r.pose.x, r.pose.y, r.pose.h, under)) f.points.push_back({p.x, p.y, p.z});
+      for (const auto& p : truth_scan(r.terrain, r.pose.x, r.pose.y, r.pose.h, under))
+        f.points.push_back({p.x, p.y, p.z});
     }
     frames.write(f);
     if (r.frame_log) {
       const auto bytes = msg::encode(f);
-      r.frame_log->write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      r.frame_log->write(reinterpret_cast<const char*>(bytes.data()),
+                         static_cast<std::streamsize>(bytes.size()));
     }
     bool got = false;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
-    while (!got && std::chrono::steady_clock::now() < deadline && flight.alive()) got = commands.take(row.command, 0.2);
-    if (!got || row.command.cycle != row.cycle || !reports.take(row.report, 5.0) || row.report.cycle != row.cycle) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
+    while (!got && std::chrono::steady_clock::now() < deadline && flight.alive())
+      got = commands.take(row.command, 0.2);
+    if (!got || row.command.cycle != row.cycle || !reports.take(row.report, 5.0) ||
+        row.report.cycle != row.cycle) {
       r.outcome = "flight_unresponsive";
-      r.detail = got ? "the flight answered out of order" : "no command for cycle " + std::to_string(row.cycle) +
-                 (flight.alive() ? " within the watchdog" : ": the flight process exited");
+      r.detail =
+          got ? "the flight answered out of order"
+              : "no command for cycle " + std::to_string(row.cycle) +
+                    (flight.alive() ? " within the watchdog" : ": the flight process exited");
       r.complete = false;
       return false;
     }
@@ -255,10 +268,13 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
 }
 
 bool blind(Run& r, const SequenceStep& s) {
-  Maneuver m;
-  if (s.kind == SequenceStep::Kind::kTurn) m = {1, s.turn_deg * kDeg, 0, 0};
-  else if (s.kind == SequenceStep::Kind::kStraight) m = {2, 0, 0, s.length_m};
-  else m = {2, 0, s.curvature_1pm, s.length_m};
+  Command m;
+  if (s.kind == SequenceStep::Kind::kTurn)
+    m = {1, s.turn_deg * kDeg, 0, 0};
+  else if (s.kind == SequenceStep::Kind::kStraight)
+    m = {2, 0, 0, s.length_m};
+  else
+    m = {2, 0, s.curvature_1pm, s.length_m};
   if (!drive(r, m)) return false;
   if (r.t > r.sc.time_limit_s) {
     r.outcome = "timeout";
@@ -275,18 +291,24 @@ cv::Mat planning_chart(const Run& r) {
   for (const auto& c : r.cycles) top = std::max({top, c.planning, c.budget});
   const int n = std::max<int>(1, static_cast<int>(r.cycles.size()));
   const double bw = double(w - left - 10) / n;
-  auto y = [&](double v) { return static_cast<int>(h - bottom - (h - bottom - 35) * std::max(0.0, v) / top); };
+  auto y = [&](double v) {
+    return static_cast<int>(h - bottom - (h - bottom - 35) * std::max(0.0, v) / top);
+  };
   for (int i = 0; i < static_cast<int>(r.cycles.size()); ++i) {
     const auto& c = r.cycles[i];
     const int x0 = left + static_cast<int>(i * bw), x1 = left + static_cast<int>((i + 1) * bw) - 1;
-    const cv::Scalar colour = c.stopped > 0 && c.counted ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 140, 40);
-    cv::rectangle(img, cv::Point(x0, y(c.planning)), cv::Point(std::max(x0, x1 - 1), h - bottom), colour, cv::FILLED);
+    const cv::Scalar colour =
+        c.stopped > 0 && c.counted ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 140, 40);
+    cv::rectangle(img, cv::Point(x0, y(c.planning)), cv::Point(std::max(x0, x1 - 1), h - bottom),
+                  colour, cv::FILLED);
     cv::line(img, cv::Point(x0, y(c.budget)), cv::Point(x1, y(c.budget)), cv::Scalar(0, 0, 0), 2);
   }
   cv::line(img, cv::Point(left, h - bottom), cv::Point(w - 10, h - bottom), cv::Scalar(0, 0, 0), 1);
-  cv::putText(img, "planning time per cycle (bars; red = rover stopped) vs budget (black), max " +
-                       std::to_string(static_cast<int>(std::ceil(top))) + " s",
-              cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img,
+              "planning time per cycle (bars; red = rover stopped) vs budget (black), max " +
+                  std::to_string(static_cast<int>(std::ceil(top))) + " s",
+              cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
   return img;
 }
 
@@ -294,25 +316,30 @@ void write_pngs(const Run& r) {
   DriveResult dr;
   for (const auto& s : r.motion->samples()) dr.rows.push_back({s, {}});
   dr.safety = r.referee->summary();
-  if (!dr.rows.empty()) save_png(path_image(r.terrain, RoverGeometry{}, dr), r.opt.out_dir + "/path.png.partial.png");
+  if (!dr.rows.empty())
+    save_png(path_image(r.terrain, RoverGeometry{}, dr), r.opt.out_dir + "/path.png.partial.png");
   save_png(planning_chart(r), r.opt.out_dir + "/planning_time.png.partial.png");
-  if (!dr.rows.empty()) std::filesystem::rename(r.opt.out_dir + "/path.png.partial.png", r.opt.out_dir + "/path.png");
-  std::filesystem::rename(r.opt.out_dir + "/planning_time.png.partial.png", r.opt.out_dir + "/planning_time.png");
+  if (!dr.rows.empty())
+    std::filesystem::rename(r.opt.out_dir + "/path.png.partial.png", r.opt.out_dir + "/path.png");
+  std::filesystem::rename(r.opt.out_dir + "/planning_time.png.partial.png",
+                          r.opt.out_dir + "/planning_time.png");
 }
 
 std::string cycles_csv(const Run& r) {
   std::ostringstream o;
   o.precision(17);
   o << "cycle,t_capture_s,t_ready_s,t_issue_s,planning_time_s,budget_s,slack_s,stopped_s,counted,"
-       "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,curvature_1pm,"
+       "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,"
+       "curvature_1pm,"
        "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s\n";
   static const char* kKinds[] = {"none", "turn", "arc"};
   static const char* kOutcomes[] = {"path_found", "no_feasible_path", "goal_reached"};
   for (const auto& c : r.cycles) {
-    o << c.cycle << ',' << c.t_capture << ',' << c.t_ready << ',' << c.t_issue << ',' << c.planning << ','
-      << c.budget << ',' << (c.budget - c.planning) << ',' << c.stopped << ',' << (c.counted ? 1 : 0) << ','
-      << c.report.ace_evaluations << ',' << c.report.paths_ranked << ',' << c.report.paths_evaluated << ','
-      << c.report.paths_feasible << ',' << kOutcomes[c.command.outcome] << ',' << kKinds[c.command.kind] << ','
+    o << c.cycle << ',' << c.t_capture << ',' << c.t_ready << ',' << c.t_issue << ',' << c.planning
+      << ',' << c.budget << ',' << (c.budget - c.planning) << ',' << c.stopped << ','
+      << (c.counted ? 1 : 0) << ',' << c.report.ace_evaluations << ',' << c.report.paths_ranked
+      << ',' << c.report.paths_evaluated << ',' << c.report.paths_feasible << ','
+      << kOutcomes[c.command.outcome] << ',' << kKinds[c.command.kind] << ','
       << c.command.turn_rad / kDeg << ',' << c.command.curvature << ',' << c.command.length_m << ','
       << c.at_capture.x << ',' << c.at_capture.y << ',' << c.at_capture.h / kDeg;
     for (double p : c.report.phase_s) o << ',' << p;
@@ -326,8 +353,8 @@ std::string trajectory_csv(const Run& r) {
   o.precision(17);
   o << "t_s,x_m,y_m,heading_deg,roll_deg,pitch_up_deg,clearance_m,slip,settled\n";
   for (const auto& p : r.trajectory)
-    o << p.t << ',' << p.x << ',' << p.y << ',' << p.h / kDeg << ',' << p.roll_deg << ',' << p.pitch_deg << ','
-      << p.clearance_m << ',' << p.slip << ',' << (p.settled ? 1 : 0) << '\n';
+    o << p.t << ',' << p.x << ',' << p.y << ',' << p.h / kDeg << ',' << p.roll_deg << ','
+      << p.pitch_deg << ',' << p.clearance_m << ',' << p.slip << ',' << (p.settled ? 1 : 0) << '\n';
   return o.str();
 }
 
@@ -360,8 +387,10 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
   j["path_length_m"] = r.path_length;
   j["straight_line_m"] = straight_line;
   // Only a completed traverse has an inefficiency (path driven over straight line, minus one).
-  if (success && straight_line > 0) j["path_inefficiency"] = r.path_length / straight_line - 1.0;
-  else j["path_inefficiency"] = nullptr;
+  if (success && straight_line > 0)
+    j["path_inefficiency"] = r.path_length / straight_line - 1.0;
+  else
+    j["path_inefficiency"] = nullptr;
   j["cycles"] = r.cycles.size();
   double ace_sum = 0;
   for (double a : ace) ace_sum += a;
@@ -371,25 +400,34 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
   j["overthink_rate_time"] = counted ? double(over_time) / counted : 0.0;
   j["stopped_time_s"] = r.stopped_total;
   j["elapsed_s"] = r.t;
-  j["planning_time_s"] = {{"p50", percentile(planning, 0.5)}, {"p95", percentile(planning, 0.95)},
-                          {"max", planning.empty() ? 0.0 : *std::max_element(planning.begin(), planning.end())},
-                          {"clock", r.sc.flight == "native" ? "ace_count_model" : "emulated"}};
-  j["phase_time_s"] = {{"map", phase_mean[0]}, {"terrain_analysis", phase_mean[1]}, {"ranking", phase_mean[2]},
+  j["planning_time_s"] = {
+      {"p50", percentile(planning, 0.5)},
+      {"p95", percentile(planning, 0.95)},
+      {"max", planning.empty() ? 0.0 : *std::max_element(planning.begin(), planning.end())},
+      {"clock", r.sc.flight == "native" ? "ace_count_model" : "emulated"}};
+  j["phase_time_s"] = {{"map", phase_mean[0]},
+                       {"terrain_analysis", phase_mean[1]},
+                       {"ranking", phase_mean[2]},
                        {"ace", phase_mean[3]}};
   j["budget_s"] = {{"p50", percentile(budgets, 0.5)}, {"min", budgets.empty() ? 0.0 : budget_min}};
   const SafetySummary& safety = r.referee->summary();
   nlohmann::ordered_json violations = nlohmann::json::array();
   for (const auto& v : safety.violations)
-    violations.push_back({{"t_s", v.t_s}, {"x_m", v.x_m}, {"y_m", v.y_m}, {"limit", v.limit}, {"why", v.why}});
-  j["safety"] = {{"min_clearance_m", safety.min_clearance_m}, {"max_tilt_deg", safety.max_tilt_deg},
-                 {"max_wheel_drop_m", safety.max_wheel_drop_m}, {"max_rocker_deg", safety.max_rocker_deg},
-                 {"max_bogie_deg", safety.max_bogie_deg}, {"samples", safety.samples}, {"violations", violations}};
+    violations.push_back(
+        {{"t_s", v.t_s}, {"x_m", v.x_m}, {"y_m", v.y_m}, {"limit", v.limit}, {"why", v.why}});
+  j["safety"] = {{"min_clearance_m", safety.min_clearance_m},
+                 {"max_tilt_deg", safety.max_tilt_deg},
+                 {"max_wheel_drop_m", safety.max_wheel_drop_m},
+                 {"max_rocker_deg", safety.max_rocker_deg},
+                 {"max_bogie_deg", safety.max_bogie_deg},
+                 {"samples", safety.samples},
+                 {"violations", violations}};
   j["expectations_met"] = expectations_met;
   j["expectations_failed"] = failed;
   return j;
 }
 
-} // namespace
+}  // namespace
 
 int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions& opt) {
   std::filesystem::create_directories(opt.out_dir);
@@ -434,11 +472,14 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   int code = 0;
   {
     link::Participant participant(opt.domain);
-    link::Writer frames(participant, link::Topic::kSensorFrame), shutdown(participant, link::Topic::kShutdown);
-    link::Reader commands(participant, link::Topic::kDriveCommand), reports(participant, link::Topic::kCycleReport);
+    link::Writer frames(participant, link::Topic::kSensorFrame),
+        shutdown(participant, link::Topic::kShutdown);
+    link::Reader commands(participant, link::Topic::kDriveCommand),
+        reports(participant, link::Topic::kCycleReport);
     FlightProcess flight(opt.flight_command);
     bool joined = false;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
     while (!joined && flight.alive() && std::chrono::steady_clock::now() < deadline)
       joined = frames.wait_for_readers(1, 0.2);
     if (!joined) {
@@ -447,7 +488,9 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
       r.complete = false;
     } else {
       for (const auto& s : sc.sequence) {
-        const bool ok = s.kind == SequenceStep::Kind::kAutonav ? autonav(r, s, frames, commands, reports, flight) : blind(r, s);
+        const bool ok = s.kind == SequenceStep::Kind::kAutonav
+                            ? autonav(r, s, frames, commands, reports, flight)
+                            : blind(r, s);
         if (!ok) break;
       }
     }
@@ -455,20 +498,25 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
     flight.stop(5.0);
   }
   std::vector<std::string> failed;
-  if (!sc.expect.outcome.empty() && sc.expect.outcome != r.outcome) failed.push_back("outcome " + r.outcome + " != " + sc.expect.outcome);
+  if (!sc.expect.outcome.empty() && sc.expect.outcome != r.outcome)
+    failed.push_back("outcome " + r.outcome + " != " + sc.expect.outcome);
   auto j = summary(r, straight, true, {});
   const double p95 = j["planning_time_s"]["p95"], over = j["overthink_rate_time"];
-  if (sc.expect.max_planning_p95_s >= 0 && p95 > sc.expect.max_planning_p95_s) failed.push_back("planning p95 over budget");
-  if (sc.expect.max_overthink_rate >= 0 && over > sc.expect.max_overthink_rate) failed.push_back("overthink rate over bound");
+  if (sc.expect.max_planning_p95_s >= 0 && p95 > sc.expect.max_planning_p95_s)
+    failed.push_back("planning p95 over budget");
+  if (sc.expect.max_overthink_rate >= 0 && over > sc.expect.max_overthink_rate)
+    failed.push_back("overthink rate over bound");
   j["expectations_met"] = failed.empty();
   j["expectations_failed"] = failed;
   write_atomically(opt.out_dir + "/cycles.csv", cycles_csv(r));
   write_atomically(opt.out_dir + "/trajectory.csv", trajectory_csv(r));
   write_pngs(r);
   write_atomically(opt.out_dir + "/summary.json", j.dump(2) + "\n");
-  if (!r.complete) code = 3;
-  else if (!failed.empty()) code = 1;
+  if (!r.complete)
+    code = 3;
+  else if (!failed.empty())
+    code = 1;
   return code;
 }
 
-} // namespace rp::ground
+}  // namespace rp::ground

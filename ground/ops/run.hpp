@@ -15,14 +15,14 @@ namespace rp::ground {
 
 struct RunOptions {
   std::string out_dir = "out/run";
-  std::uint32_t domain = 0;                  // DDS domain of this run (parallel runs differ)
-  std::vector<std::string> flight_command;   // argv of the flight process to start
-  bool progress = true;                      // progress on stderr, at most once a second
-  std::string record_frames;                 // if set: every SensorFrame sent, framed, to this file
+  std::uint32_t domain = 0;                 // DDS domain of this run (parallel runs differ)
+  std::vector<std::string> flight_command;  // argv of the flight process to start
+  bool progress = true;                     // progress on stderr, at most once a second
+  std::string record_frames;                // if set: every SensorFrame sent, framed, to this file
 };
 
 // Runs the scenario; writes summary.json, cycles.csv and trajectory.csv into out_dir.
 // Returns the exit code of ARCHITECTURE.md: 0 met expectations, 1 did not, 3 infrastructure.
 int run_scenario(const Scenario& scenario, const HeightGrid& terrain, const RunOptions& options);
 
-} // namespace rp::ground
+}  // namespace rp::ground

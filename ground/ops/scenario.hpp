@@ -9,7 +9,7 @@
 namespace rp::ground {
 
 class ScenarioError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
@@ -17,9 +17,9 @@ struct SequenceStep {
   enum class Kind { kAutonav, kTurn, kArc, kStraight };
   Kind kind = Kind::kAutonav;
   double x_m = 0, y_m = 0, tolerance_m = 1.0;  // autonav_to
-  double turn_deg = 0;                          // turn
-  double curvature_1pm = 0, length_m = 0;       // arc, straight
-  int line = 0;                                 // where it was written, for reports
+  double turn_deg = 0;                         // turn
+  double curvature_1pm = 0, length_m = 0;      // arc, straight
+  int line = 0;                                // where it was written, for reports
 };
 
 struct Scenario {
@@ -49,12 +49,12 @@ struct Scenario {
   double time_limit_s = 7200.0;
   std::vector<SequenceStep> sequence;
   struct Expect {
-    std::string outcome;              // "" = any
-    double max_planning_p95_s = -1;   // < 0 = unchecked
+    std::string outcome;             // "" = any
+    double max_planning_p95_s = -1;  // < 0 = unchecked
     double max_overthink_rate = -1;
   } expect;
 };
 
 Scenario load_scenario(const std::string& path);
 
-} // namespace rp::ground
+}  // namespace rp::ground

@@ -23,4 +23,4 @@ std::vector<CloudPoint> truth_scan(const HeightGrid& terrain, double x, double y
   return cloud;
 }
 
-} // namespace rp::ground
+}  // namespace rp::ground

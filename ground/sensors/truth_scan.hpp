@@ -20,4 +20,4 @@ struct TruthScanParams {
 std::vector<CloudPoint> truth_scan(const HeightGrid& terrain, double x_m, double y_m,
                                    double heading_rad, const TruthScanParams& params = {});
 
-} // namespace rp::ground
+}  // namespace rp::ground

@@ -11,7 +11,7 @@
 namespace rp::codec {
 
 class Writer {
-public:
+ public:
   void u8(std::uint8_t v) { bytes_.push_back(v); }
   void u16(std::uint16_t v) { put(v, 2); }
   void u32(std::uint32_t v) { put(v, 4); }
@@ -38,7 +38,7 @@ public:
   std::size_t size() const { return bytes_.size(); }
   const std::vector<std::uint8_t>& bytes() const { return bytes_; }
 
-private:
+ private:
   void put(std::uint64_t v, int n) {
     for (int i = n - 1; i >= 0; --i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   }
@@ -46,7 +46,7 @@ private:
 };
 
 class Reader {
-public:
+ public:
   Reader(const std::uint8_t* data, std::size_t size) : p_(data), size_(size) {}
 
   std::uint8_t u8() { return static_cast<std::uint8_t>(get(1)); }
@@ -79,7 +79,7 @@ public:
   }
   std::size_t error_offset() const { return error_offset_; }
 
-private:
+ private:
   std::uint64_t get(int n) {
     if (error_ || size_ - pos_ < static_cast<std::size_t>(n)) {
       fail("truncated input");
@@ -97,4 +97,4 @@ private:
   std::size_t error_offset_ = 0;
 };
 
-} // namespace rp::codec
+}  // namespace rp::codec

@@ -23,7 +23,8 @@ std::vector<std::uint8_t> frame(Type type, const codec::Writer& payload) {
 // Checks the CRC trailer, then hands a reader over the payload to `read`, which must consume it
 // exactly.
 template <class F>
-bool decode_body(const std::uint8_t* body, std::size_t size, const char* what, std::string& error, F&& read) {
+bool decode_body(const std::uint8_t* body, std::size_t size, const char* what, std::string& error,
+                 F&& read) {
   if (size < 4) {
     error = std::string(what) + ": frame shorter than its CRC";
     return false;
@@ -37,17 +38,19 @@ bool decode_body(const std::uint8_t* body, std::size_t size, const char* what, s
   codec::Reader r(body, n);
   read(r);
   if (!r.ok()) {
-    error = std::string(what) + ": " + r.error() + " at payload byte " + std::to_string(r.error_offset());
+    error = std::string(what) + ": " + r.error() + " at payload byte " +
+            std::to_string(r.error_offset());
     return false;
   }
   if (r.remaining() != 0) {
-    error = std::string(what) + ": " + std::to_string(r.remaining()) + " unexpected bytes at the end";
+    error =
+        std::string(what) + ": " + std::to_string(r.remaining()) + " unexpected bytes at the end";
     return false;
   }
   return true;
 }
 
-} // namespace
+}  // namespace
 
 std::uint32_t crc32(const std::uint8_t* data, std::size_t n) {
   // CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), bit by bit: frames are small enough.
@@ -89,11 +92,14 @@ std::vector<std::uint8_t> encode(const CycleReport& m) {
   w.f64(m.t_start_s);
   w.f64(m.t_issue_s);
   for (double v : m.phase_s) w.f64(v);
-  for (std::int32_t v : {m.ace_evaluations, m.paths_ranked, m.paths_evaluated, m.paths_feasible}) w.i32(v);
+  for (std::int32_t v : {m.ace_evaluations, m.paths_ranked, m.paths_evaluated, m.paths_feasible})
+    w.i32(v);
   return frame(Type::kCycleReport, w);
 }
 
-std::vector<std::uint8_t> encode_shutdown() { return frame(Type::kShutdown, codec::Writer{}); }
+std::vector<std::uint8_t> encode_shutdown() {
+  return frame(Type::kShutdown, codec::Writer{});
+}
 
 bool parse_header(const std::uint8_t* h, FrameHeader& out, std::string& error) {
   if (std::memcmp(h, kMagic, 4) != 0) {
@@ -150,8 +156,10 @@ bool decode(const std::uint8_t* body, std::size_t size, CycleReport& m, std::str
     m.t_start_s = r.f64();
     m.t_issue_s = r.f64();
     for (double& v : m.phase_s) v = r.f64();
-    for (std::int32_t* v : {&m.ace_evaluations, &m.paths_ranked, &m.paths_evaluated, &m.paths_feasible}) *v = r.i32();
+    for (std::int32_t* v :
+         {&m.ace_evaluations, &m.paths_ranked, &m.paths_evaluated, &m.paths_feasible})
+      *v = r.i32();
   });
 }
 
-} // namespace rp::msg
+}  // namespace rp::msg

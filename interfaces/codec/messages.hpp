@@ -16,7 +16,12 @@ namespace rp::msg {
 constexpr std::uint16_t kVersion = 1;
 constexpr std::uint32_t kMaxPayload = 64u << 20;  // 64 MiB: ~5.6 M points
 
-enum class Type : std::uint8_t { kSensorFrame = 1, kDriveCommand = 2, kCycleReport = 3, kShutdown = 4 };
+enum class Type : std::uint8_t {
+  kSensorFrame = 1,
+  kDriveCommand = 2,
+  kCycleReport = 3,
+  kShutdown = 4
+};
 
 struct Point {
   float x, y, z;  // rover level frame [m]
@@ -25,7 +30,7 @@ struct Point {
 // Ground → flight, once per cycle: the stereo result of the frame captured at t_capture.
 struct SensorFrame {
   std::uint32_t cycle = 0;
-  double t_capture_s = 0, t_ready_s = 0;  // ground (simulation) time
+  double t_capture_s = 0, t_ready_s = 0;     // ground (simulation) time
   double x_m = 0, y_m = 0, heading_rad = 0;  // pose estimate at capture
   double goal_x_m = 0, goal_y_m = 0, goal_tolerance_m = 1;
   double current_curvature = 0;  // steering state [1/m]
@@ -35,8 +40,9 @@ struct SensorFrame {
 // Flight → ground: the maneuver to drive next, stamped with the flight clock when issued.
 struct DriveCommand {
   std::uint32_t cycle = 0;
-  std::uint8_t outcome = 0;  // 0 path found, 1 no feasible path, 2 goal reached (flight CycleOutcome)
-  std::uint8_t kind = 0;     // 0 none, 1 turn, 2 arc (flight Maneuver::Kind)
+  std::uint8_t outcome =
+      0;                  // 0 path found, 1 no feasible path, 2 goal reached (flight CycleOutcome)
+  std::uint8_t kind = 0;  // 0 none, 1 turn, 2 arc (flight Maneuver::Kind)
   double turn_rad = 0, curvature = 0, length_m = 0;
   double t_issue_s = 0;
 };
@@ -70,4 +76,4 @@ bool decode(const std::uint8_t* body, std::size_t size, SensorFrame& out, std::s
 bool decode(const std::uint8_t* body, std::size_t size, DriveCommand& out, std::string& error);
 bool decode(const std::uint8_t* body, std::size_t size, CycleReport& out, std::string& error);
 
-} // namespace rp::msg
+}  // namespace rp::msg

@@ -29,10 +29,14 @@ struct TopicInfo {
 
 TopicInfo info(Topic t) {
   switch (t) {
-    case Topic::kSensorFrame: return {"rp/sensor_frame", &rp_dds_SensorFrame_desc};
-    case Topic::kDriveCommand: return {"rp/drive_command", &rp_dds_DriveCommand_desc};
-    case Topic::kCycleReport: return {"rp/cycle_report", &rp_dds_CycleReport_desc};
-    case Topic::kShutdown: return {"rp/shutdown", &rp_dds_Shutdown_desc};
+    case Topic::kSensorFrame:
+      return {"rp/sensor_frame", &rp_dds_SensorFrame_desc};
+    case Topic::kDriveCommand:
+      return {"rp/drive_command", &rp_dds_DriveCommand_desc};
+    case Topic::kCycleReport:
+      return {"rp/cycle_report", &rp_dds_CycleReport_desc};
+    case Topic::kShutdown:
+      return {"rp/shutdown", &rp_dds_Shutdown_desc};
   }
   throw LinkError("unknown topic");
 }
@@ -58,7 +62,7 @@ double host_now_s() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-} // namespace
+}  // namespace
 
 std::string loopback_config() {
   // FACTS.md §8. ParticipantIndex must be auto: with multicast off, the default (none) never
@@ -71,9 +75,11 @@ std::string loopback_config() {
 }
 
 Participant::Participant(std::uint32_t domain_id) : domain_id_(domain_id) {
-  if (domain_id > 230) throw LinkError("DDS: domain id " + std::to_string(domain_id) + " outside [0, 230]");
+  if (domain_id > 230)
+    throw LinkError("DDS: domain id " + std::to_string(domain_id) + " outside [0, 230]");
   const std::string xml = loopback_config();
-  domain_ = check(dds_create_domain(domain_id, xml.c_str()), "create domain " + std::to_string(domain_id));
+  domain_ = check(dds_create_domain(domain_id, xml.c_str()),
+                  "create domain " + std::to_string(domain_id));
   participant_ = dds_create_participant(domain_id, nullptr, nullptr);
   if (participant_ < 0) {
     dds_delete(domain_);
@@ -130,7 +136,8 @@ void Writer::write(const msg::SensorFrame& m) {
 }
 
 void Writer::write(const msg::DriveCommand& m) {
-  rp_dds_DriveCommand s{m.cycle, m.outcome, m.kind, m.turn_rad, m.curvature, m.length_m, m.t_issue_s};
+  rp_dds_DriveCommand s{m.cycle,     m.outcome,  m.kind,     m.turn_rad,
+                        m.curvature, m.length_m, m.t_issue_s};
   write_sample(&s, "DriveCommand");
 }
 
@@ -186,7 +193,8 @@ bool Reader::take_one(double timeout_s, F&& convert) {
     }
     const double left = deadline - host_now_s();
     if (left <= 0) return false;
-    const dds_return_t w = dds_waitset_wait(waitset_, nullptr, 0, static_cast<dds_duration_t>(left * 1e9));
+    const dds_return_t w =
+        dds_waitset_wait(waitset_, nullptr, 0, static_cast<dds_duration_t>(left * 1e9));
     if (w < 0) fail("waitset wait", w);
   }
 }
@@ -231,4 +239,4 @@ bool Reader::take_shutdown(double timeout_s) {
   return take_one<rp_dds_Shutdown>(timeout_s, [](const rp_dds_Shutdown&) {});
 }
 
-} // namespace rp::link
+}  // namespace rp::link

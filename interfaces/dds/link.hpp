@@ -14,7 +14,7 @@
 namespace rp::link {
 
 class LinkError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
@@ -23,7 +23,7 @@ public:
 std::string loopback_config();
 
 class Participant {
-public:
+ public:
   explicit Participant(std::uint32_t domain_id);
   ~Participant();
   Participant(const Participant&) = delete;
@@ -31,7 +31,7 @@ public:
   dds_entity_t handle() const { return participant_; }
   std::uint32_t domain_id() const { return domain_id_; }
 
-private:
+ private:
   std::uint32_t domain_id_;
   dds_entity_t domain_ = 0, participant_ = 0;
 };
@@ -40,7 +40,7 @@ private:
 enum class Topic { kSensorFrame, kDriveCommand, kCycleReport, kShutdown };
 
 class Writer {
-public:
+ public:
   Writer(Participant& p, Topic topic);
   // Blocks until `count` readers matched or the host-time deadline passes (false then).
   bool wait_for_readers(int count, double timeout_s);
@@ -49,14 +49,14 @@ public:
   void write(const msg::CycleReport& m);
   void write_shutdown();
 
-private:
+ private:
   void write_sample(const void* sample, const char* what);
   Topic topic_;
   dds_entity_t topic_entity_ = 0, writer_ = 0;
 };
 
 class Reader {
-public:
+ public:
   Reader(Participant& p, Topic topic);
   ~Reader();
   // Waits up to timeout_s (host time) for the next sample; false on timeout.
@@ -65,11 +65,11 @@ public:
   bool take(msg::CycleReport& out, double timeout_s);
   bool take_shutdown(double timeout_s);
 
-private:
+ private:
   template <class Sample, class F>
   bool take_one(double timeout_s, F&& convert);
   Topic topic_;
   dds_entity_t topic_entity_ = 0, reader_ = 0, waitset_ = 0, condition_ = 0;
 };
 
-} // namespace rp::link
+}  // namespace rp::link

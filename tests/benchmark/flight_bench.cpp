@@ -16,8 +16,10 @@ using namespace rp::flight;
 struct Scene {
   std::vector<Point3f> points;
   Scene() {
-    const auto terrain = rp::ground::make_terrain("random:cfa=0.15,slope=12,seed=5", rp::ground::TerrainExtent{});
-    for (const auto& p : rp::ground::truth_scan(terrain, 0, 0, 0)) points.push_back({p.x, p.y, p.z});
+    const auto terrain =
+        rp::ground::make_terrain("random:cfa=0.15,slope=12,seed=5", rp::ground::TerrainExtent{});
+    for (const auto& p : rp::ground::truth_scan(terrain, 0, 0, 0))
+      points.push_back({p.x, p.y, p.z});
   }
   CycleInput input() const {
     CycleInput in;
@@ -72,7 +74,8 @@ void BM_Ranking1694(benchmark::State& state) {
   Ranking ranking(p.ranking, tree);
   for (auto _ : state) {
     ctg.compute(planner.costmap(), scene().input().goal, p.ranking.base_s_per_m());
-    benchmark::DoNotOptimize(ranking.rank(planner.costmap(), ctg, Pose2{}, 0.0, scene().input().goal));
+    benchmark::DoNotOptimize(
+        ranking.rank(planner.costmap(), ctg, Pose2{}, 0.0, scene().input().goal));
   }
   state.counters["paths"] = ranking.count();
 }
@@ -86,7 +89,8 @@ void BM_AcePose(benchmark::State& state) {
   const Ace ace(p.ace, p.rover);
   // Cycle through poses along a few arcs ahead so the result is not one cached case.
   std::vector<Pose2> poses;
-  for (int k = 0; k < 64; ++k) poses.push_back({0.25 * (k % 24), 0.1 * (k / 24) - 0.1, 0.05 * (k % 5)});
+  for (int k = 0; k < 64; ++k)
+    poses.push_back({0.25 * (k % 24), 0.1 * (k / 24) - 0.1, 0.05 * (k % 5)});
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(ace.evaluate(map, poses[i++ % poses.size()]));
 }
@@ -107,6 +111,6 @@ void BM_FullCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_FullCycle)->Arg(0)->Arg(1)->ArgName("gradient")->Unit(benchmark::kMillisecond);
 
-} // namespace
+}  // namespace
 
 BENCHMARK_MAIN();

@@ -50,7 +50,8 @@ bool read_message(int fd, M& out) {
   std::string err;
   if (!read_all(fd, h, sizeof h) || !rp::msg::parse_header(h, fh, err)) return false;
   std::vector<std::uint8_t> body(fh.payload_length + 4);
-  return read_all(fd, body.data(), body.size()) && rp::msg::decode(body.data(), body.size(), out, err);
+  return read_all(fd, body.data(), body.size()) &&
+         rp::msg::decode(body.data(), body.size(), out, err);
 }
 
 // Exact pose after a maneuver (turn in place, or an arc of constant curvature).
@@ -70,7 +71,7 @@ void apply(const rp::msg::DriveCommand& c, double* x, double* y, double* h) {
   }
 }
 
-} // namespace
+}  // namespace
 
 // Reads the next framed SensorFrame from a recording; false at its end.
 bool next_recorded(std::FILE* f, rp::msg::SensorFrame& out) {
@@ -80,7 +81,8 @@ bool next_recorded(std::FILE* f, rp::msg::SensorFrame& out) {
   std::string err;
   if (!rp::msg::parse_header(h, fh, err)) return false;
   std::vector<std::uint8_t> body(fh.payload_length + 4);
-  return std::fread(body.data(), 1, body.size(), f) == body.size() && rp::msg::decode(body.data(), body.size(), out, err);
+  return std::fread(body.data(), 1, body.size(), f) == body.size() &&
+         rp::msg::decode(body.data(), body.size(), out, err);
 }
 
 int main(int argc, char** argv) {
@@ -95,13 +97,15 @@ int main(int argc, char** argv) {
   }
   std::FILE* recorded = replay ? std::fopen(argv[1], "rb") : nullptr;
   if (replay && !recorded) return 2;
-  const auto terrain = replay ? rp::ground::HeightGrid{} : rp::ground::make_terrain(argv[1], rp::ground::TerrainExtent{});
+  const auto terrain = replay ? rp::ground::HeightGrid{}
+                              : rp::ground::make_terrain(argv[1], rp::ground::TerrainExtent{});
   const int cycles = replay ? 1 << 30 : std::atoi(argv[2]);
   const std::string params = replay ? std::string(argv[2]) : std::string(argv[3]) + "/params.rpcy";
   if (!replay) {
     rp::flight::CycleRecord rec;
     const auto bytes = rp::flight::encode_record(rec);
-    std::ofstream(params, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    std::ofstream(params, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   }
   int to_flight[2], from_flight[2];
   if (pipe(to_flight) || pipe(from_flight)) return 3;
@@ -109,7 +113,8 @@ int main(int argc, char** argv) {
   if (child == 0) {
     dup2(to_flight[0], 3);
     dup2(from_flight[1], 4);
-    for (int fd : {to_flight[0], to_flight[1], from_flight[0], from_flight[1]}) if (fd > 4) close(fd);
+    for (int fd : {to_flight[0], to_flight[1], from_flight[0], from_flight[1]})
+      if (fd > 4) close(fd);
     std::vector<char*> args(argv + 5, argv + argc);
     args.push_back(const_cast<char*>(params.c_str()));
     args.push_back(nullptr);
@@ -125,14 +130,15 @@ int main(int argc, char** argv) {
     if (replay) {
       if (!next_recorded(recorded, f)) break;
     } else {
-    f.cycle = static_cast<std::uint32_t>(k);
-    f.t_capture_s = f.t_ready_s = 30.0 * k;
-    f.x_m = x;
-    f.y_m = y;
-    f.heading_rad = h;
-    f.goal_x_m = 30.0;
-    f.goal_y_m = 5.0;
-    for (const auto& p : rp::ground::truth_scan(terrain, x, y, h)) f.points.push_back({p.x, p.y, p.z});
+      f.cycle = static_cast<std::uint32_t>(k);
+      f.t_capture_s = f.t_ready_s = 30.0 * k;
+      f.x_m = x;
+      f.y_m = y;
+      f.heading_rad = h;
+      f.goal_x_m = 30.0;
+      f.goal_y_m = 5.0;
+      for (const auto& p : rp::ground::truth_scan(terrain, x, y, h))
+        f.points.push_back({p.x, p.y, p.z});
     }
     rp::msg::DriveCommand c;
     rp::msg::CycleReport r;
@@ -150,8 +156,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "flight_nav_harness: the flight stopped answering at cycle %d\n", k);
       return 3;
     }
-    std::printf("cycle %u outcome %u kind %u turn %a curvature %a length %a ace %d ranked %d\n", c.cycle,
-                c.outcome, c.kind, c.turn_rad, c.curvature, c.length_m, r.ace_evaluations, r.paths_ranked);
+    std::printf("cycle %u outcome %u kind %u turn %a curvature %a length %a ace %d ranked %d\n",
+                c.cycle, c.outcome, c.kind, c.turn_rad, c.curvature, c.length_m, r.ace_evaluations,
+                r.paths_ranked);
     if (c.outcome != 0 && !replay) break;
     apply(c, &x, &y, &h);
   }

@@ -35,8 +35,10 @@ rp::flight::Heightmap max_resampled(const rp::ground::HeightGrid& truth, double 
       for (double y = y0 - r; y <= y0 + h + 1e-9; y += r)
         for (double x = x0 - r; x <= x0 + h + 1e-9; x += r)
           if (truth.contains(x, y))
-            best = std::max(best, truth.at(int(std::lround((x - truth.x0_m()) / r)), int(std::lround((y - truth.y0_m()) / r))));
-      if (best > -1e29f) pts.push_back({float(map.cell_x(ix) - cx), float(map.cell_y(iy) - cy), best});
+            best = std::max(best, truth.at(int(std::lround((x - truth.x0_m()) / r)),
+                                           int(std::lround((y - truth.y0_m()) / r))));
+      if (best > -1e29f)
+        pts.push_back({float(map.cell_x(ix) - cx), float(map.cell_y(iy) - cy), best});
     }
   }
   map.fold(pts.data(), static_cast<int>(pts.size()), rp::flight::Pose2{cx, cy, 0.0});
@@ -44,7 +46,8 @@ rp::flight::Heightmap max_resampled(const rp::ground::HeightGrid& truth, double 
 }
 
 struct Tally {
-  int poses = 0, ace_safe = 0, truth_unsafe = 0, false_negative = 0, false_positive = 0, no_settle = 0;
+  int poses = 0, ace_safe = 0, truth_unsafe = 0, false_negative = 0, false_positive = 0,
+      no_settle = 0;
 };
 
 // The referee's verdict with the flight's limits (FACTS §2.6).
@@ -55,11 +58,12 @@ std::string truth_violation(const rp::ground::SettledState& s, const rp::flight:
   if (s.belly_clearance_m < p.min_clearance_m) return "clearance";
   if (drop > p.max_wheel_drop_m) return "wheel_drop " + std::to_string(drop);
   if (std::fabs(s.rocker_diff_rad) > p.max_rocker_deg * kDeg) return "rocker";
-  if (std::max(std::fabs(s.bogie_left_rad), std::fabs(s.bogie_right_rad)) > p.max_bogie_deg * kDeg) return "bogie";
+  if (std::max(std::fabs(s.bogie_left_rad), std::fabs(s.bogie_right_rad)) > p.max_bogie_deg * kDeg)
+    return "bogie";
   return "";
 }
 
-} // namespace
+}  // namespace
 
 TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
   const char* terrains[] = {
@@ -76,7 +80,9 @@ TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
   const rp::flight::Ace ace(ace_params, rp::flight::RoverGeometry{});
   rp::ground::RoverSettler settler;
   std::mt19937_64 rng(7);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53; };
+  auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53;
+  };
   Tally t;
   for (const char* spec : terrains) {
     const auto truth = rp::ground::make_terrain(spec, extent);
@@ -96,21 +102,24 @@ TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
       t.truth_unsafe += !why.empty();
       if (a.feasible() && !why.empty()) {
         ++t.false_negative;
-        ADD_FAILURE() << spec << " pose (" << x << ", " << y << ", " << h / kDeg << " deg): ACE safe (tilt "
-                      << a.tilt_max_deg << ", clearance " << a.clearance_min_m << ", wheel drop "
-                      << a.wheel_drop_max_m << "), rover: " << why;
+        ADD_FAILURE() << spec << " pose (" << x << ", " << y << ", " << h / kDeg
+                      << " deg): ACE safe (tilt " << a.tilt_max_deg << ", clearance "
+                      << a.clearance_min_m << ", wheel drop " << a.wheel_drop_max_m
+                      << "), rover: " << why;
       }
       if (!a.feasible() && why.empty()) ++t.false_positive;
     }
   }
   const int truth_safe = t.poses - t.truth_unsafe;
-  std::printf("ACE vs settled rover: %d poses, %d unsafe by the referee (%d without a settled state), "
-              "%d false negatives, %d false positives (%.1f %% of the %d safe poses)\n",
-              t.poses, t.truth_unsafe, t.no_settle, t.false_negative, t.false_positive,
-              truth_safe ? 100.0 * t.false_positive / truth_safe : 0.0, truth_safe);
+  std::printf(
+      "ACE vs settled rover: %d poses, %d unsafe by the referee (%d without a settled state), "
+      "%d false negatives, %d false positives (%.1f %% of the %d safe poses)\n",
+      t.poses, t.truth_unsafe, t.no_settle, t.false_negative, t.false_positive,
+      truth_safe ? 100.0 * t.false_positive / truth_safe : 0.0, truth_safe);
   EXPECT_GE(t.poses, 2000);
   EXPECT_EQ(t.false_negative, 0);
-  EXPECT_GT(t.truth_unsafe, 0) << "the terrains must contain unsafe poses for the check to mean anything";
+  EXPECT_GT(t.truth_unsafe, 0)
+      << "the terrains must contain unsafe poses for the check to mean anything";
 }
 
 // The same referee, but ACE on the heightmap the flight builds from simulated NavCam stereo (per
@@ -118,10 +127,11 @@ TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
 // Every false negative here must come from perception: at the same pose, ACE on the truth map
 // (per-cell maximum) must call it unsafe.
 TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
-  const char* terrains[] = {"random:cfa=0.10,slope=5,seed=201",  "random:cfa=0.15,slope=10,seed=202",
-                            "random:cfa=0.20,slope=3,seed=203",  "random:cfa=0.12,slope=12,aspect=30,seed=204",
-                            "random:cfa=0.20,slope=8,seed=205",  "random:cfa=0.08,slope=15,aspect=200,seed=206",
-                            "random:cfa=0.15,slope=6,seed=207",  "random:cfa=0.10,slope=18,aspect=90,seed=208"};
+  const char* terrains[] = {
+      "random:cfa=0.10,slope=5,seed=201", "random:cfa=0.15,slope=10,seed=202",
+      "random:cfa=0.20,slope=3,seed=203", "random:cfa=0.12,slope=12,aspect=30,seed=204",
+      "random:cfa=0.20,slope=8,seed=205", "random:cfa=0.08,slope=15,aspect=200,seed=206",
+      "random:cfa=0.15,slope=6,seed=207", "random:cfa=0.10,slope=18,aspect=90,seed=208"};
   const int kPosesPerTerrain = 300;
   rp::ground::TerrainExtent extent;
   extent.x_min_m = -10;
@@ -133,7 +143,9 @@ TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
   rp::ground::RoverSettler settler;
   const rp::ground::StereoCamera camera(rp::ground::StereoParams{}, 9);
   std::mt19937_64 rng(11);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53; };
+  auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53;
+  };
   int poses = 0, truth_unsafe = 0, fn = 0, fn_unattributed = 0, fp = 0, unknown = 0;
   std::map<std::string, int> fn_by_limit;
   for (const char* spec : terrains) {
@@ -148,7 +160,8 @@ TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
     const auto exact = max_resampled(truth, 4.0, 0.0);
     for (int i = 0; i < kPosesPerTerrain; ++i) {
       // Poses inside the imaged wedge, 3-8 m ahead.
-      const double x = uniform(3.0, 8.0), y = uniform(-0.5, 0.5) * x, h = uniform(-3.14159, 3.14159);
+      const double x = uniform(3.0, 8.0), y = uniform(-0.5, 0.5) * x,
+                   h = uniform(-3.14159, 3.14159);
       const rp::flight::AceResult a = ace.evaluate(stereo, {x, y, h});
       std::string why;
       try {
@@ -173,10 +186,11 @@ TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
   }
   std::string breakdown;
   for (const auto& [k, n] : fn_by_limit) breakdown += " " + k + "=" + std::to_string(n);
-  std::printf("ACE on the stereo map vs settled rover: %d poses, %d unsafe, %d false negatives (%s ),"
-              " %d false positives (%.1f %% of %d safe; %d of all poses unknown terrain)\n",
-              poses, truth_unsafe, fn, breakdown.c_str(), fp, 100.0 * fp / (poses - truth_unsafe),
-              poses - truth_unsafe, unknown);
+  std::printf(
+      "ACE on the stereo map vs settled rover: %d poses, %d unsafe, %d false negatives (%s ),"
+      " %d false positives (%.1f %% of %d safe; %d of all poses unknown terrain)\n",
+      poses, truth_unsafe, fn, breakdown.c_str(), fp, 100.0 * fp / (poses - truth_unsafe),
+      poses - truth_unsafe, unknown);
   EXPECT_GE(poses, 2000);
   EXPECT_GT(truth_unsafe, 0);
   EXPECT_EQ(fn_unattributed, 0);

@@ -30,4 +30,4 @@ inline std::vector<Point3f> cloud(const HeightFn& h, double range_m = 7.9, doubl
   return pts;
 }
 
-} // namespace rp::flight::test
+}  // namespace rp::flight::test

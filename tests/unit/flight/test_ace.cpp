@@ -1,11 +1,10 @@
 // ACE against hand-computed cases (FACTS §2-3 geometry).
 #include <gtest/gtest.h>
 
-#include "flight/math/fmath.hpp"
-
 #include <cmath>
 
 #include "flight/ace/ace.hpp"
+#include "flight/math/fmath.hpp"
 #include "map_fixture.hpp"
 
 namespace rp::flight {
@@ -19,7 +18,7 @@ AceResult ace_on(const test::HeightFn& h, AceParams p = {}, Pose2 pose = {}) {
   test::fill(map, h);
   return Ace(p, kRover).evaluate(map, pose);
 }
-} // namespace
+}  // namespace
 
 TEST(SideKinematics, NominalHeightsGiveTheNominalLinkage) {
   const SideKinematics k(kRover);
@@ -192,4 +191,4 @@ TEST(Ace, CostGrowsTowardTheLimits) {
   EXPECT_GT(slope.cost, flat.cost);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -12,7 +12,8 @@
 namespace rp::flight {
 
 namespace {
-std::vector<double> brute_force(const std::vector<float>& cost, int n, double h, double base, int goal) {
+std::vector<double> brute_force(const std::vector<float>& cost, int n, double h, double base,
+                                int goal) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(cost.size(), inf);
   if (std::isinf(cost[goal])) return d;
@@ -38,7 +39,7 @@ std::vector<double> brute_force(const std::vector<float>& cost, int n, double h,
   }
   return d;
 }
-} // namespace
+}  // namespace
 
 TEST(CostToGo, MatchesBruteForceOnRandomGrids) {
   std::mt19937 rng(42);
@@ -78,4 +79,4 @@ TEST(CostToGo, StraightLineOnFreeGround) {
   EXPECT_NEAR(ctg.at(9, 3), (3 * std::sqrt(2.0) + 6) * 2.0, 1e-12);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

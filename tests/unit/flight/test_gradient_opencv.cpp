@@ -27,7 +27,7 @@ cv::Mat random_map(Heightmap& map, unsigned seed) {
     for (int ix = 0; ix < map.size(); ++ix) m.at<double>(iy, ix) = map.height(ix, iy);
   return m;
 }
-} // namespace
+}  // namespace
 
 TEST(GradientLayer, SobelMatchesOpenCvNormalisedByEightR) {
   MapParams mp;
@@ -100,4 +100,4 @@ TEST(GradientLayer, AnnulusComesFromTheWheelGeometry) {
   EXPECT_NEAR(a.inner_m, 1.0195, 1e-12);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

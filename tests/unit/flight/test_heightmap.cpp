@@ -1,17 +1,17 @@
 #include <gtest/gtest.h>
 
-#include "flight/math/fmath.hpp"
-
 #include <cmath>
 
 #include "flight/map/heightmap.hpp"
+#include "flight/math/fmath.hpp"
 
 namespace rp::flight {
 
 TEST(Heightmap, CellHeightIsTheMeanOfItsPoints) {
   Heightmap map(MapParams{});
   map.recentre(0, 0);
-  const Point3f pts[] = {{0.01f, 0.01f, 1.0f}, {0.02f, 0.08f, 2.0f}, {0.09f, 0.05f, 4.5f}, {0.15f, 0.05f, 7.0f}};
+  const Point3f pts[] = {
+      {0.01f, 0.01f, 1.0f}, {0.02f, 0.08f, 2.0f}, {0.09f, 0.05f, 4.5f}, {0.15f, 0.05f, 7.0f}};
   const MapUpdateStats s = map.fold(pts, 4, Pose2{});
   EXPECT_EQ(s.points_used, 4);
   EXPECT_EQ(s.cells_updated, 2);
@@ -67,4 +67,4 @@ TEST(Heightmap, PointsOutsideTheMapAreIgnored) {
   EXPECT_EQ(map.fold(p, 1, Pose2{}).points_used, 0);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -1,9 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "flight/math/fmath.hpp"
-
 #include <cmath>
 
+#include "flight/math/fmath.hpp"
 #include "flight/paths/path_tree.hpp"
 
 namespace rp::flight {
@@ -65,4 +64,4 @@ TEST(PathTree, BroadTreeAddsFourChoicesPerLevel) {
   EXPECT_EQ(b.n_arcs, 11 + 4);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

@@ -1,10 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "flight/math/fmath.hpp"
-
 #include <cmath>
 
 #include "flight/app/cycle_record.hpp"
+#include "flight/math/fmath.hpp"
 #include "flight/planner/planner.hpp"
 #include "map_fixture.hpp"
 
@@ -26,11 +25,13 @@ CycleResult plan_on(const test::HeightFn& h, PlannerParams p, double gx, double 
   in.goal = {gx, gy, 1.0};
   NullClock clock;
   CycleResult r = planner->plan(in, clock);
-  if (keep) *keep = planner;
-  else delete planner;
+  if (keep)
+    *keep = planner;
+  else
+    delete planner;
   return r;
 }
-} // namespace
+}  // namespace
 
 TEST(Planner, FlatGroundStraightAheadDrivesTheFirstMetreStraight) {
   const CycleResult r = plan_on([](double, double) { return 0.0; }, PlannerParams{}, 20, 0);
@@ -92,7 +93,11 @@ TEST(Planner, GoalBehindTurnsInPlaceFirst) {
 TEST(Planner, WallAheadLeavesNoFeasiblePath) {
   // A 1 m wall all around beyond 1.5 m: every path crosses it.
   const CycleResult r = plan_on(
-      [](double x, double y) { return std::sqrt((x) * (x) + (y) * (y)) > 2.8 && std::sqrt((x) * (x) + (y) * (y)) < 3.6 ? 1.0 : 0.0; },
+      [](double x, double y) {
+        return std::sqrt((x) * (x) + (y) * (y)) > 2.8 && std::sqrt((x) * (x) + (y) * (y)) < 3.6
+                   ? 1.0
+                   : 0.0;
+      },
       PlannerParams{}, 20, 0);
   EXPECT_EQ(r.outcome, CycleOutcome::kNoFeasiblePath);
   EXPECT_EQ(r.maneuver.kind, Maneuver::Kind::kNone);
@@ -101,14 +106,18 @@ TEST(Planner, WallAheadLeavesNoFeasiblePath) {
 TEST(Planner, RockStraightAheadIsAvoided) {
   // A 0.5 m tall block 3 m ahead: whether the costmap ranks the straight path down or ACE rejects
   // it, the selected path must keep the rover's body (half-width 1.35 m) off the block.
-  const auto rock = [](double x, double y) { return std::fabs(x - 3.0) < 0.3 && std::fabs(y) < 0.3 ? 0.5 : 0.0; };
+  const auto rock = [](double x, double y) {
+    return std::fabs(x - 3.0) < 0.3 && std::fabs(y) < 0.3 ? 0.5 : 0.0;
+  };
   Planner* planner = nullptr;
   const CycleResult r = plan_on(rock, PlannerParams{}, 20, 0, &planner);
   ASSERT_EQ(r.outcome, CycleOutcome::kPathFound);
   Pose2 poses[256];
   const int n = planner->path_poses(r.path, Pose2{}, poses, 256);
   double closest = 1e9;
-  for (int i = 0; i < n; ++i) closest = std::fmin(closest, std::sqrt((poses[i].x - 3) * (poses[i].x - 3) + poses[i].y * poses[i].y));
+  for (int i = 0; i < n; ++i)
+    closest = std::fmin(closest,
+                        std::sqrt((poses[i].x - 3) * (poses[i].x - 3) + poses[i].y * poses[i].y));
   delete planner;
   EXPECT_GT(closest, 1.3);
 }
@@ -131,12 +140,16 @@ TEST(Planner, NearGoalIsRankedByReachingItNotByWherePathsEnd) {
   // Goal 3 m to the left: every 6 m path ends beyond it. The best-ranked path must pass through
   // the goal circle (ranking by the end point alone made the rover circle the goal).
   Planner* planner = nullptr;
-  const CycleResult r = plan_on([](double, double) { return 0.0; }, PlannerParams{}, 0.0, 3.0, &planner);
+  const CycleResult r =
+      plan_on([](double, double) { return 0.0; }, PlannerParams{}, 0.0, 3.0, &planner);
   ASSERT_EQ(r.outcome, CycleOutcome::kPathFound);
   Pose2 poses[256];
-  const int n = planner->path_poses(planner->ranking().path(planner->ranking().at(0).index), Pose2{}, poses, 256);
+  const int n = planner->path_poses(planner->ranking().path(planner->ranking().at(0).index),
+                                    Pose2{}, poses, 256);
   double closest = 1e9;
-  for (int i = 0; i < n; ++i) closest = std::fmin(closest, std::sqrt(poses[i].x * poses[i].x + (poses[i].y - 3) * (poses[i].y - 3)));
+  for (int i = 0; i < n; ++i)
+    closest = std::fmin(closest,
+                        std::sqrt(poses[i].x * poses[i].x + (poses[i].y - 3) * (poses[i].y - 3)));
   delete planner;
   EXPECT_LE(closest, 1.0);
 }
@@ -216,4 +229,4 @@ TEST(CycleRecord, CorruptionIsRejectedWithWhereItHappened) {
   EXPECT_NE(err.find("magic"), std::string::npos);
 }
 
-} // namespace rp::flight
+}  // namespace rp::flight

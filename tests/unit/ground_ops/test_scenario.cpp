@@ -28,11 +28,12 @@ std::string error_of(const std::string& text) {
 }
 
 const std::string kMinimal = "version: 1\nterrain: flat\nsequence:\n  - autonav_to: {x: 5, y: 0}\n";
-} // namespace
+}  // namespace
 
 TEST(Scenario, ShippedScenariosParse) {
   for (const char* name : {"demo", "benign", "complex", "operator_sequence"}) {
-    const Scenario s = load_scenario(std::string(ROVERPIL_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const Scenario s =
+        load_scenario(std::string(ROVERPIL_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     EXPECT_EQ(s.name, name);
     EXPECT_FALSE(s.sequence.empty());
   }
@@ -50,9 +51,10 @@ TEST(Scenario, MinimalScenarioTakesTheDefaults) {
 }
 
 TEST(Scenario, BlindStepsParse) {
-  const Scenario s = load_scenario(write(
-      "blind.yaml", "version: 1\nterrain: flat\nsequence:\n  - turn: -30\n  - straight: 2\n"
-                    "  - arc: {curvature: 0.1, length: 3}\n"));
+  const Scenario s =
+      load_scenario(write("blind.yaml",
+                          "version: 1\nterrain: flat\nsequence:\n  - turn: -30\n  - straight: 2\n"
+                          "  - arc: {curvature: 0.1, length: 3}\n"));
   ASSERT_EQ(s.sequence.size(), 3u);
   EXPECT_DOUBLE_EQ(s.sequence[0].turn_deg, -30);
   EXPECT_DOUBLE_EQ(s.sequence[1].length_m, 2);
@@ -62,7 +64,8 @@ TEST(Scenario, BlindStepsParse) {
 TEST(Scenario, MistakesNameLineAndKey) {
   EXPECT_EQ(error_of(kMinimal + "colour: red\n"), ":5: key 'colour': unknown key");
   EXPECT_EQ(error_of("version: 1\nterrain: flat\n"), ":1: key 'sequence': required key missing");
-  EXPECT_EQ(error_of("version: 2\nterrain: flat\nsequence: [{turn: 1}]\n"), ":1: key 'version': this build reads version 1");
+  EXPECT_EQ(error_of("version: 2\nterrain: flat\nsequence: [{turn: 1}]\n"),
+            ":1: key 'version': this build reads version 1");
   EXPECT_EQ(error_of(kMinimal + "planner: {tree: wide}\n"),
             ":5: key 'planner.tree': 'wide' is not one of baseline, broad, deep");
   EXPECT_EQ(error_of(kMinimal + "timing:\n  drive_speed_mps: fast\n"),
@@ -72,11 +75,12 @@ TEST(Scenario, MistakesNameLineAndKey) {
   EXPECT_EQ(error_of("version: 1\nterrain: flat\nsequence:\n  - arc: {length: 3}\n"),
             ":4: key 'arc.curvature': required key missing");
   EXPECT_NE(error_of("version: 1\nterrain: [flat\n").find("malformed YAML"), std::string::npos);
-  EXPECT_NE(error_of(kMinimal + "time_limit_s: -5\n").find("key 'time_limit_s': "), std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "time_limit_s: -5\n").find("key 'time_limit_s': "),
+            std::string::npos);
 }
 
 TEST(Scenario, MissingFileIsAnError) {
   EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), ScenarioError);
 }
 
-} // namespace rp::ground
+}  // namespace rp::ground

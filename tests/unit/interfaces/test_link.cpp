@@ -9,8 +9,10 @@ namespace rp::link {
 
 namespace {
 // Distinct per test run so parallel ctest jobs never share a domain.
-std::uint32_t test_domain(int offset) { return 100 + (static_cast<std::uint32_t>(getpid()) + offset) % 100; }
-} // namespace
+std::uint32_t test_domain(int offset) {
+  return 100 + (static_cast<std::uint32_t>(getpid()) + offset) % 100;
+}
+}  // namespace
 
 TEST(Link, ConfigIsLoopbackOnlyWithoutMulticast) {
   const std::string c = loopback_config();
@@ -75,6 +77,8 @@ TEST(Link, ReaderTimesOutWhenNobodyWrites) {
   EXPECT_FALSE(r.take(c, 0.2));
 }
 
-TEST(Link, BadDomainIdIsAnError) { EXPECT_THROW(Participant(999), LinkError); }
+TEST(Link, BadDomainIdIsAnError) {
+  EXPECT_THROW(Participant(999), LinkError);
+}
 
-} // namespace rp::link
+}  // namespace rp::link

@@ -14,7 +14,7 @@ bool roundtrip(const std::vector<std::uint8_t>& f, M& out, std::string& err) {
   EXPECT_EQ(h.payload_length + kHeaderSize + 4, f.size());
   return decode(f.data() + kHeaderSize, f.size() - kHeaderSize, out, err);
 }
-} // namespace
+}  // namespace
 
 TEST(Messages, SensorFrameRoundTripsBitExactly) {
   SensorFrame m;
@@ -95,4 +95,4 @@ TEST(Messages, Crc32KnownValue) {
   EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>(s), 9), 0xCBF43926u);
 }
 
-} // namespace rp::msg
+}  // namespace rp::msg
