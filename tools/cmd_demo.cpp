@@ -61,7 +61,7 @@ int cmd_demo(int argc, char** argv) {
         ro.out_dir.c_str());
 
     rp::tools::PlanOptions o;
-    o.terrain = "random:cfa=0.12,slope=8,seed=7";
+    o.terrain = "random:cfa=0.12,slope=8,seed=9,clear=3";
     o.goal_x = 20.0;
     for (const char* heuristic : {"none", "gradient"}) {
       o.heuristic = heuristic;
