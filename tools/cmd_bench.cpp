@@ -16,16 +16,6 @@
 
 namespace {
 
-std::string build_dir() {
-  char self[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) return ".";
-  self[n] = '\0';
-  std::string p(self);
-  p = p.substr(0, p.rfind('/'));  // .../tools
-  return p.substr(0, p.rfind('/'));
-}
-
 int cmd_bench(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "emulator") == 0) {
     if (argc > 3) {
@@ -33,7 +23,7 @@ int cmd_bench(int argc, char** argv) {
       return rp::tools::kBadInput;
     }
     return rp::emu::bench_emulator(
-        rp::emu::default_bench_programs(build_dir(), argc == 3 ? argv[2] : ""),
+        rp::emu::default_bench_programs(rp::tools::build_dir(), argc == 3 ? argv[2] : ""),
         rp::emu::default_qemu_path());
   }
   if (argc < 2 || std::strcmp(argv[1], "flight") != 0) {
@@ -42,7 +32,7 @@ int cmd_bench(int argc, char** argv) {
         "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...] | emulator [CYCLE_RECORD]\n");
     return rp::tools::kBadInput;
   }
-  const std::string exe = build_dir() + "/tests/benchmark/flight_bench";
+  const std::string exe = rp::tools::build_dir() + "/tests/benchmark/flight_bench";
   std::vector<char*> args{const_cast<char*>(exe.c_str())};
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);

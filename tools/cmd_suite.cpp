@@ -67,17 +67,10 @@ std::vector<std::string> load_suite(const std::string& path, std::string* name,
   return list;
 }
 
-std::string self_exe() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  buf[n > 0 ? n : 0] = '\0';
-  return buf;
-}
-
 pid_t start(const Entry& e, const std::string& flight, int domain) {
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string exe = self_exe(), d = std::to_string(domain);
+    const std::string exe = rp::tools::self_executable(), d = std::to_string(domain);
     std::vector<std::string> args = {exe,   "run",      e.scenario, "--out",
                                      e.out, "--domain", d,          "--quiet"};
     if (!flight.empty()) args.insert(args.end(), {"--flight", flight});

@@ -23,6 +23,12 @@ struct Registrar {
   Registrar(const char* name, const char* summary, CommandFn run);
 };
 
+// This CLI's own executable, and the build tree it lives in (its tools/ folder's parent): how a
+// command finds the programs built beside it (flight-nav for PowerPC, benchmarks) and starts
+// copies of itself (the flight process, suite members).
+std::string self_executable();
+std::string build_dir();
+
 // A command-line mistake: reported as "roverpil CMD: what" with exit code kBadInput.
 struct UsageError {
   std::string what;

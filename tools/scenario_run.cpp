@@ -20,14 +20,6 @@ namespace rp::tools {
 
 namespace {
 
-std::string self_exe() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
-  buf[n] = '\0';
-  return buf;
-}
-
 // The flight's parameters from the scenario's planner section, as a cycle record (its input
 // section unused): the same file feeds the native flight and flight-nav under the emulator.
 std::string write_flight_params(const rp::ground::Scenario& sc, const std::string& dir) {
@@ -101,11 +93,10 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
     if (out_dir) *out_dir = opt.out_dir;
     std::filesystem::create_directories(opt.out_dir);
     const std::string params = write_flight_params(sc, opt.out_dir);
-    const std::string exe = self_exe();
+    const std::string exe = self_executable();
     if (sc.flight == "emulated") {
       // flight-nav, the PowerPC build, under the RAD750 emulator with the PIL bridge on fds 3/4.
-      const std::string build = exe.substr(0, exe.rfind("/tools/"));
-      const std::string nav = build + "/ppc/flight/app/flight-nav";
+      const std::string nav = build_dir() + "/ppc/flight/app/flight-nav";
       if (access(nav.c_str(), X_OK) != 0)
         throw std::runtime_error("the PowerPC flight " + nav + " is not built");
       opt.flight_command = {exe,

@@ -63,6 +63,16 @@ std::string truth_violation(const rp::ground::SettledState& s, const rp::flight:
   return "";
 }
 
+// The referee's verdict at a pose: "" when safe, else which limit ("no settled state" included).
+std::string referee(rp::ground::RoverSettler& settler, const rp::ground::HeightGrid& truth,
+                    double x, double y, double h, const rp::flight::AceParams& p) {
+  try {
+    return truth_violation(settler.settle(truth, {x, y, h}), p);
+  } catch (const rp::ground::SettleError&) {
+    return "no settled state";
+  }
+}
+
 }  // namespace
 
 TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
@@ -90,13 +100,8 @@ TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
     for (int i = 0; i < kPosesPerTerrain; ++i) {
       const double x = uniform(-5, 5), y = uniform(-5, 5), h = uniform(-3.14159, 3.14159);
       const rp::flight::AceResult a = ace.evaluate(map, {x, y, h});
-      std::string why;
-      try {
-        why = truth_violation(settler.settle(truth, {x, y, h}), ace_params);
-      } catch (const rp::ground::SettleError&) {
-        why = "no settled state";
-        ++t.no_settle;
-      }
+      const std::string why = referee(settler, truth, x, y, h, ace_params);
+      t.no_settle += why == "no settled state";
       ++t.poses;
       t.ace_safe += a.feasible();
       t.truth_unsafe += !why.empty();
@@ -163,12 +168,7 @@ TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
       const double x = uniform(3.0, 8.0), y = uniform(-0.5, 0.5) * x,
                    h = uniform(-3.14159, 3.14159);
       const rp::flight::AceResult a = ace.evaluate(stereo, {x, y, h});
-      std::string why;
-      try {
-        why = truth_violation(settler.settle(truth, {x, y, h}), ace_params);
-      } catch (const rp::ground::SettleError&) {
-        why = "no settled state";
-      }
+      const std::string why = referee(settler, truth, x, y, h, ace_params);
       ++poses;
       unknown += a.verdict == rp::flight::AceVerdict::kUnknownTerrain;
       truth_unsafe += !why.empty();
