@@ -21,6 +21,7 @@ add_library(rp_emulator STATIC
   timing/profile.cpp
   timing/model.cpp
   core/emulator.cpp
+  core/function_profile.cpp
   core/stats_json.cpp
   bench/bench.cpp
   pil/pil_bridge.cpp)

@@ -17,19 +17,22 @@ using rp::tools::UsageError;
 
 constexpr const char* kUsage =
     "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
-    "                    [--env NAME=VALUE]... [--pil-domain N [--pil-watchdog S]] PROGRAM "
-    "[ARGS...]\n"
+    "                    [--profile-functions FILE] [--env NAME=VALUE]...\n"
+    "                    [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
     "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
     "and exit status are passed through. The guest's environment holds only the --env entries.\n"
     "--pil-domain N serves the guest's fd 3 (frames) and fd 4 (commands) over DDS domain N with "
     "the\n"
     "emulated clock held at each frame's t_ready (the processor-in-the-loop flight, "
-    "docs/link.md).\n";
+    "docs/link.md).\n"
+    "--profile-functions FILE writes instructions, cycles and calls per ELF symbol, most\n"
+    "instructions first (tab-separated; docs/emulator.md).\n";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
   std::string profile = "rad750-200";
   std::string stats_path;
+  std::string functions_path;
   int pil_domain = -1;
   double pil_watchdog_s = 120.0;
 };
@@ -49,6 +52,8 @@ EmuArgs parse(int argc, char** argv) {
       a.stats_path = value("--stats");
     else if (f == "--trace")
       a.options.trace_path = value("--trace");
+    else if (f == "--profile-functions")
+      a.functions_path = value("--profile-functions");
     else if (f == "--pil-domain")
       a.pil_domain = std::stoi(value("--pil-domain"));
     else if (f == "--pil-watchdog")
@@ -71,15 +76,21 @@ EmuArgs parse(int argc, char** argv) {
   }
   if (i >= argc) throw UsageError{"no PROGRAM given"};
   a.options.process.program_path = argv[i++];
+  a.options.profile_functions = !a.functions_path.empty();
   for (; i < argc; ++i) a.options.process.args.push_back(argv[i]);
   return a;
 }
 
-bool write_stats(const std::string& path, const rp::emu::RunResult& r) {
+bool write_file(const std::string& path, const std::string& text) {
   if (path.empty()) return true;
   std::ofstream out(path);
-  out << rp::emu::stats_json(r);
+  out << text;
   return static_cast<bool>(out);
+}
+
+std::string profile_text(const EmuArgs& a, const rp::emu::RunResult& r) {
+  const std::string timing = a.options.timing ? r.stats.profile : "off";
+  return rp::emu::format_function_profile(r.functions, a.options.process.program_path, timing);
 }
 
 }  // namespace
@@ -116,8 +127,13 @@ static int cmd_emu(int argc, char** argv) {
   std::fflush(stdout);
   if (pil && !pil->error().empty())
     std::fprintf(stderr, "roverpil emu: PIL bridge: %s\n", pil->error().c_str());
-  if (!write_stats(args.stats_path, result)) {
+  if (!write_file(args.stats_path, rp::emu::stats_json(result))) {
     std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.stats_path.c_str());
+    return rp::tools::kInfrastructure;
+  }
+  if (args.options.profile_functions &&
+      !write_file(args.functions_path, profile_text(args, result))) {
+    std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.functions_path.c_str());
     return rp::tools::kInfrastructure;
   }
   switch (result.reason) {

@@ -85,9 +85,9 @@ class Emulator::Impl final : public CpuEnvironment {
     FaultGuard guard(this);
     if (sigsetjmp(fault_jump_, 1) == 0) {
       if (trace_) {
-        model_ ? loop<true, true>() : loop<false, true>();
+        model_ ? run_loop<true, true>() : run_loop<false, true>();
       } else {
-        model_ ? loop<true, false>() : loop<false, false>();
+        model_ ? run_loop<true, false>() : run_loop<false, false>();
       }
     } else {
       report_fault();
@@ -97,6 +97,7 @@ class Emulator::Impl final : public CpuEnvironment {
     const double host_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu_seconds = process_cpu_seconds() - cpu0;
+    if (options_.profile_functions) fold_profile();
     return result(host_seconds, cpu_seconds);
   }
 
@@ -257,6 +258,7 @@ class Emulator::Impl final : public CpuEnvironment {
   // icbi or a store into decoded code: everything decoded may be stale. Rare (static glibc never
   // writes its code).
   void flush_code() {
+    if (options_.profile_functions) fold_profile();  // the counters live in the blocks
     blocks_.clear();
     lookup_.assign(kLookupSlots, {1, nullptr});
     cpu_.code_flush = false;
@@ -264,14 +266,30 @@ class Emulator::Impl final : public CpuEnvironment {
     std::fill(code_pages_.begin(), code_pages_.end(), 0);
   }
 
+  // Profiling is a template parameter like tracing, so that without it the hot loop has not even
+  // a test for it.
+  template <bool kTiming, bool kTrace>
+  void run_loop() {
+    options_.profile_functions ? loop<kTiming, kTrace, true>() : loop<kTiming, kTrace, false>();
+  }
+
+  // Moves the blocks' profile counters into profile_ (and zeroes them, so nothing counts twice).
+  void fold_profile() {
+    for (auto& [pc, block] : blocks_) {
+      profile_.add(*block, symbols_);
+      block->executions = block->cycles = 0;
+    }
+  }
+
   // The hot loop. With timing, every instruction but the last executes first (its model input
   // captured just before), then the model times the whole block, then the last instruction runs:
   // a system call or time-base read at the end of a block sees the exact cycle count.
-  template <bool kTiming, bool kTrace>
+  template <bool kTiming, bool kTrace, bool kProfile>
   void loop() {
     uint32_t inputs[kMaxBlockOps];
     Block* b = find_block(cpu_.pc);
     for (;;) {
+      const uint64_t entered = kProfile ? cycles_now() : 0;
       const DecodedOp* ops = b->ops.data();
       const size_t n = b->ops.size();
       cpu_.next_pc = b->end;
@@ -293,6 +311,10 @@ class Emulator::Impl final : public CpuEnvironment {
       if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
         model_->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
+      }
+      if (kProfile) {
+        ++b->executions;
+        b->cycles += cycles_now() - entered;  // includes a system call's kernel cycles
       }
       if (__builtin_expect(cpu_.stop, 0)) {
         if (stopped_in_block_) instructions_ -= 1;  // the faulting instruction did not retire
@@ -357,6 +379,7 @@ class Emulator::Impl final : public CpuEnvironment {
       s.l2_misses = t.l2_misses;
       s.branches = t.branches;
       s.branch_mispredicts = t.branch_mispredicts;
+      s.cache_flushes = t.cache_flushes;
     }
     s.blocks_decoded = blocks_decoded_;
     s.unimplemented_syscalls = process_.unimplemented_syscalls();
@@ -366,6 +389,7 @@ class Emulator::Impl final : public CpuEnvironment {
     s.timing = model_ != nullptr;
     s.profile = options_.profile.name;
     s.clock_hz = options_.profile.clock_hz;
+    if (options_.profile_functions) r.functions = profile_.table();
     return r;
   }
 
@@ -376,6 +400,7 @@ class Emulator::Impl final : public CpuEnvironment {
   LoadedProgram program_;
   LinuxProcess process_;
   std::unique_ptr<timing::TimingModel> model_;
+  FunctionProfile profile_;
   std::unordered_map<uint32_t, std::unique_ptr<Block>> blocks_;
   std::vector<LookupSlot> lookup_;
   std::vector<uint8_t> code_pages_;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "emulator/core/function_profile.hpp"
 #include "emulator/os/elf_loader.hpp"
 #include "emulator/os/linux.hpp"
 #include "emulator/timing/profile.hpp"
@@ -15,9 +16,10 @@ namespace rp::emu {
 
 struct EmulatorOptions {
   ProcessImage process;
-  bool timing = true;             // --timing rad750 (true) or off
-  timing::TimingProfile profile;  // used when timing is on; also gives the clock when off
-  std::string trace_path;         // --trace FILE: one line per instruction
+  bool timing = true;              // --timing rad750 (true) or off
+  timing::TimingProfile profile;   // used when timing is on; also gives the clock when off
+  std::string trace_path;          // --trace FILE: one line per instruction
+  bool profile_functions = false;  // --profile-functions: RunResult::functions
   // Guest descriptors served by the host (the PIL bridge); the devices outlive the run.
   std::vector<std::pair<int32_t, GuestDevice*>> devices;
 };
@@ -38,6 +40,7 @@ struct RunStats {
   double realtime_factor = 0;   // emulated seconds per host second
   uint64_t icache_misses = 0, dcache_misses = 0, l2_misses = 0;
   uint64_t branches = 0, branch_mispredicts = 0;
+  uint64_t cache_flushes = 0;  // profile cache_flush_interval_cycles
   uint64_t blocks_decoded = 0;
   uint64_t unimplemented_syscalls = 0;
   std::vector<std::pair<uint32_t, uint64_t>> unimplemented_syscall_numbers;
@@ -51,6 +54,7 @@ struct RunResult {
   int exit_status = 0;  // the guest's status (128 + signal when it killed itself)
   std::string message;  // for Unimplemented / Trap: address, word, disassembly, symbol
   RunStats stats;
+  std::vector<FunctionCost> functions;  // with profile_functions: most instructions first
 };
 
 class Emulator {

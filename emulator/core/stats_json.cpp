@@ -20,6 +20,7 @@ std::string stats_json(const RunResult& r) {
   j["l2_misses"] = s.l2_misses;
   j["branches"] = s.branches;
   j["branch_mispredicts"] = s.branch_mispredicts;
+  j["cache_flushes"] = s.cache_flushes;
   j["unimplemented_syscalls"] = s.unimplemented_syscalls;
   nlohmann::ordered_json by_number = nlohmann::ordered_json::object();
   for (const auto& [nr, n] : s.unimplemented_syscall_numbers) by_number[std::to_string(nr)] = n;

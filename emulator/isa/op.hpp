@@ -52,7 +52,10 @@ struct Block {
     uint32_t pc = 1;  // odd: never a valid instruction address
     Block* block = nullptr;
   } links[2];
+  // Counted only under --profile-functions (core/function_profile.hpp): times the block ran
+  // and the model cycles that passed meanwhile.
   uint64_t executions = 0;
+  uint64_t cycles = 0;
 };
 
 }  // namespace rp::emu

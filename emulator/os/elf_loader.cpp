@@ -90,20 +90,33 @@ void load_symbols(const BigEndianImage& img, SymbolTable& symbols) {
 }  // namespace
 
 void SymbolTable::finish() {
-  std::sort(symbols_.begin(), symbols_.end(),
-            [](const Symbol& a, const Symbol& b) { return a.addr < b.addr; });
+  // Aliases share an address (sqrt, __sqrt, sqrtf64): the sized, then shortest, then
+  // alphabetically first name comes first and names the address, so reports are deterministic.
+  std::sort(symbols_.begin(), symbols_.end(), [](const Symbol& a, const Symbol& b) {
+    if (a.addr != b.addr) return a.addr < b.addr;
+    if ((a.size == 0) != (b.size == 0)) return a.size != 0;
+    if (a.name.size() != b.name.size()) return a.name.size() < b.name.size();
+    return a.name < b.name;
+  });
+}
+
+const Symbol* SymbolTable::containing(uint32_t addr) const {
+  auto it = std::upper_bound(symbols_.begin(), symbols_.end(), addr,
+                             [](uint32_t a, const Symbol& s) { return a < s.addr; });
+  if (it == symbols_.begin()) return nullptr;
+  --it;
+  while (it != symbols_.begin() && std::prev(it)->addr == it->addr) --it;  // the preferred alias
+  // A zero-size symbol (assembly labels) covers up to the next symbol.
+  if (it->size != 0 && addr >= it->addr + it->size) return nullptr;
+  return &*it;
 }
 
 std::string SymbolTable::describe(uint32_t addr) const {
-  auto it = std::upper_bound(symbols_.begin(), symbols_.end(), addr,
-                             [](uint32_t a, const Symbol& s) { return a < s.addr; });
-  if (it == symbols_.begin()) return "?";
-  --it;
-  // A zero-size symbol (assembly labels) covers up to the next symbol.
-  if (it->size != 0 && addr >= it->addr + it->size) return "?";
+  const Symbol* s = containing(addr);
+  if (!s) return "?";
   char off[16];
-  std::snprintf(off, sizeof off, "+0x%x", addr - it->addr);
-  return it->name + off;
+  std::snprintf(off, sizeof off, "+0x%x", addr - s->addr);
+  return s->name + off;
 }
 
 const Symbol* SymbolTable::find(const std::string& name) const {

@@ -33,6 +33,8 @@ class SymbolTable {
  public:
   void add(Symbol s) { symbols_.push_back(std::move(s)); }
   void finish();  // sort by address
+  // The symbol whose range holds addr (its preferred alias), or nullptr.
+  const Symbol* containing(uint32_t addr) const;
   // "name+0xoff" for the function containing addr, or "?" when no symbol covers it.
   std::string describe(uint32_t addr) const;
   const Symbol* find(const std::string& name) const;

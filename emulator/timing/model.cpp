@@ -30,8 +30,23 @@ TimingModel::TimingModel(const TimingProfile& profile)
       rows_(timing_rows()),
       icache_(profile.l1i),
       dcache_(profile.l1d),
-      l2_(profile.l2) {
+      l2_(profile.l2),
+      next_flush_(profile.cache_flush_interval_cycles ? profile.cache_flush_interval_cycles
+                                                      : UINT64_MAX) {
   std::memset(bht_, 1, sizeof bht_);  // assumption: counters start weakly not-taken
+}
+
+// Another task ran and left nothing of ours in the caches. Our dirty lines were written back at
+// its expense, so they are dropped without a castout here. Checked when a block is entered, so a
+// flush lands within one block of its interval; a long stall inside one block may cross several
+// interval boundaries, and each counts as a flush.
+void TimingModel::flush_caches() {
+  icache_.invalidate_all();
+  dcache_.invalidate_all();
+  l2_.invalidate_all();
+  const uint64_t interval = profile_.cache_flush_interval_cycles;
+  stats_.cache_flushes += (cycle_ - next_flush_) / interval + 1;
+  next_flush_ = (cycle_ / interval + 1) * interval;
 }
 
 uint32_t pack(Insn id) {

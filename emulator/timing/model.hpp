@@ -26,6 +26,7 @@ struct TimingStats {
   uint64_t branches = 0;
   uint64_t branch_mispredicts = 0;
   uint64_t btic_misses = 0;
+  uint64_t cache_flushes = 0;  // profile cache_flush_interval_cycles
 };
 
 // An instruction's timing-table row packed into DecodedOp::timing when its block is decoded, so
@@ -58,6 +59,7 @@ class TimingModel {
 
   // Instruction fetch for a block about to execute (I-cache).
   __attribute__((always_inline)) void enter_block(const Block& b) {
+    if (__builtin_expect(cycle_ >= next_flush_, 0)) flush_caches();
     const uint32_t first = b.start >> 5, last = (b.end - 1) >> 5;
     for (uint32_t line = first; line <= last; ++line) {
       if (!icache_.is_mru(line, false)) fetch_line(line);
@@ -180,6 +182,7 @@ class TimingModel {
   uint32_t miss_penalty(uint32_t line, bool castout, bool is_instruction);
   void fetch_line(uint32_t line);
   void taken_redirect(uint32_t pc);
+  void flush_caches();
 
   TimingProfile profile_;
   const InsnTiming* rows_;
@@ -193,6 +196,7 @@ class TimingModel {
   uint32_t completed_in_cycle_ = 0;
   Cache icache_, dcache_, l2_;
   uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
+  uint64_t next_flush_;      // cycle of the next cache flush (never when the interval is 0)
   uint8_t bht_[512];         // 2-bit counters
   struct BticEntry {
     uint32_t pc = 1;

@@ -128,6 +128,8 @@ TimingProfile load_profile(const std::string& name_or_path) {
         p.syscall_cycles = v.get<uint32_t>();
       else if (k == "timebase_divider")
         p.timebase_divider = v.get<uint32_t>();
+      else if (k == "cache_flush_interval_cycles")
+        p.cache_flush_interval_cycles = v.get<uint64_t>();
       else
         throw std::runtime_error(where + ": unknown key");
     } catch (const json::exception& e) {

@@ -30,6 +30,9 @@ struct TimingProfile {
   uint32_t indirect_branch_cycles = 1;  // taken bclr/bcctr: target from LR/CTR, not the BTIC
   uint32_t syscall_cycles = 400;        // the kernel's side of a system call
   uint32_t timebase_divider = 4;        // time base ticks at bus clock / 4
+  // Other flight tasks sharing the CPU evict the caches between our time slices: every this many
+  // core cycles L1 I, L1 D and L2 are emptied (0: never; the program has the CPU to itself).
+  uint64_t cache_flush_interval_cycles = 0;
 
   uint32_t memory_latency_cycles() const { return memory_latency_bus_cycles * bus_ratio; }
   uint32_t cycles_per_timebase_tick() const { return bus_ratio * timebase_divider; }

@@ -51,6 +51,7 @@ rp_guest(clock_enosys ${RP_HERE}/programs/clock_enosys.c)  # emulated time: not 
 rp_guest(auxv_clock ${RP_HERE}/programs/auxv_clock.c)      # the 750 kernel's auxv, emulated time
 rp_guest(stdin_echo ${RP_HERE}/programs/stdin_echo.c)
 rp_guest(unimplemented ${RP_HERE}/programs/unimplemented.c)
+rp_guest(hot_function ${RP_HERE}/programs/hot_function.c)  # --profile-functions
 rp_guest(micro ${RP_HERE}/micro/micro.c)
 add_custom_target(differential_guests ALL DEPENDS ${RP_GUESTS})
 
@@ -103,6 +104,12 @@ add_test(NAME emu.deterministic_cycles
          COMMAND ${RP_HERE}/same_cycles.sh ${RP_CLI} ${RP_GUEST_DIR}/clock_enosys)
 add_test(NAME emu.deterministic_cycles_stl
          COMMAND ${RP_HERE}/same_cycles.sh ${RP_CLI} ${RP_GUEST_DIR}/stl_containers)
+add_test(NAME emu.profile_functions
+         COMMAND ${RP_HERE}/function_profile.sh ${RP_CLI} ${RP_GUEST_DIR}/hot_function)
+# A shared CPU: caches emptied every 20 000 cycles (docs/timing-model.md, profiles).
+add_test(NAME timing.cache_flush_interval
+         COMMAND ${RP_HERE}/cache_flush.sh ${RP_CLI} ${RP_GUEST_DIR}/bench_integer
+                 ${RP_HERE}/profiles/flush-20k.json 20000)
 
 # ---- timing micro-benchmarks (docs/timing-model.md, "Validation") ------------------------------
 # MODE EXPECTED TOLERANCE: plain chains must be exact (0.01 cycle/iteration is the measurement
