@@ -17,7 +17,7 @@ using rp::tools::UsageError;
 
 constexpr const char* kUsage =
     "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
-    "                    [--profile-functions FILE] [--env NAME=VALUE]...\n"
+    "                    [--profile-functions FILE] [--profile-blocks FILE] [--env NAME=VALUE]...\n"
     "                    [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
     "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
     "and exit status are passed through. The guest's environment holds only the --env entries.\n"
@@ -26,13 +26,15 @@ constexpr const char* kUsage =
     "emulated clock held at each frame's t_ready (the processor-in-the-loop flight, "
     "docs/link.md).\n"
     "--profile-functions FILE writes instructions, cycles and calls per ELF symbol, most\n"
-    "instructions first (tab-separated; docs/emulator.md).\n";
+    "instructions first (tab-separated; docs/emulator.md); --profile-blocks FILE the same per\n"
+    "basic block, by address (loop trip counts).\n";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
   std::string profile = "rad750-200";
   std::string stats_path;
   std::string functions_path;
+  std::string blocks_path;
   int pil_domain = -1;
   double pil_watchdog_s = 120.0;
 };
@@ -54,6 +56,8 @@ EmuArgs parse(int argc, char** argv) {
       a.options.trace_path = value("--trace");
     else if (f == "--profile-functions")
       a.functions_path = value("--profile-functions");
+    else if (f == "--profile-blocks")
+      a.blocks_path = value("--profile-blocks");
     else if (f == "--pil-domain")
       a.pil_domain = std::stoi(value("--pil-domain"));
     else if (f == "--pil-watchdog")
@@ -76,7 +80,7 @@ EmuArgs parse(int argc, char** argv) {
   }
   if (i >= argc) throw UsageError{"no PROGRAM given"};
   a.options.process.program_path = argv[i++];
-  a.options.profile_functions = !a.functions_path.empty();
+  a.options.profile_functions = !a.functions_path.empty() || !a.blocks_path.empty();
   for (; i < argc; ++i) a.options.process.args.push_back(argv[i]);
   return a;
 }
@@ -88,9 +92,14 @@ bool write_file(const std::string& path, const std::string& text) {
   return static_cast<bool>(out);
 }
 
-std::string profile_text(const EmuArgs& a, const rp::emu::RunResult& r) {
+bool write_profiles(const EmuArgs& a, const rp::emu::RunResult& r) {
   const std::string timing = a.options.timing ? r.stats.profile : "off";
-  return rp::emu::format_function_profile(r.functions, a.options.process.program_path, timing);
+  const std::string& program = a.options.process.program_path;
+  return (a.functions_path.empty() ||
+          write_file(a.functions_path,
+                     rp::emu::format_function_profile(r.functions, program, timing))) &&
+         (a.blocks_path.empty() ||
+          write_file(a.blocks_path, rp::emu::format_block_profile(r.blocks, program, timing)));
 }
 
 }  // namespace
@@ -131,9 +140,8 @@ static int cmd_emu(int argc, char** argv) {
     std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.stats_path.c_str());
     return rp::tools::kInfrastructure;
   }
-  if (args.options.profile_functions &&
-      !write_file(args.functions_path, profile_text(args, result))) {
-    std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.functions_path.c_str());
+  if (!write_profiles(args, result)) {
+    std::fprintf(stderr, "roverpil emu: cannot write the profile\n");
     return rp::tools::kInfrastructure;
   }
   switch (result.reason) {

@@ -389,7 +389,10 @@ class Emulator::Impl final : public CpuEnvironment {
     s.timing = model_ != nullptr;
     s.profile = options_.profile.name;
     s.clock_hz = options_.profile.clock_hz;
-    if (options_.profile_functions) r.functions = profile_.table();
+    if (options_.profile_functions) {
+      r.functions = profile_.table();
+      r.blocks = profile_.blocks();
+    }
     return r;
   }
 

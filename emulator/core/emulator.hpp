@@ -55,6 +55,7 @@ struct RunResult {
   std::string message;  // for Unimplemented / Trap: address, word, disassembly, symbol
   RunStats stats;
   std::vector<FunctionCost> functions;  // with profile_functions: most instructions first
+  std::vector<BlockCost> blocks;        // with profile_functions: by address
 };
 
 class Emulator {

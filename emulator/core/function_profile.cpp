@@ -41,6 +41,14 @@ FunctionCost& FunctionProfile::entry(const Symbol* symbol) {
 
 void FunctionProfile::add(const Block& block, const SymbolTable& symbols) {
   if (block.executions == 0) return;
+  BlockCost& b = blocks_[block.start];
+  if (b.executions == 0) {
+    b.start = block.start;
+    b.size = static_cast<uint32_t>(block.ops.size());
+    b.where = symbols.describe(block.start);
+  }
+  b.executions += block.executions;
+  b.cycles += block.cycles;
   const Symbol* first = symbols.containing(block.start);
   FunctionCost& head = entry(first);
   head.cycles += block.cycles;
@@ -69,6 +77,27 @@ std::vector<FunctionCost> FunctionProfile::table() const {
     return a.addr < b.addr;
   });
   return rows;
+}
+
+std::vector<BlockCost> FunctionProfile::blocks() const {
+  std::vector<BlockCost> rows;
+  rows.reserve(blocks_.size());
+  for (const auto& [start, cost] : blocks_) rows.push_back(cost);
+  return rows;
+}
+
+std::string format_block_profile(const std::vector<BlockCost>& blocks, const std::string& program,
+                                 const std::string& profile) {
+  std::string out = "# roverpil emu block profile: " + program + " (timing " + profile + ")\n";
+  out += "address\tsize\texecutions\tinstructions\tcycles\twhere\n";
+  char line[160];
+  for (const BlockCost& b : blocks) {
+    std::snprintf(line, sizeof line,
+                  "%08" PRIx32 "\t%" PRIu32 "\t%" PRIu64 "\t%" PRIu64 "\t%" PRIu64 "\t", b.start,
+                  b.size, b.executions, b.executions * b.size, b.cycles);
+    out += line + b.where + "\n";
+  }
+  return out;
 }
 
 std::string format_function_profile(const std::vector<FunctionCost>& table,

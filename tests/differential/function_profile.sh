@@ -8,7 +8,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "function profile: $*"; cat "$tmp/p1.txt"; exit 1; }
 "$cli" emu --profile-functions "$tmp/p1.txt" --stats "$tmp/s.json" "$prog" >/dev/null || exit 1
-"$cli" emu --profile-functions "$tmp/p2.txt" "$prog" >/dev/null || exit 1
+"$cli" emu --profile-functions "$tmp/p2.txt" --profile-blocks "$tmp/b.txt" "$prog" >/dev/null ||
+  exit 1
 "$cli" emu --timing off --profile-functions "$tmp/off.txt" "$prog" >/dev/null || exit 1
 cmp -s "$tmp/p1.txt" "$tmp/p2.txt" || fail "two runs differ"
 stat_of() { sed -n "s/^ *\"$1\": \([0-9]*\),\$/\1/p" "$tmp/s.json"; }
@@ -23,5 +24,9 @@ awk -v p="$pct" 'BEGIN { exit !(p > 90) }' || fail "hot_loop holds only $pct % o
 grep -q $'\t1\t[0-9a-f]*\tcold_once$' "$tmp/p1.txt" || fail "cold_once not listed with 1 call"
 read -r insn pct cycles rest < <(sed -n 4p "$tmp/off.txt")
 [ "$insn" = "$cycles" ] || fail "--timing off: cycles $cycles != instructions $insn"
+# The block profile: hot_loop's loop body runs for each of the 1000 calls the same number of
+# times, at least 499 (1000 iterations, unrolled by at most 2 with one peeled off).
+awk -F'\t' '$6 ~ /^hot_loop\+/ && $3 >= 499000 && $3 % 1000 == 0 { found = 1 }
+             END { exit !found }' "$tmp/b.txt" || { cat "$tmp/b.txt"; fail "no hot_loop loop block"; }
 head -5 "$tmp/p1.txt"
 echo "function profile ok"
