@@ -82,13 +82,16 @@ TEST(Cache, DirtyLinesAreCastOut) {
 }
 
 TEST(Profiles, AllShippedProfilesLoad) {
-  for (const char* name : {"rad750-200", "rad750-133", "ppc750-l2-1m"}) {
+  for (const char* name : {"rad750-200", "rad750-133", "ppc750-l2-1m", "rad750-200-shared"}) {
     const auto p = rp::emu::timing::load_profile(name);
     EXPECT_GT(p.clock_hz, 0) << name;
   }
   EXPECT_EQ(rp::emu::timing::load_profile("rad750-200").clock_hz, 200e6);
   EXPECT_EQ(rp::emu::timing::load_profile("rad750-133").clock_hz, 133e6);
   EXPECT_TRUE(rp::emu::timing::load_profile("ppc750-l2-1m").l2_enabled);
+  EXPECT_EQ(rp::emu::timing::load_profile("rad750-200").cache_flush_interval_cycles, 0u);
+  EXPECT_EQ(rp::emu::timing::load_profile("rad750-200-shared").cache_flush_interval_cycles,
+            200000u);
 }
 
 TEST(Profiles, UnknownKeyIsAnErrorNamingFileAndKey) {
