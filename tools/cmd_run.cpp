@@ -5,6 +5,7 @@
 // scenario in lockstep (ground/ops/run.hpp). Exit codes: 0 met expectations, 1 did not,
 // 2 bad input, 3 infrastructure (e.g. the flight stopped answering).
 #include <cstdio>
+#include <filesystem>
 
 #include "tools/args.hpp"
 #include "tools/command.hpp"
@@ -31,11 +32,9 @@ int cmd_run(int argc, char** argv) {
   }
   std::string out;
   const int rc = rp::tools::run_scenario_file(path, o, "run", &out);
-  if (rc == rp::tools::kOk || rc == rp::tools::kExpectationFailed ||
-      rc == rp::tools::kInfrastructure)
-    if (!out.empty())
-      std::printf("%s: wrote %s/{summary.json,cycles.csv,trajectory.csv}\n", path.c_str(),
-                  out.c_str());
+  if (!out.empty() && std::filesystem::exists(out + "/summary.json"))
+    std::printf("%s: wrote %s/{summary.json,cycles.csv,trajectory.csv}\n", path.c_str(),
+                out.c_str());
   return rc;
 }
 

@@ -67,12 +67,12 @@ std::vector<std::string> load_suite(const std::string& path, std::string* name,
   return list;
 }
 
-pid_t start(const Entry& e, const std::string& flight, int domain) {
+// Each run leases its own DDS domain (tools/domain_lease.hpp).
+pid_t start(const Entry& e, const std::string& flight) {
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string exe = rp::tools::self_executable(), d = std::to_string(domain);
-    std::vector<std::string> args = {exe,   "run",      e.scenario, "--out",
-                                     e.out, "--domain", d,          "--quiet"};
+    const std::string exe = rp::tools::self_executable();
+    std::vector<std::string> args = {exe, "run", e.scenario, "--out", e.out, "--quiet"};
     if (!flight.empty()) args.insert(args.end(), {"--flight", flight});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -159,10 +159,9 @@ int cmd_suite(int argc, char** argv) {
     }
     std::map<pid_t, std::size_t> running;
     std::size_t next = 0;
-    const int domain_base = 1 + static_cast<int>(getpid() % 100);
     while (next < all.size() || !running.empty()) {
       while (next < all.size() && static_cast<int>(running.size()) < jobs) {
-        running[start(all[next], flight, domain_base + static_cast<int>(next))] = next;
+        running[start(all[next], flight)] = next;
         ++next;
       }
       int status = 0;

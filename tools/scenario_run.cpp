@@ -15,6 +15,7 @@
 #include "ground/terrain/terrain.hpp"
 #include "interfaces/dds/link.hpp"
 #include "tools/command.hpp"
+#include "tools/domain_lease.hpp"
 
 namespace rp::tools {
 
@@ -87,11 +88,16 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
     rp::ground::RunOptions opt;
     opt.out_dir =
         o.out_dir.empty() ? "out/" + (sc.name.empty() ? std::string("run") : sc.name) : o.out_dir;
-    opt.domain = static_cast<std::uint32_t>(o.domain >= 0 ? o.domain : 1 + getpid() % 200);
+    const DomainLease domain(o.domain);  // held until the flight has exited
+    opt.domain = static_cast<std::uint32_t>(domain.id());
     opt.progress = !o.quiet;
     opt.record_frames = o.record_frames;
     if (out_dir) *out_dir = opt.out_dir;
     std::filesystem::create_directories(opt.out_dir);
+    // Results of an earlier run in the same folder must not pass for this run's.
+    for (const char* f : {"summary.json", "cycles.csv", "trajectory.csv", "path.png",
+                          "planning_time.png", "performance.json", "emulator_stats.json"})
+      std::filesystem::remove(opt.out_dir + "/" + f);
     const std::string params = write_flight_params(sc, opt.out_dir);
     const std::string exe = self_executable();
     if (sc.flight == "emulated") {

@@ -10,7 +10,7 @@ struct ScenarioRunOptions {
   std::string flight;     // "" = the scenario's own; native | emulated
   std::string out_dir;    // "" = out/NAME
   long long seed = -1;    // < 0 = the scenario's own
-  long long domain = -1;  // < 0 = derived from the process id
+  long long domain = -1;  // < 0 = the first free one (tools/domain_lease.hpp)
   bool quiet = false;
   std::string record_frames;  // every SensorFrame, framed, to this file (for replays)
 };

@@ -102,6 +102,28 @@ void put_pose(codec::Writer& w, const Pose2& p) {
   w.f64(p.heading);
 }
 
+void put_polygon(codec::Writer& w, const Polygon& poly) {
+  w.u32(static_cast<std::uint32_t>(poly.n));
+  for (int i = 0; i < poly.n; ++i) {
+    w.f64(poly.x[i]);
+    w.f64(poly.y[i]);
+  }
+}
+
+bool get_polygon(codec::Reader& r, Polygon& poly, const char* what, std::string& error) {
+  const std::uint32_t n = r.u32();
+  if (n > static_cast<std::uint32_t>(kMaxPolygonVertices)) {
+    error = std::string(what) + " polygon with too many vertices (" + std::to_string(n) + ")";
+    return false;
+  }
+  poly.n = static_cast<int>(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    poly.x[i] = r.f64();
+    poly.y[i] = r.f64();
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_record(const CycleRecord& rec) {
@@ -121,14 +143,8 @@ std::vector<std::uint8_t> encode_record(const CycleRecord& rec) {
   w.f64(rec.goal.tolerance_m);
   w.f64(rec.current_curvature);
   w.u32(static_cast<std::uint32_t>(rec.keep_out.n));
-  for (int z = 0; z < rec.keep_out.n; ++z) {
-    const Polygon& poly = rec.keep_out.zone[z];
-    w.u32(static_cast<std::uint32_t>(poly.n));
-    for (int i = 0; i < poly.n; ++i) {
-      w.f64(poly.x[i]);
-      w.f64(poly.y[i]);
-    }
-  }
+  for (int z = 0; z < rec.keep_out.n; ++z) put_polygon(w, rec.keep_out.zone[z]);
+  put_polygon(w, rec.keep_out.keep_in);
   w.u32(static_cast<std::uint32_t>(rec.points.size()));
   for (const Point3f& p : rec.points) {
     w.f32(p.x);
@@ -185,19 +201,9 @@ bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& rec,
     return false;
   }
   rec.keep_out.n = static_cast<int>(zones);
-  for (std::uint32_t z = 0; z < zones; ++z) {
-    Polygon& poly = rec.keep_out.zone[z];
-    const std::uint32_t n = r.u32();
-    if (n > static_cast<std::uint32_t>(kMaxPolygonVertices)) {
-      error = "keep-out polygon with too many vertices (" + std::to_string(n) + ")";
-      return false;
-    }
-    poly.n = static_cast<int>(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      poly.x[i] = r.f64();
-      poly.y[i] = r.f64();
-    }
-  }
+  for (std::uint32_t z = 0; z < zones; ++z)
+    if (!get_polygon(r, rec.keep_out.zone[z], "keep-out", error)) return false;
+  if (!get_polygon(r, rec.keep_out.keep_in, "keep-in", error)) return false;
   const std::uint32_t count = r.u32();
   if (!r.ok() || count > r.remaining() / 12) {
     error = "point count " + std::to_string(count) + " exceeds the data left in the record";

@@ -12,7 +12,7 @@
 namespace rp::flight {
 
 constexpr char kRecordMagic[4] = {'R', 'P', 'C', 'Y'};
-constexpr std::uint16_t kRecordVersion = 1;
+constexpr std::uint16_t kRecordVersion = 2;  // 2: a keep-in polygon after the keep-out zones
 
 struct CycleRecord {
   PlannerParams params;

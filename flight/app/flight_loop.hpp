@@ -24,11 +24,18 @@ class FlightPort {
   virtual double issue_time(const msg::SensorFrame& frame, const CycleResult& result) = 0;
 };
 
-// Plans every frame until shutdown. Returns 0 at a clean shutdown, 2 on a bad frame, 3 when the
-// port fails; `error` says why.
+// Plans every frame until shutdown. Returns 0 at a clean shutdown, 2 on a bad frame (malformed, or
+// zones or settings the flight cannot take), 3 when the port fails; `error` says why.
 int run_flight_loop(Planner& planner, FlightPort& port, std::string& error);
 
-CycleInput input_from(const msg::SensorFrame& frame, const std::vector<Point3f>& points);
+// The planner's input for a frame, zones included. False (error says why) when the frame's zones
+// exceed what the flight holds.
+bool input_from(const msg::SensorFrame& frame, const std::vector<Point3f>& points, CycleInput& in,
+                std::string& error);
+// Applies the frame's planner settings (the sequence's `set` steps); false when invalid.
+bool configure_from(Planner& planner, const msg::Goal& goal, std::string& error);
+// The costmap as the ground draws it (codes in interfaces/codec/messages.hpp).
+void snapshot(const Costmap& costmap, msg::CostmapSnapshot& out);
 Pose2 predict_end(const Pose2& at_capture, const Maneuver& m);
 
 }  // namespace rp::flight

@@ -29,7 +29,7 @@ struct Maneuver {
   double length_m = 0;   // kArc: distance along the arc
 };
 
-// Keep-out zones given by the operators: convex or concave polygons in the world frame.
+// Keep-out and keep-in zones given by the operators: convex or concave polygons in the world frame.
 constexpr int kMaxKeepOut = 8;
 constexpr int kMaxPolygonVertices = 16;
 struct Polygon {
@@ -37,9 +37,14 @@ struct Polygon {
   double x[kMaxPolygonVertices] = {0};
   double y[kMaxPolygonVertices] = {0};
 };
+// Where the rover must not go: inside any keep-out zone, or outside the keep-in zone when one is
+// given (keep_in.n >= 3).
 struct KeepOutZones {
   int n = 0;
   Polygon zone[kMaxKeepOut];
+  Polygon keep_in;
+
+  bool excludes(double x, double y) const;
 };
 
 bool point_in_polygon(const Polygon& p, double x, double y);

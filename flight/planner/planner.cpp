@@ -50,6 +50,16 @@ Planner::Planner(const PlannerParams& params)
   memo_arc3_.reset(new Memo[T * A * A]);
 }
 
+bool Planner::configure(const OperatorSettings& settings, ParamError& error) {
+  SearchParams search = p_.search;
+  search.min_evaluations = settings.min_evaluations;
+  search.first_feasible = settings.first_feasible;
+  if (!validate_params("search", search, error)) return false;
+  p_.search = search;
+  p_.gradient.enabled = settings.gradient;
+  return true;
+}
+
 void Planner::reset_memo() {
   const int T = tree_.turns(), A = tree_.arcs();
   for (int i = 0; i < T; ++i) memo_turn_[i] = Memo{};

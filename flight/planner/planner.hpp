@@ -105,10 +105,21 @@ struct CycleInput {
   double current_curvature = 0;  // steering state at the start of the cycle [1/m]
 };
 
+// What operators may change between cycles (`set` steps of a drive sequence): switches that need
+// no new buffers. The map, the path tree and ACE's geometry are fixed at boot.
+struct OperatorSettings {
+  bool gradient = false;      // the gradient-convolution heuristic layer
+  int min_evaluations = 250;  // the stop rule's M (FACTS §1)
+  bool first_feasible = false;
+};
+
 class Planner {
  public:
   explicit Planner(const PlannerParams& params);  // params must be validated
   CycleResult plan(const CycleInput& in, Clock& clock);
+  // Applies the settings for the cycles that follow; on invalid settings returns false, keeps the
+  // previous ones and says why in `error`.
+  bool configure(const OperatorSettings& settings, ParamError& error);
 
   const PlannerParams& params() const { return p_; }
   const Heightmap& heightmap() const { return map_; }

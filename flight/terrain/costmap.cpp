@@ -82,6 +82,29 @@ CostCell Costmap::analyse(const Heightmap& map, double cx, double cy) const {
   return cell;
 }
 
+namespace {
+
+bool vertex_in_cell(const Polygon& p, double cx, double cy, double half) {
+  for (int i = 0; i < p.n; ++i)
+    if (std::fabs(p.x[i] - cx) <= half && std::fabs(p.y[i] - cy) <= half) return true;
+  return false;
+}
+
+// A cell is kept out when its centre, a corner, or a zone vertex inside it is: a zone covering
+// part of a cell keeps the whole cell out, so paths sampled anywhere in the cell stay clear of it
+// (only a sliver of zone narrower than a cell can cross a cell unseen).
+bool cell_kept_out(const KeepOutZones& z, double cx, double cy, double half) {
+  if (z.excludes(cx, cy)) return true;
+  for (double sx : {-half, half})
+    for (double sy : {-half, half})
+      if (z.excludes(cx + sx, cy + sy)) return true;
+  for (int i = 0; i < z.n; ++i)
+    if (vertex_in_cell(z.zone[i], cx, cy, half)) return true;
+  return false;
+}
+
+}  // namespace
+
 CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient,
                              const KeepOutZones& keep_out) {
   CostmapStats stats;
@@ -92,10 +115,7 @@ CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient
     for (int ix = 0; ix < size(); ++ix) {
       const double cx = cell_x(ix);
       CostCell& out = at(ix, iy);
-      bool keep = false;
-      for (int z = 0; z < keep_out.n && !keep; ++z)
-        keep = point_in_polygon(keep_out.zone[z], cx, cy);
-      if (keep) {
+      if (cell_kept_out(keep_out, cx, cy, 0.5 * params_.cell_m)) {
         out = unknown_cell_;
         out.cost = kInf;
         out.state = CellState::kKeepOut;
@@ -133,6 +153,12 @@ bool point_in_polygon(const Polygon& p, double x, double y) {
       in = !in;
   }
   return in;
+}
+
+bool KeepOutZones::excludes(double x, double y) const {
+  for (int z = 0; z < n; ++z)
+    if (point_in_polygon(zone[z], x, y)) return true;
+  return keep_in.n >= 3 && !point_in_polygon(keep_in, x, y);
 }
 
 }  // namespace rp::flight

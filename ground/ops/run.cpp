@@ -10,12 +10,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "ground/dynamics/motion.hpp"
 #include "ground/rover/settle.hpp"
+#include "ground/sensors/pose_estimate.hpp"
 #include "ground/sensors/stereo.hpp"
 #include "ground/sensors/truth_scan.hpp"
 #include "ground/sim/drive.hpp"
@@ -27,16 +29,17 @@ namespace rp::ground {
 
 namespace {
 
+void set_planner(msg::Goal& g, const PlannerConfig& p) {
+  g.heuristic = p.heuristic == "gradient" ? 1 : 0;
+  g.min_evaluations = p.min_evaluations;
+  g.first_feasible = p.first_feasible;
+}
+
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr int kOverthinkAce = 275;  // the paper's overthink threshold (FACTS §1)
 
 struct Pose {
   double x = 0, y = 0, h = 0;
-};
-
-struct Command {  // a maneuver as the flight commands it (0 none, 1 turn, 2 arc)
-  int kind = 0;   // 0 none, 1 turn, 2 arc
-  double turn_rad = 0, curvature = 0, length_m = 0;
 };
 
 struct TrajectoryRow {
@@ -46,12 +49,13 @@ struct TrajectoryRow {
 };
 
 struct CycleRow {
-  std::uint32_t cycle;
+  std::uint32_t cycle, step;  // step: the sequence step (1-based) the cycle served
   double t_capture, t_ready, t_issue, planning, budget, stopped;
   bool counted;  // false for the first cycle of a segment: the rover was standing anyway
   msg::CycleReport report;
   msg::DriveCommand command;
-  Pose at_capture;
+  Pose at_capture;  // the truth
+  Pose estimate;    // what the frame told the flight
 };
 
 double percentile(std::vector<double> v, double q) {
@@ -132,31 +136,81 @@ struct Run {
   SafetyReferee* referee = nullptr;
   const StereoCamera* camera = nullptr;
   const std::vector<StereoCamera>* panorama = nullptr;
+  PoseEstimator* estimator = nullptr;  // visual odometry: the pose the flight is told
+  double last_z = 0;                   // settled body height at the last sample
+  double max_estimate_error = 0;
   std::ofstream* frame_log = nullptr;  // RunOptions::record_frames
+  // The sequence state: zones and settings in force, as the flight receives them with each frame.
+  msg::Goal sequence_state;
+  TimingConfig timing;  // the scenario's, as `set` steps changed it
+  std::vector<std::pair<std::string, std::vector<cv::Point2f>>> keep_out;  // (step, polygon)
+  std::vector<cv::Point2f> keep_in;
+  const SequenceStep* last_goal = nullptr;  // the last autonav_to started
+  // For path.png: every costmap cell the flight reported, as it last reported it, keyed by its
+  // world index, and every zone that was in force.
+  std::map<std::pair<long, long>, std::uint8_t> costmap_cells;
+  double costmap_cell_m = 1.0;
+  PathOverlay overlay;
 };
 
-// Drives a maneuver with the dynamics, feeding every sample to the trajectory and the referee.
-// Returns false at a safety violation (the run's outcome is then set).
-bool drive(Run& r, const Command& m) {
-  if (m.kind == 0) return true;
-  const ground::Maneuver dm = m.kind == 1 ? ground::Maneuver::turn(m.turn_rad)
-                                          : ground::Maneuver::arc(m.curvature, m.length_m);
+// Keeps the latest known code of each reported cell (an unknown report does not erase one).
+void remember_costmap(Run& r, const msg::CostmapSnapshot& c) {
+  r.costmap_cell_m = c.cell_m;
+  for (std::size_t iy = 0; iy < c.size; ++iy)
+    for (std::size_t ix = 0; ix < c.size; ++ix) {
+      const std::uint8_t code = c.cells[ix + iy * c.size];
+      if (code == msg::kCellUnknown) continue;
+      const long wx = std::lround(c.x0_m / c.cell_m) + static_cast<long>(ix);
+      const long wy = std::lround(c.y0_m / c.cell_m) + static_cast<long>(iy);
+      r.costmap_cells[{wx, wy}] = code;
+    }
+}
+
+// Known cells from green (free) to red (costly), lethal dark red, keep-out magenta.
+cv::Scalar cell_colour(std::uint8_t code) {
+  if (code == msg::kCellKeepOut) return {255, 0, 255};
+  if (code == msg::kCellLethal) return {0, 0, 128};
+  const double f = std::min(1.0, (code - 1) * msg::kCellCostStep / 20.0);  // 20 s/m: full red
+  return {0, 255 * (1 - f), 255 * f};
+}
+
+// The first operator-zone rule the body origin at (x, y) breaks, or "".
+std::string zone_violation(const Run& r, double x, double y) {
+  const cv::Point2f at(static_cast<float>(x),
+                       static_cast<float>(y));  // pointPolygonTest takes float
+  for (const auto& [where, poly] : r.keep_out)
+    if (cv::pointPolygonTest(poly, at, false) > 0) return "entered the keep-out zone of " + where;
+  if (!r.keep_in.empty() && cv::pointPolygonTest(r.keep_in, at, false) < 0)
+    return "left the keep-in zone";
+  return "";
+}
+
+// Drives a maneuver with the dynamics, feeding every sample to the trajectory, the referee and
+// the operator-zone check. Returns false at a safety violation (the run's outcome is then set).
+bool drive(Run& r, const ground::Maneuver& m) {
   bool safe = true;
-  r.motion->execute(dm, [&](const TrajectorySample& s) {
+  r.motion->execute(m, [&](const TrajectorySample& s) {
+    if (s.settled) r.last_z = s.state.z_m;
     r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad,
                             s.settled ? s.state.roll_rad / kDeg : 0.0,
                             s.settled ? -s.state.pitch_rad / kDeg : 0.0,
                             s.settled ? s.state.belly_clearance_m : 0.0, s.slip, s.settled});
     const auto v = r.referee->check(s);
-    if (v.empty()) return true;
+    const std::string zone = zone_violation(r, s.pose.x_m, s.pose.y_m);
+    if (v.empty() && zone.empty()) return true;
     r.outcome = "safety_violation";
-    r.detail = v.front().why;
+    r.detail = v.empty() ? zone + " at (" + std::to_string(s.pose.x_m) + ", " +
+                               std::to_string(s.pose.y_m) + ")"
+                         : v.front().why;
     safe = false;
     return false;
   });
   const MotionState& st = r.motion->state();
   r.pose = {st.pose.x_m, st.pose.y_m, st.pose.heading_rad};
-  r.path_length += m.kind == 2 ? std::fabs(m.length_m) : 0.0;
+  const PoseEstimate& e = r.estimator->update(st.pose, r.last_z);
+  r.max_estimate_error =
+      std::max(r.max_estimate_error, std::hypot(e.pose.x_m - r.pose.x, e.pose.y_m - r.pose.y));
+  r.path_length += m.kind == ground::Maneuver::Kind::kArc ? std::fabs(m.length_m) : 0.0;
   r.t = st.t_s;
   return safe;
 }
@@ -168,8 +222,11 @@ void wait_until(Run& r, double t) {
   r.t = t;
 }
 
-Command from_command(const msg::DriveCommand& c) {
-  return {c.kind, c.turn_rad, c.curvature, c.length_m};
+// The maneuver the flight commanded; false for none.
+bool maneuver_of(const msg::DriveCommand& c, ground::Maneuver& m) {
+  if (c.kind == 1) m = ground::Maneuver::turn(c.turn_rad);
+  if (c.kind == 2) m = ground::Maneuver::arc(c.curvature, c.length_m);
+  return c.kind == 1 || c.kind == 2;
 }
 
 void progress(Run& r, double goal_x, double goal_y, double planning) {
@@ -181,27 +238,51 @@ void progress(Run& r, double goal_x, double goal_y, double planning) {
                r.t, std::hypot(goal_x - r.pose.x, goal_y - r.pose.y), planning);
 }
 
+// Waits (host-time watchdog) for the command and the report of row.cycle; "" when both came, in
+// order, else what went wrong.
+std::string await_answer(const Run& r, CycleRow& row, link::Reader& commands, link::Reader& reports,
+                         FlightProcess& flight) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
+  auto wait = [&](auto& reader, auto& message, const char* what) -> std::string {
+    do {  // take before looking at the process: a flight may exit right after it answered
+      if (!reader.take(message, 0.2)) continue;
+      if (message.cycle == row.cycle) return "";
+      return std::string(what) + " for cycle " + std::to_string(message.cycle) + " when cycle " +
+             std::to_string(row.cycle) + " was due";
+    } while (std::chrono::steady_clock::now() < deadline && flight.alive());
+    return "no " + std::string(what) + " for cycle " + std::to_string(row.cycle) +
+           (flight.alive() ? " within the watchdog" : ": the flight process exited");
+  };
+  const std::string command = wait(commands, row.command, "command");
+  return command.empty() ? wait(reports, row.report, "report") : command;
+}
+
 // One AutoNav segment: cycles until the flight reports the goal reached, or an end condition.
 bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reader& commands,
              link::Reader& reports, FlightProcess& flight) {
-  Command executing;  // the rover stands at the start of a segment
+  msg::DriveCommand executing;  // none: the rover stands at the start of a segment
   bool first = true;
   for (;;) {
     CycleRow row{};
     row.cycle = static_cast<std::uint32_t>(r.cycles.size() + 1);
+    row.step = r.sequence_state.step;
     row.t_capture = r.t;
-    row.t_ready = r.t + r.sc.timing.stereo_latency_s;
+    row.t_ready = r.t + r.timing.stereo_latency_s;
     row.at_capture = r.pose;
+    const Pose2& est = r.estimator->estimate().pose;
+    row.estimate = {est.x_m, est.y_m, est.heading_rad};
     msg::SensorFrame f;
     f.cycle = row.cycle;
     f.t_capture_s = row.t_capture;
     f.t_ready_s = row.t_ready;
-    f.x_m = r.pose.x;
-    f.y_m = r.pose.y;
-    f.heading_rad = r.pose.h;
-    f.goal_x_m = goal.x_m;
-    f.goal_y_m = goal.y_m;
-    f.goal_tolerance_m = goal.tolerance_m;
+    f.x_m = row.estimate.x;
+    f.y_m = row.estimate.y;
+    f.heading_rad = row.estimate.h;
+    f.goal = r.sequence_state;
+    f.goal.x_m = goal.x_m;
+    f.goal.y_m = goal.y_m;
+    f.goal.tolerance_m = goal.tolerance_m;
     f.current_curvature = executing.kind == 2 ? executing.curvature : 0.0;
     const SettledState at = r.settler->settle(r.terrain, {r.pose.x, r.pose.y, r.pose.h});
     for (const auto& p : r.camera->capture(r.terrain, at, row.cycle).points)
@@ -224,26 +305,20 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
       r.frame_log->write(reinterpret_cast<const char*>(bytes.data()),
                          static_cast<std::streamsize>(bytes.size()));
     }
-    bool got = false;
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
-    while (!got && std::chrono::steady_clock::now() < deadline && flight.alive())
-      got = commands.take(row.command, 0.2);
-    if (!got || row.command.cycle != row.cycle || !reports.take(row.report, 5.0) ||
-        row.report.cycle != row.cycle) {
+    const std::string missing = await_answer(r, row, commands, reports, flight);
+    if (!missing.empty()) {
       r.outcome = "flight_unresponsive";
-      r.detail =
-          got ? "the flight answered out of order"
-              : "no command for cycle " + std::to_string(row.cycle) +
-                    (flight.alive() ? " within the watchdog" : ": the flight process exited");
+      r.detail = missing;
       r.complete = false;
       return false;
     }
+    remember_costmap(r, row.report.costmap);
     // The CPU share given to navigation stretches planning time.
-    row.t_issue = row.t_ready + (row.command.t_issue_s - row.t_ready) / r.sc.timing.nav_cpu_share;
+    row.t_issue = row.t_ready + (row.command.t_issue_s - row.t_ready) / r.timing.nav_cpu_share;
     row.planning = row.t_issue - row.t_ready;
     row.counted = !first;
-    const bool safe = drive(r, executing);  // maneuver k, with slip: it may end after t_end
+    ground::Maneuver m;  // maneuver k, with slip: it may end after t_end
+    const bool safe = !maneuver_of(executing, m) || drive(r, m);
     row.budget = r.t - row.t_ready;
     row.stopped = std::max(0.0, row.t_issue - r.t);
     if (row.counted) r.stopped_total += row.stopped;
@@ -263,24 +338,44 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
       r.detail = "time limit " + std::to_string(r.sc.time_limit_s) + " s";
       return false;
     }
-    executing = from_command(row.command);
+    executing = row.command;
   }
 }
 
 bool blind(Run& r, const SequenceStep& s) {
-  Command m;
-  if (s.kind == SequenceStep::Kind::kTurn)
-    m = {1, s.turn_deg * kDeg, 0, 0};
-  else if (s.kind == SequenceStep::Kind::kStraight)
-    m = {2, 0, 0, s.length_m};
-  else
-    m = {2, 0, s.curvature_1pm, s.length_m};
-  if (!drive(r, m)) return false;
+  if (!drive(r, s.maneuver)) return false;
   if (r.t > r.sc.time_limit_s) {
     r.outcome = "timeout";
     return false;
   }
   return true;
+}
+
+// A keep_out, keep_in or set step: the state the next frames carry and the ground enforces.
+void apply(Run& r, const SequenceStep& s, int index) {
+  std::vector<cv::Point2f> poly;
+  msg::Zone zone;
+  for (const auto& [x, y] : s.zone) {
+    poly.emplace_back(static_cast<float>(x), static_cast<float>(y));
+    zone.push_back({x, y});
+  }
+  msg::Goal& g = r.sequence_state;
+  if (s.kind == SequenceStep::Kind::kKeepOut && zone.empty()) {
+    g.keep_out.clear();
+    r.keep_out.clear();
+  } else if (s.kind == SequenceStep::Kind::kKeepOut) {
+    r.overlay.keep_out.push_back(s.zone);
+    g.keep_out.push_back(zone);
+    r.keep_out.emplace_back(
+        "step " + std::to_string(index) + " (line " + std::to_string(s.line) + ")", poly);
+  } else if (s.kind == SequenceStep::Kind::kKeepIn) {
+    if (!s.zone.empty()) r.overlay.keep_in.push_back(s.zone);
+    g.keep_in = zone;
+    r.keep_in = poly;
+  } else if (s.kind == SequenceStep::Kind::kSet) {
+    set_planner(g, s.planner);
+    r.timing = s.timing;
+  }
 }
 
 // Planning time per cycle (bars) against the budget (line), emulated or modelled seconds.
@@ -312,12 +407,21 @@ cv::Mat planning_chart(const Run& r) {
   return img;
 }
 
-void write_pngs(const Run& r) {
-  DriveResult dr;
-  for (const auto& s : r.motion->samples()) dr.rows.push_back({s, {}});
+void write_pngs(Run& r) {
+  for (const auto& [at, code] : r.costmap_cells)
+    r.overlay.cells.push_back({at.first * r.costmap_cell_m, at.second * r.costmap_cell_m,
+                               r.costmap_cell_m, cell_colour(code)});
+  DriveResult dr;  // the whole traverse (the dynamics restart at every stop)
+  for (const auto& t : r.trajectory) {
+    TrajectorySample s;
+    s.t_s = t.t;
+    s.pose = {t.x, t.y, t.h};
+    dr.rows.push_back({s, {}});
+  }
   dr.safety = r.referee->summary();
   if (!dr.rows.empty())
-    save_png(path_image(r.terrain, RoverGeometry{}, dr), r.opt.out_dir + "/path.png.partial.png");
+    save_png(path_image(r.terrain, RoverGeometry{}, dr, &r.overlay),
+             r.opt.out_dir + "/path.png.partial.png");
   save_png(planning_chart(r), r.opt.out_dir + "/planning_time.png.partial.png");
   if (!dr.rows.empty())
     std::filesystem::rename(r.opt.out_dir + "/path.png.partial.png", r.opt.out_dir + "/path.png");
@@ -331,7 +435,8 @@ std::string cycles_csv(const Run& r) {
   o << "cycle,t_capture_s,t_ready_s,t_issue_s,planning_time_s,budget_s,slack_s,stopped_s,counted,"
        "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,"
        "curvature_1pm,"
-       "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s\n";
+       "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s,step,estimate_x_m,"
+       "estimate_y_m,estimate_heading_deg\n";
   static const char* kKinds[] = {"none", "turn", "arc"};
   static const char* kOutcomes[] = {"path_found", "no_feasible_path", "goal_reached"};
   for (const auto& c : r.cycles) {
@@ -343,7 +448,8 @@ std::string cycles_csv(const Run& r) {
       << c.command.turn_rad / kDeg << ',' << c.command.curvature << ',' << c.command.length_m << ','
       << c.at_capture.x << ',' << c.at_capture.y << ',' << c.at_capture.h / kDeg;
     for (double p : c.report.phase_s) o << ',' << p;
-    o << '\n';
+    o << ',' << c.step << ',' << c.estimate.x << ',' << c.estimate.y << ',' << c.estimate.h / kDeg
+      << '\n';
   }
   return o.str();
 }
@@ -400,6 +506,16 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
   j["overthink_rate_time"] = counted ? double(over_time) / counted : 0.0;
   j["stopped_time_s"] = r.stopped_total;
   j["elapsed_s"] = r.t;
+  const Pose2& est = r.estimator->estimate().pose;
+  j["pose_estimate"] = {{"model", r.sc.pose_estimate},
+                        {"final_error_m", std::hypot(est.x_m - r.pose.x, est.y_m - r.pose.y)},
+                        {"max_error_m", r.max_estimate_error},
+                        {"distance_m", r.estimator->estimate().distance_m}};
+  // Where the rover truly ended against the last waypoint: the flight judged "reached" from its
+  // own estimate.
+  j["goal_error_m"] = r.last_goal ? nlohmann::ordered_json(std::hypot(r.last_goal->x_m - r.pose.x,
+                                                                      r.last_goal->y_m - r.pose.y))
+                                  : nlohmann::ordered_json(nullptr);
   j["planning_time_s"] = {
       {"p50", percentile(planning, 0.5)},
       {"p95", percentile(planning, 0.95)},
@@ -433,12 +549,19 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   std::filesystem::create_directories(opt.out_dir);
   Run r(sc, terrain, opt);
   r.pose = {sc.start_x_m, sc.start_y_m, sc.start_heading_deg * kDeg};
+  r.timing = sc.timing;
+  set_planner(r.sequence_state, sc.planner);
   RoverSettler settler;
   MotionParams mp;
   mp.wheel_speed_max_mps = sc.timing.drive_speed_mps;
   mp.turn_rate_max_dps = sc.timing.turn_rate_deg_s;
   RoverMotion motion(settle_on(settler, terrain), mp, SlipParams{}, sc.seed);
   SafetyReferee referee(terrain);
+  PoseEstimator estimator(
+      sc.pose_estimate == "perfect" ? PoseEstimateParams::perfect() : PoseEstimateParams{},
+      sc.seed ^ 0x9e3779b97f4a7c15ull);
+  estimator.reset({r.pose.x, r.pose.y, r.pose.h});
+  r.estimator = &estimator;
   const StereoCamera camera(StereoParams{}, sc.seed);
   std::vector<StereoCamera> panorama;
   for (double pan : {60.0, -60.0, 120.0, -120.0, 180.0}) {
@@ -487,10 +610,17 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
       r.detail = "the flight never joined DDS domain " + std::to_string(opt.domain);
       r.complete = false;
     } else {
-      for (const auto& s : sc.sequence) {
-        const bool ok = s.kind == SequenceStep::Kind::kAutonav
-                            ? autonav(r, s, frames, commands, reports, flight)
-                            : blind(r, s);
+      for (std::size_t i = 0; i < sc.sequence.size(); ++i) {
+        const SequenceStep& s = sc.sequence[i];
+        r.sequence_state.step = static_cast<std::uint32_t>(i + 1);
+        bool ok = true;
+        if (s.kind == SequenceStep::Kind::kAutonav) {
+          r.last_goal = &s;
+          ok = autonav(r, s, frames, commands, reports, flight);
+        } else if (s.kind == SequenceStep::Kind::kDrive)
+          ok = blind(r, s);
+        else
+          apply(r, s, static_cast<int>(i + 1));
         if (!ok) break;
       }
     }

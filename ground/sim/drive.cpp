@@ -118,7 +118,27 @@ json safety_json(const std::vector<SequenceCommand>& steps, const DriveConfig& c
 
 }  // namespace
 
-cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const DriveResult& r) {
+// The overlay's cells blended at 40 % over the shading, then the zone outlines (keep-out magenta,
+// keep-in cyan). `px` maps a world point to an image pixel.
+template <class ToPixel>
+void draw_overlay(cv::Mat& img, const PathOverlay& o, const ToPixel& px) {
+  cv::Mat layer = img.clone();
+  for (const auto& c : o.cells) {
+    const cv::Point a = px(c.x0_m, c.y0_m + c.size_m), b = px(c.x0_m + c.size_m, c.y0_m);
+    cv::rectangle(layer, a, b, c.bgr, cv::FILLED);
+  }
+  cv::addWeighted(layer, 0.4, img, 0.6, 0.0, img);
+  auto outline = [&](const std::vector<std::pair<double, double>>& zone, const cv::Scalar& bgr) {
+    std::vector<cv::Point> pts;
+    for (const auto& [x, y] : zone) pts.push_back(px(x, y));
+    cv::polylines(img, pts, true, bgr, 2, cv::LINE_AA);
+  };
+  for (const auto& z : o.keep_out) outline(z, cv::Scalar(255, 0, 255));
+  for (const auto& z : o.keep_in) outline(z, cv::Scalar(255, 255, 0));
+}
+
+cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const DriveResult& r,
+                   const PathOverlay* overlay) {
   double x0 = r.rows.front().sample.pose.x_m, x1 = x0;
   double y0 = r.rows.front().sample.pose.y_m, y1 = y0;
   for (const DriveRow& row : r.rows) {
@@ -143,6 +163,7 @@ cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const Dri
     return cv::Point(static_cast<int>((col(x) - c0 + 0.5) * scale),
                      static_cast<int>((row(y) - r0 + 0.5) * scale));
   };
+  if (overlay) draw_overlay(img, *overlay, px);
   std::vector<cv::Point> line;
   for (const DriveRow& d : r.rows) line.push_back(px(d.sample.pose.x_m, d.sample.pose.y_m));
   cv::polylines(img, line, false, cv::Scalar(255, 160, 0), 2, cv::LINE_AA);

@@ -4,6 +4,7 @@
 // watching, and the files every such run writes (docs/ground-sim.md, "roverpil drive").
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ground/dynamics/motion.hpp"
@@ -38,7 +39,19 @@ struct DriveResult {
 
 // The driven path on the shaded terrain, start and end marked, violations circled, the rover's
 // footprint where it ended (used by `roverpil drive` and `roverpil run`).
-cv::Mat path_image(const HeightGrid& terrain, const RoverGeometry& geometry, const DriveResult& result);
+// What a closed-loop run draws under the path: the flight's costmap cells as it last saw them and
+// the operator zones (world frame).
+struct PathOverlay {
+  struct Cell {
+    double x0_m, y0_m, size_m;  // south-west corner and side
+    cv::Scalar bgr;
+  };
+  std::vector<Cell> cells;  // blended over the terrain shading
+  std::vector<std::vector<std::pair<double, double>>> keep_out, keep_in;  // outlines
+};
+
+cv::Mat path_image(const HeightGrid& terrain, const RoverGeometry& geometry,
+                   const DriveResult& result, const PathOverlay* overlay = nullptr);
 
 // Executes `steps` from config.start on `terrain`; the referee checks every sample.
 DriveResult run_drive(const HeightGrid& terrain, const std::vector<SequenceCommand>& steps,

@@ -55,24 +55,22 @@ Maneuver arc(const Context& c, const YAML::Node& n) {
                        number(c, length, "arc.length", c.limits.max_length_m));
 }
 
-SequenceCommand command(const Context& c, const YAML::Node& item) {
+bool drive_command(const Context& c, const YAML::Node& item, SequenceCommand& step) {
   if (!item.IsMap() || item.size() != 1)
     c.fail(item, "", "each item must be one command: turn, arc or straight");
   const auto it = item.begin();
   const std::string key = it->first.Scalar();
-  SequenceCommand step;
   step.line = it->first.Mark().line + 1;
-  if (key == "turn") {
+  if (key == "turn")
     step.maneuver = Maneuver::turn(number(c, it->second, "turn", c.limits.max_turn_deg) * kDeg);
-  } else if (key == "straight") {
+  else if (key == "straight")
     step.maneuver = Maneuver::straight(number(c, it->second, "straight", c.limits.max_length_m));
-  } else if (key == "arc") {
+  else if (key == "arc")
     step.maneuver = arc(c, it->second);
-  } else {
-    c.fail(it->first, key, "unknown command (expected turn, arc, straight)");
-  }
+  else
+    return false;
   step.text = step.maneuver.describe();
-  return step;
+  return true;
 }
 
 }  // namespace
@@ -97,9 +95,20 @@ std::vector<SequenceCommand> parse_sequence(const std::string& text, const std::
   if (!root.IsDefined() || root.IsNull()) throw SequenceError(file, 1, "", "no commands");
   if (!root.IsSequence()) c.fail(root, "", "expected a list of commands (- turn: DEG, ...)");
   std::vector<SequenceCommand> steps;
-  for (const YAML::Node& item : root) steps.push_back(command(c, item));
+  for (const YAML::Node& item : root) {
+    SequenceCommand step;
+    if (!drive_command(c, item, step))
+      c.fail(item.begin()->first, item.begin()->first.Scalar(),
+             "unknown command (expected turn, arc, straight)");
+    steps.push_back(step);
+  }
   if (steps.empty()) throw SequenceError(file, 1, "", "no commands");
   return steps;
+}
+
+bool parse_drive_command(const YAML::Node& item, const std::string& file, SequenceCommand& out,
+                         const SequenceLimits& limits) {
+  return drive_command(Context{file, limits}, item, out);
 }
 
 std::vector<SequenceCommand> load_sequence(const std::string& path, const SequenceLimits& limits) {

@@ -10,6 +10,10 @@
 
 #include "ground/dynamics/maneuver.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace rp::ground {
 
 // what() = "FILE:LINE: key 'KEY': problem" (or "FILE:LINE: problem" where no key applies).
@@ -37,6 +41,12 @@ struct SequenceLimits {
   double max_curvature_1pm = 10.0;  // a 0.1 m turn radius; tighter is a turn in place
   double max_length_m = 1000.0;
 };
+
+// One list item `{turn|arc|straight: ...}` into `out`. Returns false, throwing nothing, when the
+// item is a single-key mapping naming another command (scenarios add autonav_to, keep_out, ...);
+// a bad value, or an item that is not a single-key mapping, is a SequenceError.
+bool parse_drive_command(const YAML::Node& item, const std::string& file, SequenceCommand& out,
+                         const SequenceLimits& limits = {});
 
 std::vector<SequenceCommand> parse_sequence(const std::string& yaml_text, const std::string& file,
                                             const SequenceLimits& limits = {});

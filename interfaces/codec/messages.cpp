@@ -62,12 +62,60 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t n) {
   return ~c;
 }
 
+namespace {
+
+void put_zone(codec::Writer& w, const Zone& z) {
+  w.u32(static_cast<std::uint32_t>(z.size()));
+  for (const Vertex& v : z) {
+    w.f64(v.x_m);
+    w.f64(v.y_m);
+  }
+}
+
+void put_goal(codec::Writer& w, const Goal& g) {
+  w.u32(g.step);
+  for (double v : {g.x_m, g.y_m, g.tolerance_m}) w.f64(v);
+  w.u8(g.heuristic);
+  w.u8(g.first_feasible ? 1 : 0);
+  w.i32(g.min_evaluations);
+  w.u32(static_cast<std::uint32_t>(g.keep_out.size()));
+  for (const Zone& z : g.keep_out) put_zone(w, z);
+  put_zone(w, g.keep_in);
+}
+
+// An empty keep-in zone means none; every other zone needs at least a triangle.
+void get_zone(codec::Reader& r, Zone& z, bool may_be_empty) {
+  const std::uint32_t n = r.u32();
+  if (n > kMaxZoneVertices) return r.fail("zone with more than 16 vertices");
+  if (n < 3 && !(n == 0 && may_be_empty)) return r.fail("zone with fewer than 3 vertices");
+  z.resize(n);
+  for (Vertex& v : z) v = {r.f64(), r.f64()};
+}
+
+void get_goal(codec::Reader& r, Goal& g) {
+  g.step = r.u32();
+  for (double* v : {&g.x_m, &g.y_m, &g.tolerance_m}) *v = r.f64();
+  g.heuristic = r.u8();
+  const std::uint8_t first = r.u8();
+  g.first_feasible = first == 1;
+  g.min_evaluations = r.i32();
+  if (g.heuristic > 1 || first > 1 || g.min_evaluations < 0)
+    return r.fail("goal settings out of range");
+  const std::uint32_t zones = r.u32();
+  if (zones > kMaxZones) return r.fail("more than 8 keep-out zones");
+  g.keep_out.resize(zones);
+  for (Zone& z : g.keep_out) get_zone(r, z, false);
+  get_zone(r, g.keep_in, true);
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encode(const SensorFrame& m) {
   codec::Writer w;
   w.u32(m.cycle);
-  for (double v : {m.t_capture_s, m.t_ready_s, m.x_m, m.y_m, m.heading_rad, m.goal_x_m, m.goal_y_m,
-                   m.goal_tolerance_m, m.current_curvature})
+  for (double v : {m.t_capture_s, m.t_ready_s, m.x_m, m.y_m, m.heading_rad, m.current_curvature})
     w.f64(v);
+  put_goal(w, m.goal);
   w.u32(static_cast<std::uint32_t>(m.points.size()));
   for (const Point& p : m.points) {
     w.f32(p.x);
@@ -94,6 +142,10 @@ std::vector<std::uint8_t> encode(const CycleReport& m) {
   for (double v : m.phase_s) w.f64(v);
   for (std::int32_t v : {m.ace_evaluations, m.paths_ranked, m.paths_evaluated, m.paths_feasible})
     w.i32(v);
+  const CostmapSnapshot& c = m.costmap;
+  for (double v : {c.x0_m, c.y0_m, c.cell_m}) w.f64(v);
+  w.u16(c.size);
+  w.raw(c.cells.data(), c.cells.size());
   return frame(Type::kCycleReport, w);
 }
 
@@ -130,9 +182,10 @@ bool parse_header(const std::uint8_t* h, FrameHeader& out, std::string& error) {
 bool decode(const std::uint8_t* body, std::size_t size, SensorFrame& m, std::string& error) {
   return decode_body(body, size, "SensorFrame", error, [&](codec::Reader& r) {
     m.cycle = r.u32();
-    for (double* v : {&m.t_capture_s, &m.t_ready_s, &m.x_m, &m.y_m, &m.heading_rad, &m.goal_x_m,
-                      &m.goal_y_m, &m.goal_tolerance_m, &m.current_curvature})
+    for (double* v :
+         {&m.t_capture_s, &m.t_ready_s, &m.x_m, &m.y_m, &m.heading_rad, &m.current_curvature})
       *v = r.f64();
+    get_goal(r, m.goal);
     const std::uint32_t n = r.u32();
     if (n > r.remaining() / 12) return r.fail("point count exceeds the frame");
     m.points.resize(n);
@@ -159,6 +212,14 @@ bool decode(const std::uint8_t* body, std::size_t size, CycleReport& m, std::str
     for (std::int32_t* v :
          {&m.ace_evaluations, &m.paths_ranked, &m.paths_evaluated, &m.paths_feasible})
       *v = r.i32();
+    CostmapSnapshot& c = m.costmap;
+    for (double* v : {&c.x0_m, &c.y0_m, &c.cell_m}) *v = r.f64();
+    c.size = r.u16();
+    if (c.size > kMaxCostmapSize) return r.fail("costmap larger than 1024 x 1024 cells");
+    const std::size_t n = std::size_t{c.size} * c.size;
+    if (n > r.remaining()) return r.fail("costmap cells exceed the frame");
+    c.cells.resize(n);
+    for (std::uint8_t& cell : c.cells) cell = r.u8();
   });
 }
 

@@ -13,7 +13,7 @@
 
 namespace rp::msg {
 
-constexpr std::uint16_t kVersion = 1;
+constexpr std::uint16_t kVersion = 2;  // 2: the sequence state (Goal) and the costmap snapshot
 constexpr std::uint32_t kMaxPayload = 64u << 20;  // 64 MiB: ~5.6 M points
 
 enum class Type : std::uint8_t {
@@ -27,13 +27,34 @@ struct Point {
   float x, y, z;  // rover level frame [m]
 };
 
+// Operator zones: polygons in the world frame, 3..kMaxZoneVertices vertices each.
+constexpr std::uint32_t kMaxZones = 8;  // keep-out zones in force at once
+constexpr std::uint32_t kMaxZoneVertices = 16;
+struct Vertex {
+  double x_m, y_m;
+};
+using Zone = std::vector<Vertex>;
+
+// The operator's sequence state for the AutoNav segment being driven: its goal, the zones in
+// force and the planner settings that `set` steps chose. It travels inside every SensorFrame, so
+// it can never arrive out of step with the frame it applies to.
+struct Goal {
+  std::uint32_t step = 0;  // 1-based index of the sequence step being executed
+  double x_m = 0, y_m = 0, tolerance_m = 1;
+  std::uint8_t heuristic = 0;  // 0 none, 1 gradient convolution
+  bool first_feasible = false;
+  std::int32_t min_evaluations = 250;  // the stop rule's M (FACTS §1)
+  std::vector<Zone> keep_out;
+  Zone keep_in;  // empty: no keep-in zone
+};
+
 // Ground → flight, once per cycle: the stereo result of the frame captured at t_capture.
 struct SensorFrame {
   std::uint32_t cycle = 0;
   double t_capture_s = 0, t_ready_s = 0;     // ground (simulation) time
   double x_m = 0, y_m = 0, heading_rad = 0;  // pose estimate at capture
-  double goal_x_m = 0, goal_y_m = 0, goal_tolerance_m = 1;
-  double current_curvature = 0;  // steering state [1/m]
+  double current_curvature = 0;              // steering state [1/m]
+  Goal goal;
   std::vector<Point> points;
 };
 
@@ -47,12 +68,27 @@ struct DriveCommand {
   double t_issue_s = 0;
 };
 
+// The flight's costmap as the cycle left it, one code per cell, row-major from the south-west
+// cell: the ground draws it under the driven path (it never sees the flight's memory otherwise).
+constexpr std::uint8_t kCellUnknown = 0;     // not yet imaged
+constexpr std::uint8_t kCellMaxKnown = 253;  // known: 1 + cost [s/m] / kCellCostStep, capped here
+constexpr std::uint8_t kCellLethal = 254;    // extreme tilt or a failed plane fit
+constexpr std::uint8_t kCellKeepOut = 255;   // an operator zone
+constexpr double kCellCostStep = 0.1;        // [s/m] per code step
+constexpr std::uint16_t kMaxCostmapSize = 1024;
+struct CostmapSnapshot {
+  double x0_m = 0, y0_m = 0, cell_m = 1;  // world position of the south-west corner; cell size
+  std::uint16_t size = 0;                 // size x size cells
+  std::vector<std::uint8_t> cells;
+};
+
 // Flight → ground: what the cycle cost.
 struct CycleReport {
   std::uint32_t cycle = 0;
   double t_start_s = 0, t_issue_s = 0;
   double phase_s[4] = {0, 0, 0, 0};  // map, terrain_analysis, ranking, ace
   std::int32_t ace_evaluations = 0, paths_ranked = 0, paths_evaluated = 0, paths_feasible = 0;
+  CostmapSnapshot costmap;
 };
 
 std::uint32_t crc32(const std::uint8_t* data, std::size_t n);

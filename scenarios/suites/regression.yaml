@@ -7,3 +7,4 @@ scenarios:
   - ../benign.yaml
   - ../complex.yaml
   - ../operator_sequence.yaml
+  - ../keep_out_detour.yaml

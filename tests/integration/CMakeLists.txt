@@ -51,6 +51,11 @@ add_test(NAME integration.run_native
 set_tests_properties(integration.run_native PROPERTIES TIMEOUT 300)
 
 # The regression suite, native flight, as CI runs it; JUnit XML written beside.
+add_test(NAME integration.sequence_steps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sequence_cli.sh $<TARGET_FILE:roverpil-cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sequence_steps)
+set_tests_properties(integration.sequence_steps PROPERTIES TIMEOUT 300)
+
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
                  --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regression

@@ -135,8 +135,8 @@ int main(int argc, char** argv) {
       f.x_m = x;
       f.y_m = y;
       f.heading_rad = h;
-      f.goal_x_m = 30.0;
-      f.goal_y_m = 5.0;
+      f.goal.x_m = 30.0;
+      f.goal.y_m = 5.0;
       for (const auto& p : rp::ground::truth_scan(terrain, x, y, h))
         f.points.push_back({p.x, p.y, p.z});
     }

@@ -8,18 +8,23 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 
 # 1. The scenario reaches its goal and meets its expectations (exit 0).
-"$cli" run "$scenario" --flight native --out "$work/a" --quiet --domain 201 >/dev/null || fail "run exited $?"
+"$cli" run "$scenario" --flight native --out "$work/a" --quiet >/dev/null || fail "run exited $?"
 [ "$(field "$work/a/summary.json" outcome)" = reached_goal ] || fail "outcome $(field "$work/a/summary.json" outcome)"
 [ "$(field "$work/a/summary.json" complete)" = True ] || fail "summary not complete"
 head -1 "$work/a/cycles.csv" | grep -q '^cycle,t_capture_s,t_ready_s,t_issue_s,planning_time_s,budget_s' || fail "cycles.csv header"
 
 # 2. Determinism: the same scenario again (another DDS domain) gives byte-identical results.
-"$cli" run "$scenario" --flight native --out "$work/b" --quiet --domain 202 >/dev/null || fail "second run exited $?"
+"$cli" run "$scenario" --flight native --out "$work/b" --quiet >/dev/null || fail "second run exited $?"
 cmp "$work/a/summary.json" "$work/b/summary.json" || fail "summary.json differs between runs"
 cmp "$work/a/cycles.csv" "$work/b/cycles.csv" || fail "cycles.csv differs between runs"
 cmp "$work/a/trajectory.csv" "$work/b/trajectory.csv" || fail "trajectory.csv differs between runs"
 
-# 3. A malformed scenario: exit 2, naming file, line and key.
+# 3. A malformed scenario: exit 2, naming file, line and key. A domain the lease refuses: exit 2.
+set +e
+err=$("$cli" run "$scenario" --out "$work/dom" --quiet --domain 150 2>&1 >/dev/null); rc=$?
+set -e
+[ $rc -eq 2 ] || fail "--domain 150 exited $rc"
+echo "$err" | grep -q "outside 1..100" || fail "--domain message: $err"
 printf 'version: 1\nterrain: flat\nsequence:\n  - autonav_to: {x: 5, y: 0, tolerence: 1}\n' > "$work/bad.yaml"
 set +e
 err=$("$cli" run "$work/bad.yaml" --out "$work/bad" --quiet 2>&1 >/dev/null); rc=$?
@@ -29,10 +34,10 @@ echo "$err" | grep -q "bad.yaml:4: key 'autonav_to.tolerence': unknown key" || f
 [ ! -e "$work/bad/summary.json" ] || fail "a malformed scenario left a summary"
 
 # 4. The flight killed mid-run: flight_unresponsive, exit 3, summary marked incomplete.
-"$cli" run "$scenario" --flight native --out "$work/kill" --quiet --domain 203 >/dev/null 2>&1 &
+"$cli" run "$scenario" --flight native --out "$work/kill" --quiet >/dev/null 2>&1 &
 run=$!
 for _ in $(seq 100); do
-  pid=$(pgrep -f -- "flight --domain 203" || true)
+  pid=$(pgrep -f -- "$work/kill/flight_params.rpcy" || true)
   [ -n "$pid" ] && break
   sleep 0.05
 done

@@ -8,7 +8,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d[sys.argv[2]])" "$1" "$2"; }
 
 # 1. Emulated flight reaches the goal; planning time is emulated time; the emulator's counts are in.
-"$cli" run "$scenario" --flight emulated --out "$work/e1" --quiet --domain 221 --record-frames "$work/frames.rpms" >/dev/null \
+"$cli" run "$scenario" --flight emulated --out "$work/e1" --quiet --record-frames "$work/frames.rpms" >/dev/null \
   || fail "emulated run exited $?"
 [ "$(field "$work/e1/summary.json" outcome)" = reached_goal ] || fail "outcome $(field "$work/e1/summary.json" outcome)"
 python3 - "$work/e1/summary.json" <<'PY' || fail "summary: emulated clock or emulator counts missing"
@@ -22,7 +22,7 @@ PY
 [ -s "$work/e1/performance.json" ] || fail "no performance.json"
 
 # 2. Determinism: a second emulated run is byte-identical (emulated time does not depend on the host).
-"$cli" run "$scenario" --flight emulated --out "$work/e2" --quiet --domain 222 >/dev/null || fail "second emulated run exited $?"
+"$cli" run "$scenario" --flight emulated --out "$work/e2" --quiet >/dev/null || fail "second emulated run exited $?"
 cmp "$work/e1/summary.json" "$work/e2/summary.json" || fail "summary.json differs between emulated runs"
 cmp "$work/e1/cycles.csv" "$work/e2/cycles.csv" || fail "cycles.csv differs between emulated runs"
 

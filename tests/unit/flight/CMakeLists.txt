@@ -1,7 +1,8 @@
 # Flight unit tests. The portable ones are built for the host and for the PowerPC 750; in CI the
 # PowerPC build runs under qemu-ppc -cpu 750, so an endianness or alignment bug fails here.
 add_executable(flight_unit_tests
-  test_heightmap.cpp test_ace.cpp test_paths.cpp test_cost_to_go.cpp test_planner.cpp)
+  test_heightmap.cpp test_ace.cpp test_paths.cpp test_cost_to_go.cpp test_planner.cpp
+  test_zones.cpp)
 target_include_directories(flight_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flight_unit_tests PRIVATE rp_flight_app GTest::gtest_main)
 

@@ -23,7 +23,13 @@ TEST(Messages, SensorFrameRoundTripsBitExactly) {
   m.t_ready_s = 133.25;
   m.x_m = -1.5;
   m.heading_rad = 0.1;
-  m.goal_x_m = 80;
+  m.goal.x_m = 80;
+  m.goal.step = 3;
+  m.goal.heuristic = 1;
+  m.goal.first_feasible = true;
+  m.goal.min_evaluations = 40;
+  m.goal.keep_out = {{{1, 2}, {3, 2}, {3, 4.5}}, {{-1, -1}, {-2, -1}, {-2, -3}, {-1, -3}}};
+  m.goal.keep_in = {{-50, -50}, {50, -50}, {0, 60}};
   m.points = {{1.0f, -2.0f, 0.03125f}, {5.5f, 0.0f, -1e-30f}};
   const auto f = encode(m);
   EXPECT_EQ(std::string(f.begin(), f.begin() + 4), "RPMS");
@@ -33,6 +39,15 @@ TEST(Messages, SensorFrameRoundTripsBitExactly) {
   EXPECT_EQ(back.cycle, 7u);
   EXPECT_EQ(back.t_ready_s, 133.25);
   EXPECT_EQ(back.heading_rad, 0.1);
+  EXPECT_EQ(back.goal.step, 3u);
+  EXPECT_EQ(back.goal.x_m, 80);
+  EXPECT_EQ(back.goal.heuristic, 1);
+  EXPECT_TRUE(back.goal.first_feasible);
+  EXPECT_EQ(back.goal.min_evaluations, 40);
+  ASSERT_EQ(back.goal.keep_out.size(), 2u);
+  EXPECT_EQ(back.goal.keep_out[1][2].y_m, -3);
+  ASSERT_EQ(back.goal.keep_in.size(), 3u);
+  EXPECT_EQ(back.goal.keep_in[2].y_m, 60);
   ASSERT_EQ(back.points.size(), 2u);
   EXPECT_EQ(back.points[1].z, -1e-30f);
   EXPECT_EQ(encode(back), f);
@@ -44,8 +59,8 @@ TEST(Messages, BigEndianOnTheWire) {
   const auto f = encode(d);
   EXPECT_EQ(f[kHeaderSize + 0], 1);
   EXPECT_EQ(f[kHeaderSize + 3], 4);
-  EXPECT_EQ(f[4], 0);  // version 1, high byte first
-  EXPECT_EQ(f[5], 1);
+  EXPECT_EQ(f[4], 0);  // version 2, high byte first
+  EXPECT_EQ(f[5], 2);
 }
 
 TEST(Messages, CommandAndReportRoundTrip) {
@@ -59,10 +74,50 @@ TEST(Messages, CommandAndReportRoundTrip) {
   r.cycle = 3;
   r.phase_s[3] = 2.5;
   r.ace_evaluations = 275;
+  r.costmap.x0_m = -32;
+  r.costmap.cell_m = 1;
+  r.costmap.size = 3;
+  r.costmap.cells = {0, 1, 2, 3, 253, 254, 255, 7, 8};
   CycleReport r2;
   ASSERT_TRUE(roundtrip(encode(r), r2, err)) << err;
   EXPECT_EQ(r2.phase_s[3], 2.5);
   EXPECT_EQ(r2.ace_evaluations, 275);
+  EXPECT_EQ(r2.costmap.x0_m, -32);
+  EXPECT_EQ(r2.costmap.size, 3);
+  EXPECT_EQ(r2.costmap.cells, r.costmap.cells);
+  r.costmap.size = 4;  // 16 cells announced, 9 sent
+  EXPECT_FALSE(roundtrip(encode(r), r2, err));
+  EXPECT_NE(err.find("costmap cells exceed the frame"), std::string::npos) << err;
+}
+
+// Re-frames a SensorFrame whose payload was edited, with a valid CRC, so the layout checks run.
+std::vector<std::uint8_t> reframed(std::vector<std::uint8_t> f) {
+  const std::size_t n = f.size() - kHeaderSize - 4;
+  const std::uint32_t c = crc32(f.data() + kHeaderSize, n);
+  for (int i = 0; i < 4; ++i) f[kHeaderSize + n + i] = static_cast<std::uint8_t>(c >> (24 - 8 * i));
+  return f;
+}
+
+TEST(Messages, ZonesOutsideTheProtocolLimitsAreRejected) {
+  std::string err;
+  SensorFrame out;
+  SensorFrame m;
+  m.goal.keep_out.assign(9, {{0, 0}, {1, 0}, {0, 1}});
+  EXPECT_FALSE(roundtrip(encode(m), out, err));
+  EXPECT_NE(err.find("more than 8 keep-out zones"), std::string::npos) << err;
+  m.goal.keep_out = {{{0, 0}, {1, 0}}};
+  EXPECT_FALSE(roundtrip(encode(m), out, err));
+  EXPECT_NE(err.find("fewer than 3 vertices"), std::string::npos) << err;
+  m.goal.keep_out.clear();
+  m.goal.keep_in.assign(17, {0, 0});
+  EXPECT_FALSE(roundtrip(encode(m), out, err));
+  EXPECT_NE(err.find("more than 16 vertices"), std::string::npos) << err;
+  m.goal.keep_in.clear();
+  auto f = encode(m);
+  // cycle u32 + 6 f64 + step u32 + 3 f64: the heuristic byte.
+  f[kHeaderSize + 4 + 48 + 4 + 24] = 7;
+  EXPECT_FALSE(roundtrip(reframed(f), out, err));
+  EXPECT_NE(err.find("goal settings out of range"), std::string::npos) << err;
 }
 
 TEST(Messages, CorruptedFramesAreRejectedWithAReason) {
