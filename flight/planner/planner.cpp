@@ -87,21 +87,43 @@ bool Planner::evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats
 
 // Walks the path's segments, evaluating each (shared prefixes once: their results are memoised
 // per tree node), and stops at the first infeasible pose.
-bool Planner::evaluate_path(const PathId& id, const Pose2& start, double* ace_cost,
-                            CycleStats& stats) {
+namespace {
+
+// Poses of a segment up to and including the first one inside the goal circle (all n if none):
+// the rover stops at the goal, so ACE need not judge ground beyond it — ground the cameras have
+// often not seen, which made every path through the goal look unsafe and the rover orbit it.
+int poses_to_goal(const Pose2* poses, int n, const Goal& goal, bool* reached) {
+  const double r2 = goal.tolerance_m * goal.tolerance_m;
+  for (int i = 0; i < n; ++i) {
+    const double dx = poses[i].x - goal.x, dy = poses[i].y - goal.y;
+    if (dx * dx + dy * dy <= r2) {
+      *reached = true;
+      return i + 1;
+    }
+  }
+  *reached = false;
+  return n;
+}
+
+}  // namespace
+
+bool Planner::evaluate_path(const PathId& id, const Pose2& start, const Goal& goal,
+                            double* ace_cost, CycleStats& stats) {
   const int A = tree_.arcs();
   Pose2 poses[kMaxArcSteps > 64 ? kMaxArcSteps : 64];
-  double total = 0.0;
-  int n = tree_.turn_ace_poses(id.turn, start, poses);
+  bool reached = false;
+  int n = poses_to_goal(poses, tree_.turn_ace_poses(id.turn, start, poses), goal, &reached);
   if (!evaluate_segment(memo_turn_[id.turn], poses, n, stats)) return false;
-  total += memo_turn_[id.turn].cost;
+  double total = memo_turn_[id.turn].cost;
   Pose2 at = tree_.turn_end(id.turn, start);
   const int id1 = id.turn * A + id.arc[0];
   Memo* memos[3] = {&memo_arc1_[id1], &memo_arc2_[id1 * A + id.arc[1]], nullptr};
   if (tree_.depth() == 3) memos[2] = &memo_arc3_[id1 * A + id.arc[2]];
-  for (int level = 0; level < tree_.depth(); ++level) {
+  // A segment's truncation depends only on its poses and the cycle's goal, so the memo of a
+  // shared prefix stays valid for every path through it.
+  for (int level = 0; level < tree_.depth() && !reached; ++level) {
     const int a = id.arc[level];
-    n = tree_.arc_poses(a, at, 0, poses);
+    n = poses_to_goal(poses, tree_.arc_poses(a, at, 0, poses), goal, &reached);
     if (!evaluate_segment(*memos[level], poses, n, stats)) return false;
     total += memos[level]->cost;
     at = tree_.arc_end(a, at);
@@ -183,7 +205,7 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
     const PathId id = ranking_.path(rp.index);
     double ace_cost = 0.0;
     ++st.paths_evaluated;
-    if (evaluate_path(id, start, &ace_cost, st)) {
+    if (evaluate_path(id, start, in.goal, &ace_cost, st)) {
       ++st.paths_feasible;
       if (rp.cost + ace_cost < best) {
         best = rp.cost + ace_cost;

@@ -138,7 +138,9 @@ class Planner {
     double cost = 0;
   };
   bool evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats& stats);
-  bool evaluate_path(const PathId& id, const Pose2& start, double* ace_cost, CycleStats& stats);
+  // ACE along the path up to the goal circle; false at the first unsafe pose.
+  bool evaluate_path(const PathId& id, const Pose2& start, const Goal& goal, double* ace_cost,
+                     CycleStats& stats);
   Maneuver first_maneuver(const PathId& id, const Pose2& start, const Goal& goal) const;
   void reset_memo();
 

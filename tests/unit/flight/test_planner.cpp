@@ -154,6 +154,31 @@ TEST(Planner, NearGoalIsRankedByReachingItNotByWherePathsEnd) {
   EXPECT_LE(closest, 1.0);
 }
 
+TEST(Planner, AceStopsAtTheGoalCircle) {
+  // Flat ground mapped only to x = 3 m; the goal at 2.5 m. Every 6 m path runs off the map, but
+  // the rover stops at the goal circle (x >= 1.5 m on the straight path): ACE judges the poses up
+  // to there, so the straight path is feasible and chosen.
+  PlannerParams p;
+  ParamError err;
+  ASSERT_TRUE(validate(p, err)) << err.message;
+  std::vector<Point3f> pts;
+  for (const Point3f& q : test::cloud([](double, double) { return 0.0; }, 7.9))
+    if (q.x > -2.5f && q.x < 3.0f && std::fabs(q.y) < 2.5f) pts.push_back(q);
+  Planner planner(p);
+  CycleInput in;
+  in.points = pts.data();
+  in.point_count = static_cast<int>(pts.size());
+  in.goal = {2.5, 0.0, 1.0};
+  NullClock clock;
+  const CycleResult r = planner.plan(in, clock);
+  ASSERT_EQ(r.outcome, CycleOutcome::kPathFound);
+  EXPECT_EQ(r.maneuver.kind, Maneuver::Kind::kArc);
+  EXPECT_EQ(r.maneuver.curvature, 0.0);
+  // Far goals on the same map find nothing: their paths must be safe to their end.
+  in.goal = {20.0, 0.0, 1.0};
+  EXPECT_EQ(planner.plan(in, clock).outcome, CycleOutcome::kNoFeasiblePath);
+}
+
 TEST(Planner, GoalWithinToleranceIsReached) {
   const CycleResult r = plan_on([](double, double) { return 0.0; }, PlannerParams{}, 0.5, 0);
   EXPECT_EQ(r.outcome, CycleOutcome::kGoalReached);
