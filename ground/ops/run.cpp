@@ -129,6 +129,8 @@ struct Run {
   std::string detail;
   bool complete = true;
   std::chrono::steady_clock::time_point last_progress{};
+  // Host time enters only the progress line (never a result): the whole run's real-time factor.
+  const std::chrono::steady_clock::time_point host_start = std::chrono::steady_clock::now();
   // The ground's models: KINSOL settling, CVODE motion with slip, the safety referee, NavCam
   // stereo.
   RoverSettler* settler = nullptr;
@@ -234,8 +236,11 @@ void progress(Run& r, double goal_x, double goal_y, double planning) {
   const auto now = std::chrono::steady_clock::now();
   if (now - r.last_progress < std::chrono::seconds(1)) return;
   r.last_progress = now;
-  std::fprintf(stderr, "cycle %zu  t %.0f s  %.1f m to goal  planning %.2f s\n", r.cycles.size(),
-               r.t, std::hypot(goal_x - r.pose.x, goal_y - r.pose.y), planning);
+  const double host_s = std::chrono::duration<double>(now - r.host_start).count();
+  std::fprintf(stderr,
+               "cycle %zu  t %.0f s  %.1f m to goal  planning %.2f s  real-time factor %.1f\n",
+               r.cycles.size(), r.t, std::hypot(goal_x - r.pose.x, goal_y - r.pose.y), planning,
+               host_s > 0 ? r.t / host_s : 0.0);
 }
 
 // Waits (host-time watchdog) for the command and the report of row.cycle; "" when both came, in
