@@ -268,6 +268,8 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
              link::Reader& reports, FlightProcess& flight) {
   msg::DriveCommand executing;  // none: the rover stands at the start of a segment
   bool first = true;
+  const double leg_start = r.path_length;
+  r.overlay.waypoints.push_back({goal.x_m, goal.y_m, goal.tolerance_m});
   for (;;) {
     CycleRow row{};
     row.cycle = static_cast<std::uint32_t>(r.cycles.size() + 1);
@@ -341,6 +343,13 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     if (r.t > r.sc.time_limit_s) {
       r.outcome = "timeout";
       r.detail = "time limit " + std::to_string(r.sc.time_limit_s) + " s";
+      return false;
+    }
+    if (goal.max_distance_m >= 0 && r.path_length - leg_start > goal.max_distance_m) {
+      r.outcome = "distance_limit";
+      r.detail = "step " + std::to_string(row.step) + " (line " + std::to_string(goal.line) +
+                 ") drove " + std::to_string(r.path_length - leg_start) + " m of its " +
+                 std::to_string(goal.max_distance_m) + " m without reaching the goal";
       return false;
     }
     executing = row.command;

@@ -175,6 +175,10 @@ class StepParser {
           {"tolerance",
            [&](const YAML::Node& x) {
              s.tolerance_m = number(c_, x, "autonav_to.tolerance", 0.1, 100);
+           }},
+          {"max_distance_m",
+           [&](const YAML::Node& x) {
+             s.max_distance_m = number(c_, x, "autonav_to.max_distance_m", 0.1, 1e5);
            }}},
          {"x", "y"});
   }
@@ -283,9 +287,10 @@ Scenario load_scenario(const std::string& path) {
            walk(c, n, "expect",
                 {{"outcome",
                   [&](const YAML::Node& v) {
-                    s.expect.outcome = text(c, v, "expect.outcome",
-                                            {"reached_goal", "no_feasible_path", "timeout",
-                                             "safety_violation", "flight_unresponsive"});
+                    s.expect.outcome =
+                        text(c, v, "expect.outcome",
+                             {"reached_goal", "no_feasible_path", "timeout", "distance_limit",
+                              "safety_violation", "flight_unresponsive"});
                   }},
                  {"max_planning_p95_s",
                   [&](const YAML::Node& v) {

@@ -45,6 +45,7 @@ struct SequenceStep {
   enum class Kind { kAutonav, kDrive, kKeepOut, kKeepIn, kSet };
   Kind kind = Kind::kAutonav;
   double x_m = 0, y_m = 0, tolerance_m = 1.0;  // autonav_to
+  double max_distance_m = -1;                  // autonav_to: drive budget of the leg; < 0 = none
   Maneuver maneuver;                           // kDrive: turn, arc or straight, driven blind
   ZonePolygon zone;  // kKeepOut adds it, kKeepIn replaces the keep-in zone; empty = `none` (clear)
   // kSet: the settings in force after this step (earlier steps and this one applied).

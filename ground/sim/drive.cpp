@@ -119,7 +119,8 @@ json safety_json(const std::vector<SequenceCommand>& steps, const DriveConfig& c
 }  // namespace
 
 // The overlay's cells blended at 40 % over the shading, then the zone outlines (keep-out magenta,
-// keep-in cyan). `px` maps a world point to an image pixel.
+// keep-in cyan) and the waypoints' tolerance circles (white). `px` maps a world point to an image
+// pixel.
 template <class ToPixel>
 void draw_overlay(cv::Mat& img, const PathOverlay& o, const ToPixel& px) {
   cv::Mat layer = img.clone();
@@ -135,6 +136,12 @@ void draw_overlay(cv::Mat& img, const PathOverlay& o, const ToPixel& px) {
   };
   for (const auto& z : o.keep_out) outline(z, cv::Scalar(255, 0, 255));
   for (const auto& z : o.keep_in) outline(z, cv::Scalar(255, 255, 0));
+  for (const auto& w : o.waypoints) {
+    const cv::Point c = px(w.x_m, w.y_m);
+    const int radius = std::max(2, px(w.x_m + w.tolerance_m, w.y_m).x - c.x);
+    cv::circle(img, c, radius, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+    cv::drawMarker(img, c, cv::Scalar(255, 255, 255), cv::MARKER_CROSS, 10, 2);
+  }
 }
 
 cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const DriveResult& r,

@@ -48,6 +48,10 @@ struct PathOverlay {
   };
   std::vector<Cell> cells;  // blended over the terrain shading
   std::vector<std::vector<std::pair<double, double>>> keep_out, keep_in;  // outlines
+  struct Waypoint {
+    double x_m, y_m, tolerance_m;
+  };
+  std::vector<Waypoint> waypoints;  // AutoNav goals: their tolerance circles
 };
 
 cv::Mat path_image(const HeightGrid& terrain, const RoverGeometry& geometry,

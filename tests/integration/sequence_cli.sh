@@ -98,4 +98,19 @@ assert json.load(open(d + "/summary.json"))["pose_estimate"]["max_error_m"] == 0
 for r in csv.DictReader(open(d + "/cycles.csv")):
     assert (r["x_m"], r["y_m"]) == (r["estimate_x_m"], r["estimate_y_m"]), r["cycle"]
 PY
-echo "sequence_cli: 5 checks passed"
+# 6. A leg's distance budget: a 10 m leg allowed 3 m ends as distance_limit after about 3 m.
+cat > "$work/budget.yaml" <<'YAML'
+version: 1
+terrain: flat
+sequence:
+  - autonav_to: {x: 10, y: 0, max_distance_m: 3}
+YAML
+"$cli" run "$work/budget.yaml" --out "$work/budget" --quiet >/dev/null || fail "budget run exited $?"
+[ "$(field "$work/budget/summary.json" outcome)" = distance_limit ] || fail "budget: outcome"
+python3 - "$work/budget/summary.json" <<'PY' || fail "budget: distance"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert 3 < s["path_length_m"] <= 4, s["path_length_m"]
+assert "step 1 (line 4)" in s["detail"], s["detail"]
+PY
+echo "sequence_cli: 6 checks passed"
