@@ -2,30 +2,22 @@
 // Runs a list of scenarios in parallel (each a `roverpil run` process pair on its own DDS
 // domain), checks each against its `expect:` bounds, prints a table, writes JUnit XML, and exits
 // 1 if any scenario regressed, 3 if any could not run, 2 on a malformed suite.
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "tools/args.hpp"
 #include "tools/command.hpp"
+#include "tools/run_pool.hpp"
 
 namespace {
 
-struct Entry {
-  std::string scenario, name, out;
-  int exit_code = -1;
-  nlohmann::json summary;
-};
+using Entry = rp::tools::PoolRun;
 
 std::vector<std::string> load_suite(const std::string& path, std::string* name,
                                     std::string* flight) {
@@ -65,24 +57,6 @@ std::vector<std::string> load_suite(const std::string& path, std::string* name,
   }
   if (list.empty()) throw rp::tools::UsageError{path + ": key 'scenarios': required, non-empty"};
   return list;
-}
-
-// Each run leases its own DDS domain (tools/domain_lease.hpp).
-pid_t start(const Entry& e, const std::string& flight) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string exe = rp::tools::self_executable();
-    std::vector<std::string> args = {exe, "run", e.scenario, "--out", e.out, "--quiet"};
-    if (!flight.empty()) args.insert(args.end(), {"--flight", flight});
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, 1);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
 }
 
 std::string xml_escape(const std::string& s) {
@@ -157,22 +131,7 @@ int cmd_suite(int argc, char** argv) {
       e.out = out + "/" + e.name;
       all.push_back(e);
     }
-    std::map<pid_t, std::size_t> running;
-    std::size_t next = 0;
-    while (next < all.size() || !running.empty()) {
-      while (next < all.size() && static_cast<int>(running.size()) < jobs) {
-        running[start(all[next], flight)] = next;
-        ++next;
-      }
-      int status = 0;
-      const pid_t done = wait(&status);
-      if (done < 0) break;
-      Entry& e = all[running[done]];
-      running.erase(done);
-      e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 3;
-      std::ifstream f(e.out + "/summary.json");
-      e.summary = nlohmann::json::parse(f, nullptr, false);
-    }
+    rp::tools::run_all(all, flight, jobs);
     std::printf("%-22s %-10s %-20s %7s %9s %9s %9s\n", "scenario", "verdict", "outcome", "cycles",
                 "ACE mean", "plan p95", "overthink");
     int worst = rp::tools::kOk;

@@ -56,6 +56,11 @@ add_test(NAME integration.sequence_steps
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sequence_steps)
 set_tests_properties(integration.sequence_steps PROPERTIES TIMEOUT 300)
 
+add_test(NAME integration.campaign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli.sh $<TARGET_FILE:roverpil-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign)
+set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
+
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
                  --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regression

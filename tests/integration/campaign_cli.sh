@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# roverpil campaign end to end (native flight): the trials, the aggregates, determinism, bad input.
+#   campaign_cli.sh CLI WORKDIR
+set -euo pipefail
+cli=$1 work=$2
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+cat > "$work/mini.yaml" <<'YAML'
+version: 1
+name: mini
+trials: 1
+goal_m: 6
+seed: 3
+terrain_classes:
+  benign: {cfa: [0.02, 0.05], slope_deg: [0, 5]}
+  complex: {cfa: [0.10, 0.12], slope_deg: [10, 15]}
+variants:
+  baseline: {heuristic: none}
+  gradient: {heuristic: gradient}
+YAML
+
+# 1. One run per class, trial and variant; the variants of a trial share its terrain; the
+#    aggregates are those of the rows.
+"$cli" campaign "$work/mini.yaml" --out "$work/a" >/dev/null 2>&1 || fail "campaign exited $?"
+python3 - "$work/a" <<'PY' || fail "campaign results"
+import csv, json, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + "/trials.csv")))
+assert len(rows) == 4, len(rows)
+by = {}
+for r in rows:
+    by.setdefault((r["class"], r["trial"]), set()).add(r["terrain"])
+    assert r["exit_code"] in ("0", "1"), r
+assert all(len(t) == 1 for t in by.values()), "variants of a trial on different terrains"
+assert len({next(iter(t)) for t in by.values()}) == 2, "classes share a terrain"
+j = json.load(open(d + "/campaign.json"))["results"]
+for r in ("benign", "complex"):
+    for v in ("baseline", "gradient"):
+        mine = [x for x in rows if x["class"] == r and x["variant"] == v]
+        ok = sum(x["outcome"] == "reached_goal" for x in mine) / len(mine)
+        assert abs(j[r][v]["success_rate"] - ok) < 1e-12, (r, v, j[r][v], ok)
+        cyc = sum(int(x["cycles"]) for x in mine)
+        assert j[r][v]["cycles"] == cyc
+PY
+
+# 2. Determinism: the campaign again gives byte-identical results.
+"$cli" campaign "$work/mini.yaml" --out "$work/b" >/dev/null 2>&1 || fail "second campaign exited $?"
+cmp "$work/a/campaign.json" "$work/b/campaign.json" || fail "campaign.json differs"
+cmp "$work/a/trials.csv" "$work/b/trials.csv" || fail "trials.csv differs"
+
+# 3. A malformed campaign: exit 2, naming file, line and key; nothing written.
+sed 's/^goal_m: 6/goal_m: 6\ngaol: 3/' "$work/mini.yaml" > "$work/bad.yaml"
+set +e
+err=$("$cli" campaign "$work/bad.yaml" --out "$work/bad" 2>&1 >/dev/null); rc=$?
+set -e
+[ $rc -eq 2 ] || fail "malformed campaign exited $rc"
+echo "$err" | grep -q "bad.yaml:5: key 'gaol': unknown key" || fail "message: $err"
+[ ! -e "$work/bad/campaign.json" ] || fail "a malformed campaign left results"
+echo "campaign_cli: 3 checks passed"

@@ -1,0 +1,20 @@
+#pragma once
+// Many scenario runs at once: each scenario file becomes its own `roverpil run` process pair
+// (ground + flight, on a DDS domain it leases itself), `jobs` at a time. Used by `suite` and
+// `campaign`.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace rp::tools {
+
+struct PoolRun {
+  std::string scenario, name, out;  // scenario file, row name, output folder
+  int exit_code = -1;               // the run's exit code (3 when it died on a signal)
+  nlohmann::json summary;           // its summary.json (discarded value when there is none)
+};
+
+// Runs every entry; `flight` ("" = each scenario's own) overrides the flight mode.
+void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs);
+
+}  // namespace rp::tools
