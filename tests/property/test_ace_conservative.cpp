@@ -48,7 +48,16 @@ rp::flight::Heightmap max_resampled(const rp::ground::HeightGrid& truth, double 
 struct Tally {
   int poses = 0, ace_safe = 0, truth_unsafe = 0, false_negative = 0, false_positive = 0,
       no_settle = 0;
+  std::map<std::string, int> false_positive_by_check;  // which ACE check rejected a safe pose
 };
+
+// "wheel_drop 812, bogie 40, ...": where ACE's conservatism goes (docs/validation.md).
+std::string breakdown(const std::map<std::string, int>& by) {
+  std::string out;
+  for (const auto& [check, n] : by)
+    out += (out.empty() ? "" : ", ") + check + " " + std::to_string(n);
+  return out;
+}
 
 // The referee's verdict with the flight's limits (FACTS §2.6).
 std::string truth_violation(const rp::ground::SettledState& s, const rp::flight::AceParams& p) {
@@ -112,15 +121,19 @@ TEST(AceConservative, NoFalseNegativesAgainstTheSettledRover) {
                       << a.clearance_min_m << ", wheel drop " << a.wheel_drop_max_m
                       << "), rover: " << why;
       }
-      if (!a.feasible() && why.empty()) ++t.false_positive;
+      if (!a.feasible() && why.empty()) {
+        ++t.false_positive;
+        ++t.false_positive_by_check[rp::flight::to_string(a.verdict)];
+      }
     }
   }
   const int truth_safe = t.poses - t.truth_unsafe;
   std::printf(
       "ACE vs settled rover: %d poses, %d unsafe by the referee (%d without a settled state), "
-      "%d false negatives, %d false positives (%.1f %% of the %d safe poses)\n",
+      "%d false negatives, %d false positives (%.1f %% of the %d safe poses: %s)\n",
       t.poses, t.truth_unsafe, t.no_settle, t.false_negative, t.false_positive,
-      truth_safe ? 100.0 * t.false_positive / truth_safe : 0.0, truth_safe);
+      truth_safe ? 100.0 * t.false_positive / truth_safe : 0.0, truth_safe,
+      breakdown(t.false_positive_by_check).c_str());
   EXPECT_GE(t.poses, 2000);
   EXPECT_EQ(t.false_negative, 0);
   EXPECT_GT(t.truth_unsafe, 0)
