@@ -8,6 +8,7 @@
 // Exit 0 when every run ran, 3 if any could not, 2 on a malformed campaign.
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -88,7 +89,17 @@ void each_key(const std::string& file, const YAML::Node& map, const std::string&
   }
 }
 
+// Class and variant names become file names: letters, digits, '_' and '-' only.
+void check_name(const std::string& file, const YAML::Node& at, const std::string& where,
+                const std::string& name) {
+  bool ok = !name.empty();
+  for (char ch : name)
+    ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
+  if (!ok) fail(file, at, where + "." + name, "names may hold only letters, digits, '_' and '-'");
+}
+
 TerrainClass terrain_class(const std::string& file, const std::string& name, const YAML::Node& n) {
+  check_name(file, n, "terrain_classes", name);
   TerrainClass c;
   c.name = name;
   bool cfa = false, slope = false;
@@ -102,6 +113,7 @@ TerrainClass terrain_class(const std::string& file, const std::string& name, con
 }
 
 Variant variant(const std::string& file, const std::string& name, const YAML::Node& n) {
+  check_name(file, n, "variants", name);
   Variant v;
   v.name = name;
   const std::string at = "variants." + name;
@@ -322,13 +334,13 @@ int cmd_campaign(int argc, char** argv) {
     j["flight"] = c.flight;
     j["seed"] = c.seed;
     j["goal_m"] = c.goal_m;
-    std::printf("%-10s %-10s %6s %14s %12s %14s %15s %9s\n", "class", "variant", "trials",
+    std::printf("%-10s %-16s %6s %14s %12s %14s %15s %9s\n", "class", "variant", "trials",
                 "success", "inefficiency", "overthink ACE", "overthink time", "ACE mean");
     for (const TerrainClass& tc : c.classes)
       for (const Variant& v : c.variants) {
         const auto agg = aggregate(tally[{tc.name, v.name}]);
         j["results"][tc.name][v.name] = agg;
-        std::printf("%-10s %-10s %6d %7.1f%% ±%4.1f %11.1f%% %13.1f%% %14.1f%% %9.0f\n",
+        std::printf("%-10s %-16s %6d %7.1f%% ±%4.1f %11.1f%% %13.1f%% %14.1f%% %9.0f\n",
                     tc.name.c_str(), v.name.c_str(), agg["trials"].get<int>(),
                     100 * agg["success_rate"].get<double>(),
                     100 * agg["success_moe95"].get<double>(),
