@@ -105,8 +105,13 @@ TerrainClass terrain_class(const std::string& file, const std::string& name, con
   bool cfa = false, slope = false;
   const std::string at = "terrain_classes." + name;
   each_key(file, n, at, {"cfa", "slope_deg"}, [&](const std::string& k, const YAML::Node& v) {
-    if (k == "cfa") c.cfa = range(file, v, at + ".cfa", 0, 0.3), cfa = true;
-    if (k == "slope_deg") c.slope_deg = range(file, v, at + ".slope_deg", 0, 30), slope = true;
+    if (k == "cfa") {
+      c.cfa = range(file, v, at + ".cfa", 0, 0.3);
+      cfa = true;
+    } else {
+      c.slope_deg = range(file, v, at + ".slope_deg", 0, 30);
+      slope = true;
+    }
   });
   if (!cfa || !slope) fail(file, n, at, "needs cfa and slope_deg");
   return c;
