@@ -113,8 +113,12 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error) {
     cmd.turn_rad = r.maneuver.turn_rad;
     cmd.curvature = r.maneuver.curvature;
     cmd.length_m = r.maneuver.length_m;
-    cmd.t_issue_s = port.issue_time(frame, r);
+    // The costmap snapshot is built before the issue time is read: under the emulator the
+    // command leaves after it, so its cost counts as planning time (about 1 ms emulated: the
+    // demo's planning p50 went from 0.9569 to 0.9579 s).
     msg::CycleReport rep;
+    snapshot(planner.costmap(), rep.costmap);
+    cmd.t_issue_s = port.issue_time(frame, r);
     rep.cycle = frame.cycle;
     rep.t_start_s = t_start;
     rep.t_issue_s = cmd.t_issue_s;
@@ -123,7 +127,6 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error) {
     rep.paths_ranked = r.stats.ranking.paths_ranked;
     rep.paths_evaluated = r.stats.paths_evaluated;
     rep.paths_feasible = r.stats.paths_feasible;
-    snapshot(planner.costmap(), rep.costmap);
     if (!port.send(cmd, rep, error)) return 3;
   }
 }
