@@ -137,6 +137,8 @@ class StepParser {
   StepParser(const Ctx& c, const Scenario& s) : c_(c), planner_(s.planner), timing_(s.timing) {}
 
   SequenceStep parse(const YAML::Node& n) {
+    if (!n.IsMap() || n.size() != 1)
+      c_.fail(n, "sequence", "each step is a mapping with one command");
     SequenceStep s;
     SequenceCommand drive;
     try {

@@ -111,6 +111,8 @@ TEST(Scenario, ZoneAndSetMistakesNameLineAndKey) {
   EXPECT_EQ(error_of(head + "  - set: {planner: {min_evaluations: -1}}\n").substr(0, 39),
             ":4: key 'set.planner.min_evaluations': ");
   EXPECT_EQ(error_of(head + "  - set: {colour: red}\n"), ":4: key 'set.colour': unknown key");
+  EXPECT_EQ(error_of(head + "  - {turn: 5, straight: 1}\n"),
+            ":4: key 'sequence': each step is a mapping with one command");
 }
 
 TEST(Scenario, MistakesNameLineAndKey) {
