@@ -16,11 +16,11 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ground/ops/strict_yaml.hpp"
 #include "tools/args.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
@@ -53,133 +53,112 @@ struct Campaign {
   std::vector<Variant> variants;
 };
 
-// "FILE:LINE: key 'K': what", as scenario errors read.
-[[noreturn]] void fail(const std::string& file, const YAML::Node& at, const std::string& key,
-                       const std::string& what) {
-  throw UsageError{file + ":" + std::to_string(at.Mark().line + 1) + ": key '" + key +
-                   "': " + what};
-}
+using rp::ground::YamlFile;
 
-double number(const std::string& file, const YAML::Node& n, const std::string& key, double lo,
-              double hi) {
-  double v = 0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) || v < lo ||
-      v > hi)
-    fail(file, n, key,
-         "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
-}
-
-Range range(const std::string& file, const YAML::Node& n, const std::string& key, double lo,
-            double hi) {
-  if (!n.IsSequence() || n.size() != 2) fail(file, n, key, "expected [low, high]");
-  const Range r{number(file, n[0], key, lo, hi), number(file, n[1], key, lo, hi)};
-  if (r.lo > r.hi) fail(file, n, key, "low above high");
+Range range(const YamlFile& f, const YAML::Node& n, const std::string& key, double lo, double hi) {
+  if (!n.IsSequence() || n.size() != 2) f.fail(n, key, "expected [low, high]");
+  const Range r{number(f, n[0], key, lo, hi), number(f, n[1], key, lo, hi)};
+  if (r.lo > r.hi) f.fail(n, key, "low above high");
   return r;
 }
 
-template <class F>
-void each_key(const std::string& file, const YAML::Node& map, const std::string& where,
-              const std::set<std::string>& keys, F&& f) {
-  if (!map.IsMap()) fail(file, map, where, "expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (!keys.count(k)) fail(file, kv.first, where.empty() ? k : where + "." + k, "unknown key");
-    f(k, kv.second);
-  }
-}
-
 // Class and variant names become file names: letters, digits, '_' and '-' only.
-void check_name(const std::string& file, const YAML::Node& at, const std::string& where,
+void check_name(const YamlFile& f, const YAML::Node& at, const std::string& key,
                 const std::string& name) {
   bool ok = !name.empty();
   for (char ch : name)
     ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
-  if (!ok) fail(file, at, where + "." + name, "names may hold only letters, digits, '_' and '-'");
+  if (!ok) f.fail(at, key, "names may hold only letters, digits, '_' and '-'");
 }
 
-TerrainClass terrain_class(const std::string& file, const std::string& name, const YAML::Node& n) {
-  check_name(file, n, "terrain_classes", name);
+// A mapping of named entries (`terrain_classes`, `variants`), each read by `read`.
+template <class T, class F>
+std::vector<T> named(const YamlFile& f, const YAML::Node& n, const std::string& key, F&& read) {
+  if (!n.IsMap() || n.size() == 0) f.fail(n, key, "expected a mapping of named entries");
+  std::vector<T> out;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.as<std::string>(), at = key + "." + name;
+    check_name(f, kv.first, at, name);
+    out.push_back(read(name, at, kv.second));
+  }
+  return out;
+}
+
+TerrainClass terrain_class(const YamlFile& f, const std::string& name, const std::string& at,
+                           const YAML::Node& n) {
   TerrainClass c;
   c.name = name;
-  bool cfa = false, slope = false;
-  const std::string at = "terrain_classes." + name;
-  each_key(file, n, at, {"cfa", "slope_deg"}, [&](const std::string& k, const YAML::Node& v) {
-    if (k == "cfa") {
-      c.cfa = range(file, v, at + ".cfa", 0, 0.3);
-      cfa = true;
-    } else {
-      c.slope_deg = range(file, v, at + ".slope_deg", 0, 30);
-      slope = true;
-    }
-  });
-  if (!cfa || !slope) fail(file, n, at, "needs cfa and slope_deg");
+  rp::ground::walk(
+      f, n, at,
+      {{"cfa", [&](const YAML::Node& v) { c.cfa = range(f, v, at + ".cfa", 0, 0.3); }},
+       {"slope_deg",
+        [&](const YAML::Node& v) { c.slope_deg = range(f, v, at + ".slope_deg", 0, 30); }}},
+      {"cfa", "slope_deg"});
   return c;
 }
 
-Variant variant(const std::string& file, const std::string& name, const YAML::Node& n) {
-  check_name(file, n, "variants", name);
+Variant variant(const YamlFile& f, const std::string& name, const std::string& at,
+                const YAML::Node& n) {
   Variant v;
   v.name = name;
-  const std::string at = "variants." + name;
-  each_key(file, n, at, {"heuristic", "tree", "min_evaluations", "first_feasible"},
-           [&](const std::string& k, const YAML::Node& x) {
-             if (k == "heuristic") v.heuristic = x.as<std::string>();
-             if (k == "tree") v.tree = x.as<std::string>();
-             if (k == "min_evaluations")
-               v.min_evaluations = static_cast<int>(number(file, x, at + "." + k, 0, 1e6));
-             if (k == "first_feasible") v.first_feasible = x.as<bool>();
-           });
-  if (v.heuristic != "none" && v.heuristic != "gradient")
-    fail(file, n, at + ".heuristic", "none or gradient");
-  if (v.tree != "baseline" && v.tree != "broad" && v.tree != "deep")
-    fail(file, n, at + ".tree", "baseline, broad or deep");
+  rp::ground::walk(
+      f, n, at,
+      {{"heuristic",
+        [&](const YAML::Node& x) {
+          v.heuristic = text(f, x, at + ".heuristic", {"none", "gradient"});
+        }},
+       {"tree",
+        [&](const YAML::Node& x) {
+          v.tree = text(f, x, at + ".tree", {"baseline", "broad", "deep"});
+        }},
+       {"min_evaluations",
+        [&](const YAML::Node& x) {
+          v.min_evaluations = static_cast<int>(number(f, x, at + ".min_evaluations", 0, 1e6));
+        }},
+       {"first_feasible",
+        [&](const YAML::Node& x) { v.first_feasible = boolean(f, x, at + ".first_feasible"); }}});
   return v;
 }
 
-Campaign parse_campaign(const std::string& file, const YAML::Node& root);
-
 Campaign load_campaign(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw UsageError{file + ": cannot read the file"};
-  } catch (const YAML::Exception& e) {
-    throw UsageError{file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg};
-  }
-  try {
-    return parse_campaign(file, root);
-  } catch (const YAML::Exception& e) {  // a value of the wrong type
-    throw UsageError{file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg};
-  }
-}
-
-Campaign parse_campaign(const std::string& file, const YAML::Node& root) {
+  const YamlFile f(file);
+  const YAML::Node root = f.load();
   Campaign c;
-  const std::set<std::string> keys = {"version", "name",         "flight", "trials",
-                                      "goal_m",  "time_limit_s", "seed",   "terrain_classes",
-                                      "variants"};
-  each_key(file, root, "", keys, [&](const std::string& k, const YAML::Node& v) {
-    if (k == "version" && v.as<std::string>() != "1")
-      fail(file, v, k, "this build reads version 1");
-    if (k == "name") c.name = v.as<std::string>();
-    if (k == "flight") c.flight = v.as<std::string>();
-    if (k == "trials") c.trials = static_cast<int>(number(file, v, k, 1, 10000));
-    if (k == "goal_m") c.goal_m = number(file, v, k, 2, 90);
-    if (k == "time_limit_s") c.time_limit_s = number(file, v, k, 1, 1e7);
-    if (k == "seed") c.seed = static_cast<std::uint64_t>(number(file, v, k, 0, 1e15));
-    if (k == "terrain_classes" && v.IsMap())
-      for (const auto& kv : v)
-        c.classes.push_back(terrain_class(file, kv.first.as<std::string>(), kv.second));
-    if (k == "variants" && v.IsMap())
-      for (const auto& kv : v)
-        c.variants.push_back(variant(file, kv.first.as<std::string>(), kv.second));
-  });
-  if (c.flight != "native" && c.flight != "emulated")
-    fail(file, root, "flight", "native or emulated");
-  if (c.classes.empty()) fail(file, root, "terrain_classes", "required: at least one class");
-  if (c.variants.empty()) fail(file, root, "variants", "required: at least one variant");
+  rp::ground::walk(
+      f, root, "",
+      {{"version",
+        [&](const YAML::Node& v) {
+          if (number(f, v, "version", 1, 1e9) != 1)
+            f.fail(v, "version", "this build reads version 1");
+        }},
+       {"name", [&](const YAML::Node& v) { c.name = text(f, v, "name"); }},
+       {"flight",
+        [&](const YAML::Node& v) {
+          c.flight = text(f, v, "flight", {"native", "emulated"});
+        }},
+       {"trials",
+        [&](const YAML::Node& v) {
+          c.trials = static_cast<int>(number(f, v, "trials", 1, 10000));
+        }},
+       {"goal_m", [&](const YAML::Node& v) { c.goal_m = number(f, v, "goal_m", 2, 90); }},
+       {"time_limit_s",
+        [&](const YAML::Node& v) { c.time_limit_s = number(f, v, "time_limit_s", 1, 1e7); }},
+       {"seed",
+        [&](const YAML::Node& v) {
+          c.seed = static_cast<std::uint64_t>(number(f, v, "seed", 0, 1e15));
+        }},
+       {"terrain_classes",
+        [&](const YAML::Node& v) {
+          c.classes = named<TerrainClass>(f, v, "terrain_classes",
+                                          [&](auto&&... a) { return terrain_class(f, a...); });
+        }},
+       {"variants",
+        [&](const YAML::Node& v) {
+          c.variants =
+              named<Variant>(f, v, "variants", [&](auto&&... a) { return variant(f, a...); });
+        }}},
+      {"version", "terrain_classes", "variants"});
+  check_name(f, root, "name", c.name);  // it names the output folder
   return c;
 }
 
@@ -360,6 +339,9 @@ int cmd_campaign(int argc, char** argv) {
     return worst;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "roverpil campaign: %s\n", e.what.c_str());
+    return rp::tools::kBadInput;
+  } catch (const rp::ground::ScenarioError& e) {
+    std::fprintf(stderr, "roverpil campaign: %s\n", e.what());
     return rp::tools::kBadInput;
   }
 }

@@ -2,83 +2,15 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
-#include <fstream>
-#include <functional>
-#include <map>
-#include <set>
-
+#include "ground/ops/strict_yaml.hpp"
 #include "ground/sim/sequence.hpp"
 
 namespace rp::ground {
 
 namespace {
 
-// Errors carry "FILE:LINE: key 'K': what".
-class Ctx {
- public:
-  explicit Ctx(std::string file) : file_(std::move(file)) {}
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
-                         const std::string& what) const {
-    const int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
-    throw ScenarioError(file_ + ":" + std::to_string(line) + ": key '" + key + "': " + what);
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
-using Handlers = std::map<std::string, std::function<void(const YAML::Node&)>>;
-
-// Visits a mapping: every key must have a handler; `required` keys must appear.
-void walk(const Ctx& c, const YAML::Node& map, const std::string& where, const Handlers& h,
-          const std::set<std::string>& required = {}) {
-  if (!map.IsMap()) c.fail(map, where, "expected a mapping");
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
-    const auto it = h.find(key);
-    if (it == h.end()) c.fail(kv.first, where.empty() ? key : where + "." + key, "unknown key");
-    if (!seen.insert(key).second) c.fail(kv.first, key, "given twice");
-    it->second(kv.second);
-  }
-  for (const auto& r : required)
-    if (!seen.count(r)) c.fail(map, where.empty() ? r : where + "." + r, "required key missing");
-}
-
-double number(const Ctx& c, const YAML::Node& n, const std::string& key, double lo, double hi) {
-  double v = 0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
-    c.fail(n, key,
-           "'" + (n.IsScalar() ? n.Scalar() : std::string("<not a scalar>")) + "' is not a number");
-  if (v < lo || v > hi)
-    c.fail(
-        n, key,
-        std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
-}
-
-std::string text(const Ctx& c, const YAML::Node& n, const std::string& key,
-                 const std::set<std::string>& allowed = {}) {
-  if (!n.IsScalar()) c.fail(n, key, "expected a string");
-  const std::string s = n.Scalar();
-  if (!allowed.empty() && !allowed.count(s)) {
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    c.fail(n, key, "'" + s + "' is not one of " + list);
-  }
-  return s;
-}
-
-bool boolean(const Ctx& c, const YAML::Node& n, const std::string& key) {
-  bool b = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) c.fail(n, key, "expected true or false");
-  return b;
-}
-
 // The planner keys; in a `set` step (`in_set`) the tree, fixed at boot, is refused.
-Handlers planner_keys(const Ctx& c, PlannerConfig& p, const std::string& at, bool in_set) {
+Handlers planner_keys(const YamlFile& c, PlannerConfig& p, const std::string& at, bool in_set) {
   return {{"heuristic",
            [&, at](const YAML::Node& v) {
              p.heuristic = text(c, v, at + ".heuristic", {"none", "gradient"});
@@ -99,7 +31,7 @@ Handlers planner_keys(const Ctx& c, PlannerConfig& p, const std::string& at, boo
 }
 
 // The timing keys; a `set` step may change only what the ground applies per cycle.
-Handlers timing_keys(const Ctx& c, TimingConfig& t, const std::string& at, bool in_set) {
+Handlers timing_keys(const YamlFile& c, TimingConfig& t, const std::string& at, bool in_set) {
   auto field = [&c, at, in_set](double& into, const char* key, double lo, double hi,
                                 bool settable) {
     return [&c, &into, at, key, lo, hi, settable, in_set](const YAML::Node& v) {
@@ -118,7 +50,7 @@ Handlers timing_keys(const Ctx& c, TimingConfig& t, const std::string& at, bool 
 }
 
 // `[[x, y], ...]` with 3..16 vertices, or `none` (an empty zone: clear).
-ZonePolygon zone(const Ctx& c, const YAML::Node& n, const std::string& key) {
+ZonePolygon zone(const YamlFile& c, const YAML::Node& n, const std::string& key) {
   if (n.IsScalar() && n.Scalar() == "none") return {};
   if (!n.IsSequence() || n.size() < 3 || n.size() > static_cast<std::size_t>(kMaxZoneVertices))
     c.fail(n, key,
@@ -134,7 +66,8 @@ ZonePolygon zone(const Ctx& c, const YAML::Node& n, const std::string& key) {
 // The sequence as the run executes it; `set` steps record the settings in force after them.
 class StepParser {
  public:
-  StepParser(const Ctx& c, const Scenario& s) : c_(c), planner_(s.planner), timing_(s.timing) {}
+  StepParser(const YamlFile& c, const Scenario& s)
+      : c_(c), planner_(s.planner), timing_(s.timing) {}
 
   SequenceStep parse(const YAML::Node& n) {
     if (!n.IsMap() || n.size() != 1)
@@ -211,7 +144,7 @@ class StepParser {
     s.timing = timing_;
   }
 
-  const Ctx& c_;
+  const YamlFile& c_;
   PlannerConfig planner_;
   TimingConfig timing_;
   int keep_outs_ = 0;
@@ -220,18 +153,8 @@ class StepParser {
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  const Ctx c(path);
-  YAML::Node root;
-  {
-    std::ifstream probe(path);
-    if (!probe) throw ScenarioError(path + ": cannot read the file");
-  }
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) +
-                        ": malformed YAML: " + e.msg);
-  }
+  const YamlFile c(path);
+  const YAML::Node root = c.load();
   Scenario s;
   s.path = path;
   YAML::Node sequence;
