@@ -110,12 +110,13 @@ CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient
   CostmapStats stats;
   const double lo_x = map.min_x(), lo_y = map.min_y();
   const double hi_x = lo_x + map.size() * map.cell_m(), hi_y = lo_y + map.size() * map.cell_m();
+  const bool zones = keep_out.n > 0 || keep_out.keep_in.n >= 3;  // most cycles have none
   for (int iy = 0; iy < size(); ++iy) {
     const double cy = cell_y(iy);
     for (int ix = 0; ix < size(); ++ix) {
       const double cx = cell_x(ix);
       CostCell& out = at(ix, iy);
-      if (cell_kept_out(keep_out, cx, cy, 0.5 * params_.cell_m)) {
+      if (zones && cell_kept_out(keep_out, cx, cy, 0.5 * params_.cell_m)) {
         out = unknown_cell_;
         out.cost = kInf;
         out.state = CellState::kKeepOut;
