@@ -8,6 +8,7 @@ time_limit_s: 7200
 sequence:
   - autonav_to: {x: 30, y: 0, tolerance: 1.0}
 expect:
-  # Pinned current behaviour: on CFA 12 % / 12 deg the conservative ACE finds no feasible path
-  # within 10 m (docs/validation.md). A change either way is flagged for review.
-  outcome: no_feasible_path
+  # With ACE in the terrain's plane the rover reaches the goal (57 cycles, 597 ACE evaluations
+  # a cycle on average); before it, the world-vertical ACE found no feasible path within 10 m
+  # (docs/validation.md).
+  outcome: reached_goal

@@ -8,6 +8,7 @@
 // Exit 0 when every run ran, 3 if any could not, 2 on a malformed campaign.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -33,9 +34,17 @@ struct Range {
   double lo = 0, hi = 0;
 };
 
+// A terrain class: CFA and slope drawn uniformly from their ranges, redrawn until the pair
+// belongs to the paper's class when `class` is set (FACTS §1: benign = CFA <= 7 % and slope
+// <= 15 deg, complex otherwise). Each trial carries a weight that makes terrain beyond the
+// benign limits less likely, as the paper weights its classes (its weights are unpublished [A]):
+//   w = exp(-max(0, cfa - 0.07) / cfa_scale) * exp(-max(0, slope - 15) / slope_scale_deg)
+// (docs/validation.md, "Terrain weights").
 struct TerrainClass {
   std::string name;
   Range cfa, slope_deg;
+  std::string paper_class;  // "", "benign" or "complex"
+  double cfa_scale = 0.05, slope_scale_deg = 5.0;
 };
 
 struct Variant {
@@ -92,8 +101,26 @@ TerrainClass terrain_class(const YamlFile& f, const std::string& name, const std
       f, n, at,
       {{"cfa", [&](const YAML::Node& v) { c.cfa = range(f, v, at + ".cfa", 0, 0.3); }},
        {"slope_deg",
-        [&](const YAML::Node& v) { c.slope_deg = range(f, v, at + ".slope_deg", 0, 30); }}},
+        [&](const YAML::Node& v) { c.slope_deg = range(f, v, at + ".slope_deg", 0, 30); }},
+       {"class",
+        [&](const YAML::Node& v) {
+          c.paper_class = v.as<std::string>();
+          if (c.paper_class != "benign" && c.paper_class != "complex")
+            f.fail(v, at + ".class", "expected benign or complex");
+        }},
+       {"cfa_scale",
+        [&](const YAML::Node& v) { c.cfa_scale = number(f, v, at + ".cfa_scale", 1e-3, 1.0); }},
+       {"slope_scale_deg",
+        [&](const YAML::Node& v) {
+          c.slope_scale_deg = number(f, v, at + ".slope_scale_deg", 0.1, 90.0);
+        }}},
       {"cfa", "slope_deg"});
+  // The ranges must be able to produce the class, or the draw would never end.
+  const bool complex_possible = c.cfa.hi > 0.07 || c.slope_deg.hi > 15.0;
+  const bool benign_possible = c.cfa.lo <= 0.07 && c.slope_deg.lo <= 15.0;
+  if ((c.paper_class == "complex" && !complex_possible) ||
+      (c.paper_class == "benign" && !benign_possible))
+    f.fail(n, at + ".class", "the cfa and slope_deg ranges hold no " + c.paper_class + " terrain");
   return c;
 }
 
@@ -179,7 +206,19 @@ struct Trial {
   int index = 0;
   std::string terrain;
   std::uint64_t seed = 0;
+  double cfa = 0, slope_deg = 0, weight = 1;
 };
+
+bool in_paper_class(const TerrainClass& tc, double cfa, double slope) {
+  if (tc.paper_class.empty()) return true;
+  const bool benign = cfa <= 0.07 && slope <= 15.0;  // FACTS §1
+  return tc.paper_class == "benign" ? benign : !benign;
+}
+
+double terrain_weight(const TerrainClass& tc, double cfa, double slope) {
+  return std::exp(-std::max(0.0, cfa - 0.07) / tc.cfa_scale) *
+         std::exp(-std::max(0.0, slope - 15.0) / tc.slope_scale_deg);
+}
 
 // One scenario file per (class, trial, variant); the terrain depends on (class, trial) only, so
 // the variants meet the same ground.
@@ -191,10 +230,16 @@ std::vector<Trial> make_trials(const Campaign& c) {
     for (int i = 0; i < c.trials; ++i) {
       char spec[160];
       const std::uint64_t seed = c.seed * 100003u + ++terrain_index;
+      double cfa = 0, slope = 0;
+      do {
+        cfa = draw.uniform(tc.cfa), slope = draw.uniform(tc.slope_deg);
+      } while (!in_paper_class(tc, cfa, slope));
       std::snprintf(spec, sizeof spec, "random:cfa=%.4f,slope=%.2f,aspect=%.1f,seed=%llu,clear=3",
-                    draw.uniform(tc.cfa), draw.uniform(tc.slope_deg), draw.uniform({0, 360}),
+                    cfa, slope, draw.uniform({0, 360}),
                     static_cast<unsigned long long>(seed % 1000000007u));
-      for (const Variant& v : c.variants) out.push_back({tc.name, v.name, i, spec, seed});
+      const double w = terrain_weight(tc, cfa, slope);
+      for (const Variant& v : c.variants)
+        out.push_back({tc.name, v.name, i, spec, seed, cfa, slope, w});
     }
   return out;
 }
@@ -211,43 +256,86 @@ std::string scenario_text(const Campaign& c, const Trial& t, const Variant& v) {
   return o.str();
 }
 
+// Sums for one (class, variant), once with every trial weighing 1 and once with the terrain
+// weights; trials that did not run are counted apart.
+struct Sums {
+  double n = 0, n2 = 0, success = 0, inefficiency = 0, cycles = 0, over_ace = 0, over_time = 0,
+         ace = 0, p95 = 0;
+  void add(double w, const nlohmann::json& s) {
+    const double cyc = s["cycles"].get<int>();
+    n += w, n2 += w * w;
+    if (s["success"].get<bool>()) {
+      success += w;
+      inefficiency += w * s["path_inefficiency"].get<double>();
+    }
+    // Pooled over cycles, as the paper's rates are shares of planning cycles.
+    cycles += w * cyc;
+    over_ace += w * s["overthink_rate_ace"].get<double>() * cyc;
+    over_time += w * s["overthink_rate_time"].get<double>() * cyc;
+    ace += w * s["ace_evaluations_mean"].get<double>() * cyc;
+    p95 += w * s["planning_time_s"]["p95"].get<double>();
+  }
+};
+
 struct Tally {
-  int n = 0, success = 0, cycles = 0;
-  double inefficiency = 0, over_ace = 0, over_time = 0, ace = 0, p95 = 0;
+  int n = 0, ran = 0, cycles = 0;
+  Sums plain, weighted;
   std::map<std::string, int> outcomes;
 };
 
-void add(Tally& t, const nlohmann::json& s) {
+void add(Tally& t, const nlohmann::json& s, double weight) {
   ++t.n;
   if (!s.is_object() || !s.contains("outcome")) {
     ++t.outcomes["not_run"];
     return;
   }
+  ++t.ran;
   ++t.outcomes[s["outcome"].get<std::string>()];
-  const int cycles = s["cycles"].get<int>();
-  if (s["success"].get<bool>()) {
-    ++t.success;
-    t.inefficiency += s["path_inefficiency"].get<double>();
-  }
-  // Pooled over cycles, as the paper's rates are shares of planning cycles.
-  t.cycles += cycles;
-  t.over_ace += s["overthink_rate_ace"].get<double>() * cycles;
-  t.over_time += s["overthink_rate_time"].get<double>() * cycles;
-  t.ace += s["ace_evaluations_mean"].get<double>() * cycles;
-  t.p95 += s["planning_time_s"]["p95"].get<double>();
+  t.cycles += s["cycles"].get<int>();
+  t.plain.add(1.0, s);
+  t.weighted.add(weight, s);
+}
+
+// The Wilson score interval at 95 % for a share p of n trials: it stays inside [0, 1] and does
+// not collapse to ± 0 at p = 0 or 1. For weighted trials n is Kish's effective sample size,
+// (sum w)^2 / sum w^2.
+std::pair<double, double> wilson95(double p, double n) {
+  if (n <= 0) return {0.0, 1.0};
+  const double z = 1.959963984540054, z2n = z * z / n;
+  const double centre = (p + 0.5 * z2n) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + 0.25 * z2n / n) / (1 + z2n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+nlohmann::ordered_json metrics(const Sums& s, double effective_n) {
+  const double p = s.n > 0 ? s.success / s.n : 0.0, cyc = s.cycles > 0 ? s.cycles : 1;
+  const auto [lo, hi] = wilson95(p, effective_n);
+  nlohmann::ordered_json j;
+  j["success_rate"] = p;
+  j["success_ci95"] = {lo, hi};
+  j["success_moe95"] = 0.5 * (hi - lo);
+  j["effective_trials"] = effective_n;
+  j["path_inefficiency_mean"] = s.success > 0 ? s.inefficiency / s.success : 0.0;
+  j["overthink_rate_ace"] = s.over_ace / cyc;
+  j["overthink_rate_time"] = s.over_time / cyc;
+  j["ace_evaluations_mean"] = s.ace / cyc;
+  j["planning_p95_mean_s"] = s.n > 0 ? s.p95 / s.n : 0.0;
+  return j;
 }
 
 nlohmann::ordered_json aggregate(const Tally& t) {
-  const double p = t.n ? double(t.success) / t.n : 0.0, cyc = t.cycles ? t.cycles : 1;
   nlohmann::ordered_json j;
   j["trials"] = t.n;
-  j["success_rate"] = p;
-  j["success_moe95"] = t.n ? 1.96 * std::sqrt(p * (1 - p) / t.n) : 0.0;
-  j["path_inefficiency_mean"] = t.success ? t.inefficiency / t.success : 0.0;
-  j["overthink_rate_ace"] = t.over_ace / cyc;
-  j["overthink_rate_time"] = t.over_time / cyc;
-  j["ace_evaluations_mean"] = t.ace / cyc;
-  j["planning_p95_mean_s"] = t.n ? t.p95 / t.n : 0.0;
+  j["trials_run"] = t.ran;
+  j["trials_not_run"] = t.n - t.ran;
+  j["unweighted"] = metrics(t.plain, t.plain.n);
+  j["weighted"] =
+      metrics(t.weighted, t.weighted.n2 > 0 ? t.weighted.n * t.weighted.n / t.weighted.n2 : 0);
+  // The unweighted figures also under the names earlier readers used.
+  for (const char* k :
+       {"success_rate", "success_moe95", "path_inefficiency_mean", "overthink_rate_ace",
+        "overthink_rate_time", "ace_evaluations_mean", "planning_p95_mean_s"})
+    j[k] = j["unweighted"][k];
   j["cycles"] = t.cycles;
   j["outcomes"] = t.outcomes;
   return j;
@@ -261,13 +349,15 @@ void write_atomically(const std::string& path, const std::string& text) {
 std::string trials_csv(const std::vector<Trial>& trials, const std::vector<rp::tools::PoolRun>& r) {
   std::ostringstream o;
   o.precision(10);
-  o << "class,trial,variant,terrain,exit_code,outcome,cycles,path_length_m,path_inefficiency,"
-       "ace_evaluations_mean,overthink_rate_ace,overthink_rate_time,planning_p95_s\n";
+  o << "class,trial,variant,terrain,cfa,slope_deg,weight,exit_code,outcome,cycles,path_length_m,"
+       "path_inefficiency,ace_evaluations_mean,overthink_rate_ace,overthink_rate_time,"
+       "planning_p95_s\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const auto& s = r[i].summary;
     const bool ok = s.is_object() && s.contains("outcome");
     o << trials[i].cls << ',' << trials[i].index << ',' << trials[i].variant << ",\""
-      << trials[i].terrain << "\"," << r[i].exit_code << ','
+      << trials[i].terrain << "\"," << trials[i].cfa << ',' << trials[i].slope_deg << ','
+      << trials[i].weight << ',' << r[i].exit_code << ','
       << (ok ? s["outcome"].get<std::string>() : "not_run");
     if (ok) {
       o << ',' << s["cycles"].get<int>() << ',' << s["path_length_m"].get<double>() << ',';
@@ -310,7 +400,7 @@ int cmd_campaign(int argc, char** argv) {
     std::map<std::pair<std::string, std::string>, Tally> tally;
     int worst = rp::tools::kOk;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      add(tally[{trials[i].cls, trials[i].variant}], runs[i].summary);
+      add(tally[{trials[i].cls, trials[i].variant}], runs[i].summary, trials[i].weight);
       if (runs[i].exit_code > 1) worst = rp::tools::kInfrastructure;
     }
     nlohmann::ordered_json j;
@@ -318,20 +408,25 @@ int cmd_campaign(int argc, char** argv) {
     j["flight"] = c.flight;
     j["seed"] = c.seed;
     j["goal_m"] = c.goal_m;
-    std::printf("%-10s %-16s %6s %14s %12s %14s %15s %9s\n", "class", "variant", "trials",
-                "success", "inefficiency", "overthink ACE", "overthink time", "ACE mean");
+    std::printf("%-10s %-16s %-10s %6s %22s %12s %14s %15s %9s\n", "class", "variant", "mean",
+                "trials", "success [95% Wilson]", "inefficiency", "overthink ACE", "overthink time",
+                "ACE mean");
     for (const TerrainClass& tc : c.classes)
       for (const Variant& v : c.variants) {
         const auto agg = aggregate(tally[{tc.name, v.name}]);
         j["results"][tc.name][v.name] = agg;
-        std::printf("%-10s %-16s %6d %7.1f%% ±%4.1f %11.1f%% %13.1f%% %14.1f%% %9.0f\n",
-                    tc.name.c_str(), v.name.c_str(), agg["trials"].get<int>(),
-                    100 * agg["success_rate"].get<double>(),
-                    100 * agg["success_moe95"].get<double>(),
-                    100 * agg["path_inefficiency_mean"].get<double>(),
-                    100 * agg["overthink_rate_ace"].get<double>(),
-                    100 * agg["overthink_rate_time"].get<double>(),
-                    agg["ace_evaluations_mean"].get<double>());
+        for (const char* kind : {"unweighted", "weighted"}) {
+          const auto& m = agg[kind];
+          std::printf(
+              "%-10s %-16s %-10s %6d %7.1f%% [%5.1f, %5.1f] %11.1f%% %13.1f%% %14.1f%% %9.0f\n",
+              tc.name.c_str(), v.name.c_str(), kind, agg["trials_run"].get<int>(),
+              100 * m["success_rate"].get<double>(), 100 * m["success_ci95"][0].get<double>(),
+              100 * m["success_ci95"][1].get<double>(),
+              100 * m["path_inefficiency_mean"].get<double>(),
+              100 * m["overthink_rate_ace"].get<double>(),
+              100 * m["overthink_rate_time"].get<double>(),
+              m["ace_evaluations_mean"].get<double>());
+        }
       }
     write_atomically(out + "/trials.csv", trials_csv(trials, runs));
     write_atomically(out + "/campaign.json", j.dump(2) + "\n");

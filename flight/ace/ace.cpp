@@ -9,6 +9,9 @@ namespace rp::flight {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Slack on the body origin's shift along the plane [m]: lets a nearly level plane pass the
+// shift check without a vanishing allowance (the boxes and the pan are grown by it too).
+constexpr double kShiftSlack = 0.005;
 
 double sq(double x) {
   return x * x;
@@ -18,6 +21,11 @@ AceResult infeasible(AceResult r, AceVerdict why) {
   r.verdict = why;
   r.cost = kInf;
   return r;
+}
+
+bool decide(AceResult& r, AceVerdict why) {
+  r = infeasible(r, why);
+  return true;
 }
 }  // namespace
 
@@ -94,45 +102,211 @@ SideState SideKinematics::solve(double zf, double zm, double zr) const {
   return s;
 }
 
+// ---- The plane frame -------------------------------------------------------------------------
+
+PlaneFrame::PlaneFrame(const TerrainPlane& plane, const Pose2& pose) {
+  double s, c;
+  fm::sincos(pose.heading, &s, &c);
+  const double gx = plane.slope_x, gy = plane.slope_y;
+  const double along = gx * c + gy * s;  // the plane's slope along the heading
+  const double kx = 1.0 / std::sqrt(1.0 + along * along);
+  const double kn = 1.0 / std::sqrt(1.0 + gx * gx + gy * gy);
+  ex[0] = c * kx, ex[1] = s * kx, ex[2] = along * kx;
+  n[0] = -gx * kn, n[1] = -gy * kn, n[2] = kn;
+  ey[0] = n[1] * ex[2] - n[2] * ex[1];  // ey = n x ex
+  ey[1] = n[2] * ex[0] - n[0] * ex[2];
+  ey[2] = n[0] * ex[1] - n[1] * ex[0];
+  ox = pose.x, oy = pose.y, oz = plane.z_m;
+}
+
+// ---- Articulation range → wheel travel -------------------------------------------------------
+// Each axle's position in the plane frame for a rocker rotation, a bogie rotation (relative to the
+// rocker) and a body attitude off the plane, the body origin on the plane. The function is smooth
+// in its four angles; its extremes over the box of angles are found by sampling it on a grid and
+// adding kGridSlack (above the curvature bound for the lever arms and grid steps involved,
+// l * (step)^2 / 8 < 1 mm, and the model's own error).
+
+namespace {
+
+struct AxleXYZ {
+  double x, y, z;
+};
+
+// Rotation about the y axis by a (positive: front end down), in the x-z plane.
+void rotate_y(double a, double* x, double* z) {
+  double s, c;
+  fm::sincos(a, &s, &c);
+  const double x1 = c * *x + s * *z, z1 = -s * *x + c * *z;
+  *x = x1, *z = z1;
+}
+
+// Axles of the left side (front, middle, rear), off the plane, for the body pitched by p, the
+// rocker rotated by d and the bogie by b (rotations off the plane, not joint angles).
+void side_axles(const RoverGeometry& g, double p, double d, double b, AxleXYZ out[3]) {
+  const double r = g.wheel_radius_m;
+  double px = g.rocker_pivot_x_m, pz = g.rocker_pivot_z_m;
+  rotate_y(p, &px, &pz);  // the pivot is a body point
+  double fx = g.front_x_m - g.rocker_pivot_x_m, fz = r - g.rocker_pivot_z_m;
+  rotate_y(d, &fx, &fz);
+  double bx = g.bogie_pivot_x_m - g.rocker_pivot_x_m, bz = g.bogie_pivot_z_m - g.rocker_pivot_z_m;
+  rotate_y(d, &bx, &bz);
+  double mx = g.middle_x_m - g.bogie_pivot_x_m, mz = r - g.bogie_pivot_z_m;
+  double rx = g.rear_x_m - g.bogie_pivot_x_m, rz = r - g.bogie_pivot_z_m;
+  rotate_y(b, &mx, &mz);
+  rotate_y(b, &rx, &rz);
+  out[0] = {px + fx, g.front_rear_y_m, pz + fz};
+  out[1] = {px + bx + mx, g.middle_y_m, pz + bz + mz};
+  out[2] = {px + bx + rx, g.front_rear_y_m, pz + bz + rz};
+}
+
+// The body rolled by q (off the plane) about its origin; pitch is in side_axles.
+AxleXYZ rolled(AxleXYZ a, double q) {
+  double s, c;
+  fm::sincos(q, &s, &c);
+  return {a.x, c * a.y - s * a.z, s * a.y + c * a.z};
+}
+
+// [m] What the grid can miss (< 1 mm) and what the planar side linkage modelled here misses of
+// the real three-dimensional one (0.6 mm seen in the harsh audit, tests/property) [A].
+constexpr double kGridSlack = 0.005;
+constexpr int kGrid = 5;  // samples per angle, ends included
+
+}  // namespace
+
+WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker, double max_bogie,
+                         double max_roll) {
+  WheelTravel t{};
+  const double nominal_x[3] = {g.front_x_m, g.middle_x_m, g.rear_x_m};
+  const double nominal_y[3] = {g.front_rear_y_m, g.middle_y_m, g.front_rear_y_m};
+  auto at = [](int i, double range) { return range * (2.0 * i / (kGrid - 1) - 1.0); };
+  // The body pitch is the mean of the two rockers' rotations (the differential): for this side's
+  // rotation d, the other side's 2p − d must lie in the range too, so p in [(d − R)/2, (d + R)/2].
+  for (int ir = 0; ir < kGrid; ++ir)
+    for (int ip = 0; ip < kGrid; ++ip)
+      for (int ib = 0; ib < kGrid; ++ib) {
+        const double d = at(ir, max_rocker);
+        const double p = 0.5 * d + 0.5 * at(ip, max_rocker);
+        AxleXYZ ax[3];
+        side_axles(g, p, d, at(ib, max_bogie), ax);
+        for (int iq = 0; iq < kGrid; ++iq)
+          for (int w = 0; w < 3; ++w) {
+            const AxleXYZ a = rolled(ax[w], at(iq, max_roll));
+            t.along_m[w] = greater(t.along_m[w], std::fabs(a.x - nominal_x[w]));
+            t.across_m[w] = greater(t.across_m[w], std::fabs(a.y - nominal_y[w]));
+          }
+      }
+  for (int w = 0; w < 3; ++w) t.along_m[w] += kGridSlack, t.across_m[w] += kGridSlack;
+  t.max_rocker_rad = max_rocker;
+  t.max_bogie_rad = max_bogie;
+  t.lateral_tilt_rad = max_roll;
+  return t;
+}
+
 // ---- Map queries -----------------------------------------------------------------------------
 
-BoxHeights box_heights(const Heightmap& map, double cx, double cy, double c, double s,
-                       const BoxShape& shape) {
-  // A cell (an axis-aligned square of side h) overlaps the oriented box iff the two overlap on
-  // the box's axes (cell half-projection 0.5h(|c|+|s|)) and on the world axes (the AABB loop).
+namespace {
+
+void init_bins(DropBins& b, double half_x, double half_y, double cell_m) {
+  b.step = greater(0.5 * cell_m, greater(2.0 * half_x, 2.0 * half_y) / DropBins::kMax);
+  b.nu = lesser(DropBins::kMax, static_cast<int>(std::ceil(2.0 * half_x / b.step)));
+  b.nv = lesser(DropBins::kMax, static_cast<int>(std::ceil(2.0 * half_y / b.step)));
+  b.u0 = -0.5 * b.nu * b.step, b.v0 = -0.5 * b.nv * b.step;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < b.nu * b.nv; ++k) b.lo[k] = inf, b.hi[k] = -inf;
+}
+
+int bin_of(double x, double x0, double step, int n) {
+  return lesser(n - 1, greater(0, static_cast<int>(std::floor((x - x0) / step))));
+}
+
+// A cell spanning [u ± gu] x [v ± gv] enters every bin it overlaps.
+void bin_cell(DropBins& b, double u, double v, double gu, double gv, float w) {
+  const int i0 = bin_of(u - gu, b.u0, b.step, b.nu), i1 = bin_of(u + gu, b.u0, b.step, b.nu);
+  const int j0 = bin_of(v - gv, b.v0, b.step, b.nv), j1 = bin_of(v + gv, b.v0, b.step, b.nv);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      b.lo[i + j * b.nu] = lesser(b.lo[i + j * b.nu], w);
+      b.hi[i + j * b.nu] = greater(b.hi[i + j * b.nu], w);
+    }
+}
+
+}  // namespace
+
+double footprint_drop(const DropBins& b, double travel_u, double travel_v, double foot_u,
+                      double foot_v) {
+  // Footprint centres sampled at most a bin apart; each window is grown by half the spacing so
+  // that it holds the footprint of every centre between samples.
+  const int nu = 1 + static_cast<int>(std::ceil(2.0 * travel_u / b.step));
+  const int nv = 1 + static_cast<int>(std::ceil(2.0 * travel_v / b.step));
+  const double su = nu > 1 ? 2.0 * travel_u / (nu - 1) : 0.0;
+  const double sv = nv > 1 ? 2.0 * travel_v / (nv - 1) : 0.0;
+  const double wu = foot_u + 0.5 * su, wv = foot_v + 0.5 * sv;
+  double best = 0;
+  for (int kv = 0; kv < nv; ++kv) {
+    const double cv = -travel_v + kv * sv;
+    const int j0 = bin_of(cv - wv, b.v0, b.step, b.nv), j1 = bin_of(cv + wv, b.v0, b.step, b.nv);
+    for (int ku = 0; ku < nu; ++ku) {
+      const double cu = -travel_u + ku * su;
+      const int i0 = bin_of(cu - wu, b.u0, b.step, b.nu);
+      const int i1 = bin_of(cu + wu, b.u0, b.step, b.nu);
+      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          lo = lesser(lo, b.lo[i + j * b.nu]);
+          hi = greater(hi, b.hi[i + j * b.nu]);
+        }
+      if (hi >= lo) best = greater(best, double(hi) - lo);
+    }
+  }
+  return best;
+}
+
+BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
+                       double relief_m, DropBins* bins) {
+  // The box's centre on the plane, world frame; cells are measured from it along the plane axes.
+  const double px = f.ox + shape.u * f.ex[0] + shape.v * f.ey[0];
+  const double py = f.oy + shape.u * f.ex[1] + shape.v * f.ey[1];
+  const double pz = f.oz + shape.u * f.ex[2] + shape.v * f.ey[2];
+  // A cell (a level square of side h) spans 0.5h(|a_x| + |a_y|) along a plane axis a: it
+  // overlaps the box iff its span meets the box on both plane axes (the world axes are the scan).
   // The inner box takes only cells lying wholly inside it, the others any overlapping cell.
   const double h = map.cell_m();
-  const double grow = 0.5 * h * (std::fabs(c) + std::fabs(s));
-  const double hx = shape.half_x + grow, hy = shape.half_y + grow;
-  const double fx = shape.foot_half_x + grow, fy = shape.foot_half_y + grow;
-  const double ix_in = shape.inner_half_x - grow, iy_in = shape.inner_half_y - grow;
-  const double ex = std::fabs(c) * shape.half_x + std::fabs(s) * shape.half_y;
-  const double ey = std::fabs(s) * shape.half_x + std::fabs(c) * shape.half_y;
-  const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
-  const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
+  const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
+  const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
+  const double hx = shape.half_x + gu, hy = shape.half_y + gv;
+  const double ix_in = shape.inner_half_x - gu, iy_in = shape.inner_half_y - gv;
+  // Ground w off the plane lies w·n away, horizontally, from the plane point it is measured at.
+  const double ex = std::fabs(f.ex[0]) * shape.half_x + std::fabs(f.ey[0]) * shape.half_y +
+                    std::fabs(f.n[0]) * relief_m;
+  const double ey = std::fabs(f.ex[1]) * shape.half_x + std::fabs(f.ey[1]) * shape.half_y +
+                    std::fabs(f.n[1]) * relief_m;
+  const int x0 = map.index_x(px - ex), x1 = map.index_x(px + ex);
+  const int y0 = map.index_y(py - ey), y1 = map.index_y(py + ey);
   const float inf = std::numeric_limits<float>::infinity();
-  BoxHeights b{inf, -inf, inf, -inf, -inf, 0, 0};
+  BoxHeights b{inf, -inf, -inf, 0, 0};
+  if (bins) init_bins(*bins, shape.half_x, shape.half_y, h);
   const int n = map.size();
   for (int iy = y0; iy <= y1; ++iy) {
-    const double dy = map.cell_y(iy) - cy;
+    const double dy = map.cell_y(iy) - py;
     const bool row_inside = iy >= 0 && iy < n;
     const float* row = map.data() + (row_inside ? iy * n : 0);
     for (int ix = x0; ix <= x1; ++ix) {
-      const double dx = map.cell_x(ix) - cx;
-      const double lx = std::fabs(c * dx + s * dy), ly = std::fabs(c * dy - s * dx);
-      if (lx > hx || ly > hy) continue;
+      const double dx = map.cell_x(ix) - px;
+      const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
+      // An unknown cell is placed on the plane (it has no height to lift it off).
+      const double dz = z == z ? double(z) - pz : 0.0;
+      const double u = dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2];
+      const double v = dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2];
+      const double lu = std::fabs(u), lv = std::fabs(v);
+      if (lu > hx || lv > hy) continue;
       ++b.total;
-      if (!row_inside || ix < 0 || ix >= n) continue;
-      const float z = row[ix];
-      if (z != z) continue;  // unknown
+      if (z != z) continue;
       ++b.known;
-      b.lo = lesser(b.lo, z);
-      b.hi = greater(b.hi, z);
-      if (lx <= fx && ly <= fy) {
-        b.foot_lo = lesser(b.foot_lo, z);
-        b.foot_hi = greater(b.foot_hi, z);
-      }
-      if (lx <= ix_in && ly <= iy_in) b.inner_hi = greater(b.inner_hi, z);
+      const float w = static_cast<float>(dx * f.n[0] + dy * f.n[1] + dz * f.n[2]);
+      b.lo = lesser(b.lo, w);
+      b.hi = greater(b.hi, w);
+      if (lu <= ix_in && lv <= iy_in) b.inner_hi = greater(b.inner_hi, w);
+      if (bins) bin_cell(*bins, u, v, 0.0, 0.0, w);  // by centre, as the referee takes cells
     }
   }
   return b;
@@ -141,7 +315,13 @@ BoxHeights box_heights(const Heightmap& map, double cx, double cy, double c, dou
 // ---- ACE -------------------------------------------------------------------------------------
 
 Ace::Ace(const AceParams& params, const RoverGeometry& rover)
-    : p_(params), g_(rover), side_(rover) {
+    : p_(params), g_(rover), side_(rover), travel_{} {
+  for (int k = 0; k < kTravelLevels; ++k) {
+    const double scale = double(k + 1) / kTravelLevels;
+    travel_[k] = wheel_travel(rover, scale * fm::deg2rad(params.box_rocker_deg),
+                              scale * fm::deg2rad(params.box_bogie_deg),
+                              scale * fm::deg2rad(params.box_roll_deg));
+  }
   wheel_x_[0] = rover.front_x_m;
   wheel_x_[1] = rover.middle_x_m;
   wheel_x_[2] = rover.rear_x_m;
@@ -160,139 +340,255 @@ Ace::Ace(const AceParams& params, const RoverGeometry& rover)
   track_m_ = 2.0 * (2.0 * rover.front_rear_y_m + rover.middle_y_m) / 3.0;
 }
 
-// One pass over the cells under the pan: each cell raises the maximum of every patch it overlaps
-// (a cell's half-projection on the rover axes is 0.5h(|c|+|s|)). Unknown cells count against
-// max_unknown_fraction; patches with no known cell stay at -inf and cannot limit clearance.
-bool Ace::belly_patches(const Heightmap& map, const Pose2& pose, double c, double s,
+// One pass over the cells under the pan: each cell raises the maximum of every patch it may lie
+// under — its span on the plane axes grown by how far the pan can move (grow_u, grow_v).
+// Unknown cells count against max_unknown_fraction; patches with no known cell stay at -inf and
+// cannot limit clearance.
+bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
                         float* patch_h) const {
   const int nu = patch_nu_, nv = patch_nv_;
   for (int k = 0; k < nu * nv; ++k) patch_h[k] = -std::numeric_limits<float>::infinity();
-  const double h = map.cell_m(), grow = 0.5 * h * (std::fabs(c) + std::fabs(s));
+  const double h = map.cell_m();
+  const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1])) + grow_u;
+  const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1])) + grow_v;
   const double u0 = patch_u_[0], v0 = patch_v_[0];
   const double du = patch_u_[1] - patch_u_[0], dv = patch_v_[1] - patch_v_[0];
   const double uc = 0.5 * (patch_u_[0] + patch_u_[nu]), vc = 0.5 * (patch_v_[0] + patch_v_[nv]);
   const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]), hv = 0.5 * (patch_v_[nv] - patch_v_[0]);
-  const double cx = pose.x + c * uc - s * vc, cy = pose.y + s * uc + c * vc;
-  const double ex = std::fabs(c) * hu + std::fabs(s) * hv,
-               ey = std::fabs(s) * hu + std::fabs(c) * hv;
+  const double cx = f.ox + uc * f.ex[0] + vc * f.ey[0], cy = f.oy + uc * f.ex[1] + vc * f.ey[1];
+  const double ex = std::fabs(f.ex[0]) * (hu + grow_u) + std::fabs(f.ey[0]) * (hv + grow_v) +
+                    std::fabs(f.n[0]) * p_.max_relief_m;
+  const double ey = std::fabs(f.ex[1]) * (hu + grow_u) + std::fabs(f.ey[1]) * (hv + grow_v) +
+                    std::fabs(f.n[1]) * p_.max_relief_m;
   const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
   const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
   const int n = map.size();
   int total = 0, known = 0;
   for (int iy = y0; iy <= y1; ++iy) {
-    const double dy = map.cell_y(iy) - pose.y;
+    const double dy = map.cell_y(iy) - f.oy;
     const bool row_inside = iy >= 0 && iy < n;
     const float* row = map.data() + (row_inside ? iy * n : 0);
     for (int ix = x0; ix <= x1; ++ix) {
-      const double dx = map.cell_x(ix) - pose.x;
-      const double u = c * dx + s * dy, v = c * dy - s * dx;  // rover frame
-      if (std::fabs(u - uc) > hu + grow || std::fabs(v - vc) > hv + grow) continue;
+      const double dx = map.cell_x(ix) - f.ox;
+      const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
+      const double dz = z == z ? double(z) - f.oz : 0.0;
+      const double u = dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2];
+      const double v = dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2];
+      if (std::fabs(u - uc) > hu + gu || std::fabs(v - vc) > hv + gv) continue;
       ++total;
-      if (!row_inside || ix < 0 || ix >= n) continue;
-      const float z = row[ix];
       if (z != z) continue;
       ++known;
-      const int i0 = greater(0, static_cast<int>(std::floor((u - grow - u0) / du)));
-      const int i1 = lesser(nu - 1, static_cast<int>(std::floor((u + grow - u0) / du)));
-      const int j0 = greater(0, static_cast<int>(std::floor((v - grow - v0) / dv)));
-      const int j1 = lesser(nv - 1, static_cast<int>(std::floor((v + grow - v0) / dv)));
+      const float w = static_cast<float>(dx * f.n[0] + dy * f.n[1] + dz * f.n[2]);
+      const int i0 = greater(0, static_cast<int>(std::floor((u - gu - u0) / du)));
+      const int i1 = lesser(nu - 1, static_cast<int>(std::floor((u + gu - u0) / du)));
+      const int j0 = greater(0, static_cast<int>(std::floor((v - gv - v0) / dv)));
+      const int j1 = lesser(nv - 1, static_cast<int>(std::floor((v + gv - v0) / dv)));
       for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) patch_h[i + j * nu] = greater(patch_h[i + j * nu], z);
+        for (int i = i0; i <= i1; ++i) patch_h[i + j * nu] = greater(patch_h[i + j * nu], w);
     }
   }
   return known > 0 && total - known <= p_.max_unknown_fraction * total;
 }
 
-AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
+namespace {
+
+// The 8 corner states of one side from its axle-height intervals; false if a link cannot reach.
+bool corner_states(const SideKinematics& side, const double* lo, const double* hi,
+                   SideState st[8]) {
+  for (int k = 0; k < 8; ++k) {
+    st[k] = side.solve(k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1], k & 4 ? hi[2] : lo[2]);
+    if (!st[k].valid) return false;
+  }
+  return true;
+}
+
+// A body attitude off the plane and the pan's placement for one joint left/right combination.
+struct Combination {
+  double sin_roll, cos_roll, sin_pitch, cos_pitch;
+  double pan_base;  // pan bottom height at u = 0, v = 0 (plane frame)
+  double origin_w;  // body origin off the plane
+};
+
+Combination combine(const SideState& L, const SideState& R, double track, double pan_depth,
+                    double origin_depth) {
+  Combination k;
+  // Each side's pivot height comes from its own wheels, so the pivots' height difference spans
+  // the wheel track: roll = atan(dz / track).
+  const double dz = L.pivot_z_m - R.pivot_z_m;  // left up = positive roll
+  const double hyp = std::sqrt(dz * dz + track * track);
+  k.sin_roll = dz / hyp, k.cos_roll = track / hyp;
+  // Body pitch is the mean rocker rotation: the bisector of the two rocker directions.
+  const double X = L.cos_rocker + R.cos_rocker, Y = L.sin_rocker + R.sin_rocker;
+  const double nrm = std::sqrt(X * X + Y * Y);
+  k.sin_pitch = Y / nrm, k.cos_pitch = X / nrm;
+  // A body point d below the pivot axis and at x = 0: mean pivot − d·cp·cr − ox·sp.
+  const double ox = 0.5 * (L.pivot_x_m + R.pivot_x_m);
+  const double mid = 0.5 * (L.pivot_z_m + R.pivot_z_m) - ox * k.sin_pitch;
+  k.pan_base = mid - pan_depth * k.cos_pitch * k.cos_roll;
+  k.origin_w = mid - origin_depth * k.cos_pitch * k.cos_roll;
+  return k;
+}
+
+// The lowest pan-to-ground distance over the 64 combinations and the patches. Pan bottom height
+// at plane-frame (u, v): base + u·sp + v·sr·cp, taken at the patch corner where it is lowest.
+// Only patches within reach of the highest one can hold the minimum: two patches' pan heights
+// differ by at most sp_max·(pan length) + sr_max·(pan width), so lower ones are skipped (exact).
+// `patch_u`, `patch_v`: the nu + 1 and nv + 1 patch edges.
+double min_clearance(const Combination* combo, double max_sin_pitch, double max_sin_roll,
+                     const float* patch_h, const double* patch_u, int nu, const double* patch_v,
+                     int nv) {
+  constexpr int kMaxPatches = kMaxBellyPatches;
+  float top = -std::numeric_limits<float>::infinity();
+  for (int k = 0; k < nu * nv; ++k) top = greater(top, patch_h[k]);
+  const double reach =
+      max_sin_pitch * (patch_u[nu] - patch_u[0]) + max_sin_roll * (patch_v[nv] - patch_v[0]);
+  const float floor_h = static_cast<float>(top - reach - 1e-6);
+  int cand[kMaxPatches * kMaxPatches], n = 0;
+  for (int k = 0; k < nu * nv; ++k)
+    if (patch_h[k] >= floor_h) cand[n++] = k;
+  double best = kInf;
+  for (int c = 0; c < 64; ++c) {
+    const Combination& k = combo[c];
+    const double sp = k.sin_pitch, sv = k.sin_roll * k.cos_pitch;
+    for (int q = 0; q < n; ++q) {
+      const int i = cand[q] % nu, j = cand[q] / nu;
+      const double low = lesser(patch_u[i] * sp, patch_u[i + 1] * sp) +
+                         lesser(patch_v[j] * sv, patch_v[j + 1] * sv);
+      best = lesser(best, k.pan_base + low - patch_h[cand[q]]);
+    }
+  }
+  return best;
+}
+}  // namespace
+
+AceResult Ace::evaluate(const Heightmap& map, const TerrainPlane& plane, const Pose2& pose) const {
+  const PlaneFrame f(plane, pose);
   AceResult r;
-  double s, c;
-  fm::sincos(pose.heading, &s, &c);
+  // Boxes of the narrowest articulation range first; a wider range only where the bounds the
+  // narrower boxes give leave it (a verdict of infeasible is final at any range: wider boxes only
+  // widen the bounds).
+  for (const WheelTravel& travel : travel_) {
+    r = AceResult{};
+    if (evaluate_at(map, f, travel, r)) return r;
+  }
+  return infeasible(r, AceVerdict::kGeometry);  // beyond the widest range the boxes hold
+}
+
+// One evaluation with boxes sized for `travel`'s articulation range. False when the bounds leave
+// that range (the boxes may then miss a wheel); true when `r` holds the verdict.
+bool Ace::evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTravel& travel,
+                      AceResult& r) const {
   const double rad = g_.wheel_radius_m, m = p_.perception_margin_m;
+  const double half_w = 0.5 * g_.wheel_width_m;
+  // A body origin Δ above the plane (vertically) sits Δ·(ex_z, ey_z) along the plane's axes from
+  // where it rests rigidly on the plane: the boxes allow for |Δ| up to max_origin_offset_m.
+  const double shift_u = p_.max_origin_offset_m * std::fabs(f.ex[2]);
+  const double shift_v = p_.max_origin_offset_m * std::fabs(f.ey[2]);
+  const double margin = p_.position_margin_m;
+  double lat_s, lat_c;
+  fm::sincos(travel.lateral_tilt_rad, &lat_s, &lat_c);
+  // A wheel rolled by φ off the plane: its axle stands at most max(r, r·cosφ + w/2·sinφ) above a
+  // contact point, and its footprint widens by r·sinφ.
+  const double above_contact = greater(rad, rad * lat_c + half_w * lat_s);
+  // Ground every possible footprint covers, at most rad·sin 45° along the heading from the axle,
+  // lifts the axle by at least rad·cos 45°·cosφ − w/2·sinφ.
+  const double inner_reach = rad * 0.70710678118654752;
+  const double inner_lift = inner_reach * lat_c - half_w * lat_s;
 
   // 1-2. Wheel boxes → axle height intervals [lo, hi] per wheel (index: side*3 + wheel).
   double lo[6], hi[6];
-  const double half_w = 0.5 * g_.wheel_width_m;
-  const BoxShape wheel{rad + p_.box_margin_x_m, half_w + p_.box_margin_y_m, rad, half_w,
-                       rad - p_.box_margin_x_m, half_w - p_.box_margin_y_m};
   for (int side = 0; side < 2; ++side) {
-    const double sign = side == 0 ? 1.0 : -1.0;  // 0 = left (+y), 1 = right
+    const double sign = side == 0 ? 1.0 : -1.0;  // 0 = left (+v), 1 = right
     for (int w = 0; w < 3; ++w) {
-      const double lx = wheel_x_[w], ly = sign * wheel_y_[w];
-      const BoxHeights b =
-          box_heights(map, pose.x + c * lx - s * ly, pose.y + s * lx + c * ly, c, s, wheel);
+      const double tu = travel.along_m[w] + shift_u + margin;
+      const double tv = travel.across_m[w] + shift_v + margin;
+      const BoxShape box{wheel_x_[w],      sign * wheel_y_[w], rad + tu, half_w + rad * lat_s + tv,
+                         inner_reach - tu, half_w * lat_c - tv};
+      DropBins bins;
+      const BoxHeights b = box_heights(map, f, box, p_.max_relief_m, &bins);
       if (b.known == 0 || b.total - b.known > p_.max_unknown_fraction * b.total)
-        return infeasible(r, AceVerdict::kUnknownTerrain);
-      const float rest_lo = greater(b.lo, b.inner_hi);
-      lo[side * 3 + w] = rest_lo - m + rad;
-      hi[side * 3 + w] = b.hi + m + rad;
-      // The wheel may stand anywhere in its box, so the drop it could meet is the box's range
-      // (the nominal footprint alone missed drops the settled rover met: tests/property).
-      r.wheel_drop_max_m = greater(r.wheel_drop_max_m, double(b.hi) - b.lo + 2.0 * m);
+        return decide(r, AceVerdict::kUnknownTerrain);
+      const double rest_lo = greater(double(b.lo) + rad, double(b.inner_hi) + inner_lift);
+      lo[side * 3 + w] = rest_lo - m;
+      hi[side * 3 + w] = b.hi + above_contact + m;
+      // The footprint may stand anywhere its axle can go: the drop is the largest range under
+      // any such footprint, along the plane normal (docs/rover-model.md, "Wheel drop").
+      const double drop = footprint_drop(bins, tu, tv, rad, half_w + rad * lat_s);
+      r.wheel_drop_max_m = greater(r.wheel_drop_max_m, drop + 2.0 * m);
     }
   }
-  if (r.wheel_drop_max_m > p_.max_wheel_drop_m) return infeasible(r, AceVerdict::kWheelDrop);
+  if (r.wheel_drop_max_m > p_.max_wheel_drop_m) return decide(r, AceVerdict::kWheelDrop);
 
   // 3. The 8 corner states of each side.
   SideState st[2][8];
+  double max_rocker = 0, max_bogie = 0;  // rotations off the plane
   for (int side = 0; side < 2; ++side) {
+    if (!corner_states(side_, lo + side * 3, hi + side * 3, st[side]))
+      return decide(r, AceVerdict::kGeometry);
     for (int k = 0; k < 8; ++k) {
-      const double* L = lo + side * 3;
-      const double* H = hi + side * 3;
-      st[side][k] = side_.solve(k & 1 ? H[0] : L[0], k & 2 ? H[1] : L[1], k & 4 ? H[2] : L[2]);
-      if (!st[side][k].valid) return infeasible(r, AceVerdict::kGeometry);
-      r.bogie_max_deg = std::fmax(r.bogie_max_deg, std::fabs(fm::rad2deg(st[side][k].bogie_rad)));
+      const SideState& q = st[side][k];
+      r.bogie_max_deg = std::fmax(r.bogie_max_deg, std::fabs(fm::rad2deg(q.bogie_rad)));
+      max_rocker = greater(max_rocker, std::fabs(q.rocker_rad));
+      max_bogie = greater(max_bogie, std::fabs(q.rocker_rad + q.bogie_rad));  // off the plane
     }
   }
 
-  // 5 (setup). Highest ground (+ margin) in each patch under the pan.
-  float patch_h[kMaxPatches * kMaxPatches];
-  if (!belly_patches(map, pose, c, s, patch_h)) return infeasible(r, AceVerdict::kUnknownTerrain);
-  for (int k = 0; k < patch_nu_ * patch_nv_; ++k) patch_h[k] += static_cast<float>(m);
-
-  // 4-5. The 64 joint combinations.
-  // Each side's pivot height comes from its own wheels' plane, so the pivots' height difference
-  // spans the wheel track: roll = atan(Δz / track).
-  const double track = track_m_, track2 = track_m_ * track_m_;
-  double max_sin_roll = 0, max_sin_pitch = 0, max_diff = 0, min_clear = kInf;
-  for (int a = 0; a < 8; ++a) {
-    const SideState& L = st[0][a];
+  // 4. The 64 joint combinations: attitude off the plane, the pan, the body origin.
+  Combination combo[64];
+  double max_sin_roll = 0, max_sin_pitch = 0, max_diff = 0, max_origin = 0;
+  for (int a = 0; a < 8; ++a)
     for (int b = 0; b < 8; ++b) {
-      const SideState& R = st[1][b];
-      const double dz = L.pivot_z_m - R.pivot_z_m;  // left up = positive roll
-      const double hyp = std::sqrt(dz * dz + track2);
-      const double sr = dz / hyp, cr = track / hyp;
-      // Body pitch is the mean rocker rotation: the bisector of the two rocker directions.
-      const double X = L.cos_rocker + R.cos_rocker, Y = L.sin_rocker + R.sin_rocker;
-      const double nrm = std::sqrt(X * X + Y * Y);
-      const double sp = Y / nrm, cp = X / nrm;
-      max_sin_roll = greater(max_sin_roll, std::fabs(sr));
-      max_sin_pitch = greater(max_sin_pitch, std::fabs(sp));
-      max_diff = greater(max_diff, 0.5 * std::fabs(L.rocker_rad - R.rocker_rad));
-      // Pan bottom height at rover-frame (u, v): oz − d·cp·cr + (u − ox)·sp + v·sr·cp.
-      const double ox = 0.5 * (L.pivot_x_m + R.pivot_x_m);
-      const double base = 0.5 * (L.pivot_z_m + R.pivot_z_m) - pan_depth_m_ * cp * cr - ox * sp;
-      const double sv = sr * cp;
-      double col_low[kMaxPatches], row_low[kMaxPatches];
-      for (int i = 0; i < patch_nu_; ++i)
-        col_low[i] = lesser(patch_u_[i] * sp, patch_u_[i + 1] * sp);
-      for (int j = 0; j < patch_nv_; ++j)
-        row_low[j] = lesser(patch_v_[j] * sv, patch_v_[j + 1] * sv);
-      for (int j = 0; j < patch_nv_; ++j)
-        for (int i = 0; i < patch_nu_; ++i)
-          min_clear =
-              lesser(min_clear, base + col_low[i] + row_low[j] - patch_h[i + j * patch_nu_]);
+      const Combination k =
+          combine(st[0][a], st[1][b], track_m_, pan_depth_m_, g_.rocker_pivot_z_m);
+      combo[a * 8 + b] = k;
+      max_sin_roll = greater(max_sin_roll, std::fabs(k.sin_roll));
+      max_sin_pitch = greater(max_sin_pitch, std::fabs(k.sin_pitch));
+      max_diff = greater(max_diff, 0.5 * std::fabs(st[0][a].rocker_rad - st[1][b].rocker_rad));
+      max_origin = greater(max_origin, std::fabs(k.origin_w));
     }
-  }
-  r.roll_max_deg = fm::rad2deg(fm::asin(max_sin_roll));
-  r.pitch_max_deg = fm::rad2deg(fm::asin(max_sin_pitch));
+  const double rel_roll = fm::asin(max_sin_roll), rel_pitch = fm::asin(max_sin_pitch);
+  const double rel_tilt =
+      fm::acos(std::sqrt(1.0 - sq(max_sin_roll)) * std::sqrt(1.0 - sq(max_sin_pitch)));
+  const double plane_tilt = fm::acos(f.n[2]);
+  r.relative_tilt_deg = fm::rad2deg(rel_tilt);
+  r.plane_tilt_deg = fm::rad2deg(plane_tilt);
+  r.roll_max_deg = fm::rad2deg(std::fabs(fm::asin(f.ey[2])) + rel_roll);
+  r.pitch_max_deg = fm::rad2deg(std::fabs(fm::asin(f.ex[2])) + rel_pitch);
+  r.tilt_max_deg = fm::rad2deg(plane_tilt + rel_tilt);
   r.rocker_max_deg = fm::rad2deg(max_diff);
-  r.tilt_max_deg =
-      fm::rad2deg(fm::acos(std::sqrt(1.0 - sq(max_sin_roll)) * std::sqrt(1.0 - sq(max_sin_pitch))));
-  r.clearance_min_m = min_clear;
-  if (r.tilt_max_deg > p_.max_tilt_deg) return infeasible(r, AceVerdict::kTilt);
-  if (r.rocker_max_deg > p_.max_rocker_deg) return infeasible(r, AceVerdict::kRocker);
-  if (r.bogie_max_deg > p_.max_bogie_deg) return infeasible(r, AceVerdict::kBogie);
-  if (!(r.clearance_min_m >= p_.min_clearance_m)) return infeasible(r, AceVerdict::kClearance);
+  // The boxes hold the wheels only within the articulation range they were sized for.
+  if (rel_roll > travel.lateral_tilt_rad || max_rocker > travel.max_rocker_rad ||
+      max_bogie > travel.max_bogie_rad)
+    return false;
+  // The body origin's shift along a sloped plane, |Δ|·(ex_z, ey_z) with Δ = w / n_z, must stay
+  // within what the boxes allow for.
+  const double offset = max_origin / f.n[2];
+  if (offset * std::fabs(f.ex[2]) > shift_u + kShiftSlack ||
+      offset * std::fabs(f.ey[2]) > shift_v + kShiftSlack)
+    return decide(r, AceVerdict::kGeometry);
+
+  // 5. Highest ground (+ margin) in each patch under the pan. The pan moves, relative to where it
+  // sits rigidly on the plane, with the body's attitude off the plane (a pan point at height zb
+  // and distance l from the origin moves by at most l·(1 − cos a) + zb·sin a) and the origin's
+  // shift.
+  const double zb = g_.belly_clearance_m;
+  const double lu = greater(std::fabs(patch_u_[0]), std::fabs(patch_u_[patch_nu_]));
+  const double lv = 0.5 * g_.belly_width_m;
+  const double cos_p = std::sqrt(1.0 - sq(max_sin_pitch)),
+               cos_r = std::sqrt(1.0 - sq(max_sin_roll));
+  const double grow_u = shift_u + kShiftSlack + margin + lu * (1.0 - cos_p) + zb * max_sin_pitch;
+  const double grow_v = shift_v + kShiftSlack + margin + lv * (1.0 - cos_r) + zb * max_sin_roll;
+  float patch_h[kMaxPatches * kMaxPatches];
+  if (!belly_patches(map, f, grow_u, grow_v, patch_h))
+    return decide(r, AceVerdict::kUnknownTerrain);
+  r.clearance_min_m = min_clearance(combo, max_sin_pitch, max_sin_roll, patch_h, patch_u_,
+                                    patch_nu_, patch_v_, patch_nv_) -
+                      m;
+
+  if (r.tilt_max_deg > p_.max_tilt_deg) return decide(r, AceVerdict::kTilt);
+  if (r.rocker_max_deg > p_.max_rocker_deg) return decide(r, AceVerdict::kRocker);
+  if (r.bogie_max_deg > p_.max_bogie_deg) return decide(r, AceVerdict::kBogie);
+  if (!(r.clearance_min_m >= p_.min_clearance_m)) return decide(r, AceVerdict::kClearance);
 
   // 6. Cost from proximity to the limits.
   const double susp =
@@ -301,7 +597,7 @@ AceResult Ace::evaluate(const Heightmap& map, const Pose2& pose) const {
            p_.clearance_weight_s * sq(p_.min_clearance_m / r.clearance_min_m) +
            p_.suspension_weight_s * sq(susp) +
            p_.drop_weight_s * sq(r.wheel_drop_max_m / p_.max_wheel_drop_m);
-  return r;
+  return true;
 }
 
 }  // namespace rp::flight

@@ -1,17 +1,24 @@
 #pragma once
-// Step 5: ACE, the approximate clearance evaluation (Otsu et al. 2020; FACTS §2).
+// Step 5: ACE, the approximate clearance evaluation (Otsu et al. 2020; FACTS §2), relative to the
+// local terrain plane (the costmap's 2 m fit; docs/flight.md, "ACE in the terrain's plane").
 // For one pose it bounds, from the heightmap alone, everything the suspension could do there:
-//  1. a box per wheel covering its footprint for any attitude/suspension state (grown by margins);
-//  2. the wheel rests on the highest ground under it, so its resting height lies between the
-//     highest ground that every possible footprint covers and the highest ground in the box
-//     (+/- the perception margin); axle = resting height + wheel radius;
+//  0. the rover resting rigidly on the plane defines the plane frame (u along the heading, v to
+//     the left, w along the plane normal); every map cell is measured in it;
+//  1. a box per wheel, centred under that wheel's axle in the plane frame and sized (at
+//     construction) from an articulation range — rocker, bogie and body roll off the plane — plus
+//     the body origin's shift along a sloped plane and the position margin, so that it contains
+//     the footprint of a settled wheel whose state lies in that range. The bounds found must stay
+//     in the range (else the next wider range is tried);
+//  2. the wheel rests on the highest ground under it: its axle lies between the lowest ground in
+//     the box + r and the highest + r (narrowed from below by ground every footprint covers),
+//     +/- the perception margin; the wheel drop is the box's height range (+ margins);
 //  3. rocker-bogie triangle kinematics at the 2^3 corner combinations of each side, carried as
 //     the 8 x 8 = 64 joint left/right combinations (hulling sides separately would pair
 //     impossible corners and inflate roll and pitch);
-//  4. roll from the rocker-pivot heights (over the wheel track), pitch from the mean rocker
-//     rotation, the differential
-//     angle, tilt = acos(cos|roll|max · cos|pitch|max);
-//  5. belly clearance per ground patch under the pan, the pan tilted with each combination;
+//  4. relative roll from the rocker-pivot heights (over the wheel track), relative pitch from the
+//     mean rocker rotation, the differential angle; world tilt <= plane tilt + relative tilt;
+//  5. belly clearance per ground patch under the pan (patches grown by how far the pan can move),
+//     the pan tilted with each combination;
 //  6. limits: infinite cost (infeasible) on a violation, else a cost from proximity to them.
 #include <cstdint>
 
@@ -21,23 +28,35 @@
 
 namespace rp::flight {
 
+constexpr int kMaxBellyPatches = 32;  // per side of the belly pan
+
 struct AceParams {
   double step_m = 0.25;                // FACTS §1: evaluation spacing along arcs
   double turn_step_deg = 10.0;         // FACTS §1: spacing along turns in place
   double min_clearance_m = 0.25;       // FACTS §2
   double max_tilt_deg = 30.0;          // FACTS §2
-  double max_wheel_drop_m = 0.35;      // FACTS §2: height range in a wheel box (+ margins)
+  double max_wheel_drop_m = 0.35;      // FACTS §2: height range across a wheel box, along the
+                                       // plane normal (+ margins); docs/flight.md
   double max_rocker_deg = 25.0;        // FACTS §2 [A]: differential angle limit
   double max_bogie_deg = 25.0;         // FACTS §2 [A]: bogie-to-rocker angle limit
   double perception_margin_m = 0.015;  // FACTS §2 [S]
-  double box_margin_x_m = 0.15;        // [A] wheel box growth along x: suspension travel + slip
-  double box_margin_y_m = 0.10;        // [A] wheel box growth along y: position uncertainty
-  double max_unknown_fraction = 0.5;   // [A] of a wheel box or of the belly area, else infeasible
-  double belly_patch_m = 0.25;         // [A] side of the ground patches under the belly pan
-  double tilt_weight_s = 1.0;          // cost [s] at the tilt limit, scaled by (tilt/limit)^2
-  double clearance_weight_s = 1.0;     // cost [s] at the clearance limit, by (limit/clearance)^2
-  double suspension_weight_s = 1.0;    // cost [s] at the suspension limits, by (angle/limit)^2
-  double drop_weight_s = 1.0;          // cost [s] at the wheel-drop limit, by (drop/limit)^2
+  double position_margin_m = 0.05;     // [A] wheel box growth for the pose's execution error
+  // [A] The widest articulation range the wheel boxes are sized for, as rotations off the local
+  // plane: each rocker, each bogie, the body's roll. Boxes for 1/6, 2/6, ... and all of it are
+  // tried in turn; bounds beyond the widest make the pose infeasible (geometry).
+  double box_rocker_deg = 12.0;
+  double box_bogie_deg = 24.0;
+  double box_roll_deg = 12.0;
+  double max_origin_offset_m = 0.25;  // [A] body origin above/below the plane the boxes allow
+                                      // for (it shifts the rover along a sloped plane); beyond
+                                      // it, infeasible (geometry)
+  double max_relief_m = 1.0;  // [A] ground up to this far off the plane is found by the box scans
+  double max_unknown_fraction = 0.5;  // [A] of a wheel box or of the belly area, else infeasible
+  double belly_patch_m = 0.10;        // [A] side of the ground patches under the belly pan
+  double tilt_weight_s = 1.0;         // cost [s] at the tilt limit, scaled by (tilt/limit)^2
+  double clearance_weight_s = 1.0;    // cost [s] at the clearance limit, by (limit/clearance)^2
+  double suspension_weight_s = 1.0;   // cost [s] at the suspension limits, by (angle/limit)^2
+  double drop_weight_s = 1.0;         // cost [s] at the wheel-drop limit, by (drop/limit)^2
 
   template <class V>
   void visit(V& v) {
@@ -49,8 +68,12 @@ struct AceParams {
     v("max_rocker_deg", max_rocker_deg, "deg", 1.0, 89.0);
     v("max_bogie_deg", max_bogie_deg, "deg", 1.0, 89.0);
     v("perception_margin_m", perception_margin_m, "m", 0.0, 1.0);
-    v("box_margin_x_m", box_margin_x_m, "m", 0.0, 1.0);
-    v("box_margin_y_m", box_margin_y_m, "m", 0.0, 1.0);
+    v("position_margin_m", position_margin_m, "m", 0.0, 1.0);
+    v("box_rocker_deg", box_rocker_deg, "deg", 0.0, 45.0);
+    v("box_bogie_deg", box_bogie_deg, "deg", 0.0, 60.0);
+    v("box_roll_deg", box_roll_deg, "deg", 0.0, 45.0);
+    v("max_origin_offset_m", max_origin_offset_m, "m", 0.0, 2.0);
+    v("max_relief_m", max_relief_m, "m", 0.0, 5.0);
     v("max_unknown_fraction", max_unknown_fraction, "", 0.0, 1.0);
     v("belly_patch_m", belly_patch_m, "m", 0.05, 2.0);
     v("tilt_weight_s", tilt_weight_s, "s", 0.0, 1e6);
@@ -78,10 +101,12 @@ const char* to_string(AceVerdict v);
 
 struct AceResult {
   AceVerdict verdict = AceVerdict::kSafe;
-  double cost = 0;  // [s]; +inf when infeasible
-  double roll_max_deg = 0;
-  double pitch_max_deg = 0;
-  double tilt_max_deg = 0;
+  double cost = 0;               // [s]; +inf when infeasible
+  double roll_max_deg = 0;       // world roll bound: the plane's roll + the relative roll bound
+  double pitch_max_deg = 0;      // world pitch bound: the plane's pitch + the relative pitch bound
+  double tilt_max_deg = 0;       // world tilt bound: the plane's tilt + the relative tilt bound
+  double plane_tilt_deg = 0;     // the local plane's tilt
+  double relative_tilt_deg = 0;  // bound on the body's tilt off the plane
   double clearance_min_m = 0;
   double wheel_drop_max_m = 0;
   double rocker_max_deg = 0;  // |differential angle| bound
@@ -108,32 +133,61 @@ class SideKinematics {
   double rocker_len_, rocker_sin0_, rocker_cos0_, bp_dx_, bp_dz_;
 };
 
-// Terrain heights inside an oriented box and two concentric sub-boxes of it.
+// The rover resting rigidly on the local plane at a pose: u along the heading, v to the left, w
+// along the plane normal, origin on the plane under the body origin.
+struct PlaneFrame {
+  double ox = 0, oy = 0, oz = 0;  // origin, world
+  double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, n[3] = {0, 0, 1};
+  PlaneFrame(const TerrainPlane& plane, const Pose2& pose);
+  PlaneFrame() = default;
+};
+
+// Terrain heights (along the plane normal) inside a box of the plane frame and inside a
+// concentric sub-box of it.
 struct BoxHeights {
-  float lo, hi;            // the whole box: everywhere the wheel may be
-  float foot_lo, foot_hi;  // the wheel's nominal footprint (for the wheel drop)
-  float inner_hi;          // the part every possible footprint covers (-inf when empty)
+  float lo, hi;    // the whole box: everywhere the wheel may touch
+  float inner_hi;  // the part every possible footprint covers (-inf when empty)
   int known, total;
 };
 struct BoxShape {
+  double u, v;                        // centre, plane frame
   double half_x, half_y;              // whole box
-  double foot_half_x, foot_half_y;    // nominal footprint
-  double inner_half_x, inner_half_y;  // intersection of all footprints (negative: empty)
+  double inner_half_x, inner_half_y;  // inner box (negative: empty)
 };
+
+// How far each wheel's axle can move, in the plane frame, from where it sits for the rover
+// resting rigidly on the plane, over an articulation range: each rocker rotated off the plane
+// (body pitch + differential) up to max_rocker_rad, the body pitch within the same range, each
+// bogie turned on its rocker up to max_bogie_rad, the body rolled off the plane up to
+// max_roll_rad (index: front, middle, rear).
+struct WheelTravel {
+  double along_m[3], across_m[3];
+  double max_rocker_rad, max_bogie_rad;  // the range it was computed for
+  double lateral_tilt_rad;  // the widest roll of a wheel off the plane (widens its footprint)
+};
+WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker_rad, double max_bogie_rad,
+                         double max_roll_rad);
 
 class Ace {
  public:
   Ace(const AceParams& params, const RoverGeometry& rover);
-  AceResult evaluate(const Heightmap& map, const Pose2& pose) const;
+  // `plane`: the local terrain plane at the pose (Costmap::plane_at).
+  AceResult evaluate(const Heightmap& map, const TerrainPlane& plane, const Pose2& pose) const;
   const AceParams& params() const { return p_; }
+  // Box travel for each articulation range tried, narrowest first.
+  static constexpr int kTravelLevels = 6;
+  const WheelTravel& travel(int level) const { return travel_[level]; }
 
  private:
-  static constexpr int kMaxPatches = 32;
-  bool belly_patches(const Heightmap& map, const Pose2& pose, double c, double s,
+  static constexpr int kMaxPatches = kMaxBellyPatches;
+  bool evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTravel& travel,
+                   AceResult& r) const;
+  bool belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
                      float* patch_h) const;
   AceParams p_;
   RoverGeometry g_;
   SideKinematics side_;
+  WheelTravel travel_[kTravelLevels];
   double wheel_x_[3], wheel_y_[3];  // front, middle, rear (left side; right mirrors y)
   int patch_nu_, patch_nv_;
   double patch_u_[kMaxPatches + 1], patch_v_[kMaxPatches + 1];  // patch edges, rover frame
@@ -141,7 +195,21 @@ class Ace {
   double track_m_;  // lateral distance between the left and right wheel lines (mean)
 };
 
-BoxHeights box_heights(const Heightmap& map, double cx, double cy, double cos_h, double sin_h,
-                       const BoxShape& shape);
+// Heights binned on the plane axes across a wheel box (bins of at least a map cell), so that the
+// drop under a footprint standing anywhere in the box can be bounded window by window.
+struct DropBins {
+  static constexpr int kMax = 40;  // bins per axis
+  int nu = 0, nv = 0;
+  double u0 = 0, v0 = 0, step = 0;  // first bin edge (relative to the box centre), bin side
+  float lo[kMax * kMax], hi[kMax * kMax];
+};
+
+// `bins` (optional) is filled for the whole box.
+BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
+                       double relief_m, DropBins* bins = nullptr);
+// The largest height range under a footprint (half sizes foot_u, foot_v) whose centre lies
+// within ±travel_u, ±travel_v of the box centre.
+double footprint_drop(const DropBins& bins, double travel_u, double travel_v, double foot_u,
+                      double foot_v);
 
 }  // namespace rp::flight

@@ -9,6 +9,15 @@ struct Pose2 {
   double x = 0, y = 0, heading = 0;
 };
 
+// The local terrain plane at a world point: its height there and its gradient (the costmap's 2 m
+// least-squares fit, FACTS §1). ACE measures heights perpendicular to it (docs/flight.md).
+// The default is the horizontal plane z = 0.
+struct TerrainPlane {
+  double z_m = 0;      // plane height at the query point [m]
+  double slope_x = 0;  // dz/dx [m/m]
+  double slope_y = 0;  // dz/dy [m/m]
+};
+
 // One stereo point in the rover frame (x forward, y left, z up from the ground under the middle
 // axle) [m]. Floats, as stereo pipelines deliver them.
 struct Point3f {

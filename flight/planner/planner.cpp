@@ -71,7 +71,7 @@ bool Planner::evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats
   if (memo.state != 0) return memo.state > 0;
   memo.cost = 0.0;
   for (int k = 0; k < n; ++k) {
-    const AceResult r = ace_.evaluate(map_, poses[k]);
+    const AceResult r = ace_.evaluate(map_, costmap_.plane_at(poses[k].x, poses[k].y), poses[k]);
     ++stats.ace_evaluations;
     ++stats.verdicts[static_cast<int>(r.verdict)];
     if (!r.feasible()) {

@@ -70,6 +70,9 @@ CostCell Costmap::analyse(const Heightmap& map, double cx, double cy) const {
     }
   }
   cell.state = CellState::kKnown;
+  cell.plane_z_m = static_cast<float>(abc[0]);
+  cell.slope_x = static_cast<float>(abc[1]);
+  cell.slope_y = static_cast<float>(abc[2]);
   cell.tilt_deg =
       static_cast<float>(fm::rad2deg(fm::atan(std::sqrt(abc[1] * abc[1] + abc[2] * abc[2]))));
   cell.roughness_m2 = static_cast<float>(sq / known);
@@ -144,6 +147,14 @@ CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient
 float Costmap::cost_at(double x_m, double y_m) const {
   const int ix = index_x(x_m), iy = index_y(y_m);
   return inside(ix, iy) ? at(ix, iy).cost : unknown_cell_.cost;
+}
+
+TerrainPlane Costmap::plane_at(double x_m, double y_m) const {
+  const int ix = index_x(x_m), iy = index_y(y_m);
+  if (!inside(ix, iy)) return {};
+  const CostCell& c = at(ix, iy);
+  return {c.plane_z_m + c.slope_x * (x_m - cell_x(ix)) + c.slope_y * (y_m - cell_y(iy)), c.slope_x,
+          c.slope_y};
 }
 
 bool point_in_polygon(const Polygon& p, double x, double y) {

@@ -52,6 +52,9 @@ struct CostCell {
   float tilt_deg = 0;
   float roughness_m2 = 0;
   float gradient = 0;  // G_c contribution [s/m] (0 when off or undefined)
+  // The 2 m fit z = plane_z + slope_x·(x − cx) + slope_y·(y − cy) about the cell centre: ACE's
+  // reference plane (level, through z = 0, when the fit failed or the cell is unknown).
+  float plane_z_m = 0, slope_x = 0, slope_y = 0;
   CellState state = CellState::kUnknown;
 };
 
@@ -71,6 +74,8 @@ class Costmap : public RollingGrid<CostCell> {
                       const KeepOutZones& keep_out);
   // Terrain cost at a world point: unknown cost outside the map.
   float cost_at(double x_m, double y_m) const;
+  // The local terrain plane at a world point: the fit of the cell holding it (level outside).
+  TerrainPlane plane_at(double x_m, double y_m) const;
   const TerrainParams& params() const { return params_; }
   // The cells' costs as a plain row-major array (refreshed by update), for the cost-to-go.
   const float* cost_plane() const { return cost_plane_.data(); }

@@ -267,26 +267,37 @@ double belly_clearance(const RoverGeometry& g, const HeightGrid& terrain, const 
   return best;
 }
 
-double footprint_height_range(const RoverGeometry& g, const HeightGrid& terrain, double x_m,
-                              double y_m, double heading_rad) {
+double footprint_drop_m(const RoverGeometry& g, const HeightGrid& terrain, const LocalPlane& plane,
+                        const Vec3& axle, double heading_rad) {
+  // Plane axes for the heading (as the flight's ACE takes them): u along the heading's projection
+  // onto the plane, n the plane's normal, v = n × u.
   const double c = std::cos(heading_rad), sn = std::sin(heading_rad);
+  const double along = plane.slope_x * c + plane.slope_y * sn;
+  const Vector3d u = Vector3d(c, sn, along).normalized();
+  const Vector3d n = Vector3d(-plane.slope_x, -plane.slope_y, 1.0).normalized();
+  const Vector3d v = n.cross(u);
   const double hl = g.wheel_radius_m, hw = 0.5 * g.wheel_width_m;
-  const double ex = std::fabs(c) * hl + std::fabs(sn) * hw,
-               ey = std::fabs(sn) * hl + std::fabs(c) * hw;
+  // Ground under the footprint lies within about a wheel diameter of the axle along n; it sits
+  // that much times n's horizontal part away from the axle horizontally.
+  const double reach = 4.0 * hl;
+  const double ex = std::fabs(u.x()) * hl + std::fabs(v.x()) * hw + std::fabs(n.x()) * reach;
+  const double ey = std::fabs(u.y()) * hl + std::fabs(v.y()) * hw + std::fabs(n.y()) * reach;
   const double res = terrain.res_m();
-  const int ix0 = std::max(0, static_cast<int>(std::floor((x_m - ex - terrain.x0_m()) / res)));
+  const int ix0 = std::max(0, static_cast<int>(std::floor((axle.x - ex - terrain.x0_m()) / res)));
   const int ix1 =
-      std::min(terrain.nx() - 1, static_cast<int>(std::ceil((x_m + ex - terrain.x0_m()) / res)));
-  const int iy0 = std::max(0, static_cast<int>(std::floor((y_m - ey - terrain.y0_m()) / res)));
+      std::min(terrain.nx() - 1, static_cast<int>(std::ceil((axle.x + ex - terrain.x0_m()) / res)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor((axle.y - ey - terrain.y0_m()) / res)));
   const int iy1 =
-      std::min(terrain.ny() - 1, static_cast<int>(std::ceil((y_m + ey - terrain.y0_m()) / res)));
+      std::min(terrain.ny() - 1, static_cast<int>(std::ceil((axle.y + ey - terrain.y0_m()) / res)));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int iy = iy0; iy <= iy1; ++iy) {
     for (int ix = ix0; ix <= ix1; ++ix) {
-      const double dx = terrain.cell_x_m(ix) - x_m, dy = terrain.cell_y_m(iy) - y_m;
-      if (std::fabs(c * dx + sn * dy) > hl || std::fabs(-sn * dx + c * dy) > hw) continue;
-      lo = std::min(lo, static_cast<double>(terrain.at(ix, iy)));
-      hi = std::max(hi, static_cast<double>(terrain.at(ix, iy)));
+      const Vector3d d(terrain.cell_x_m(ix) - axle.x, terrain.cell_y_m(iy) - axle.y,
+                       static_cast<double>(terrain.at(ix, iy)) - axle.z);
+      if (std::fabs(d.dot(u)) > hl || std::fabs(d.dot(v)) > hw) continue;
+      const double w = d.dot(n);
+      lo = std::min(lo, w);
+      hi = std::max(hi, w);
     }
   }
   return hi >= lo ? hi - lo : 0.0;
@@ -576,6 +587,7 @@ SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& po
   out.iterations = static_cast<int>(iters);
   const Matrix3d rot = body_rotation(pose.heading_rad, q.pitch_rad, q.roll_rad);
   const auto axles = axle_positions(geometry_, pose, q);
+  const LocalPlane plane = fit_local_plane(terrain, pose.x_m, pose.y_m);
   double worst = 0;
   int worst_wheel = 0;
   for (int w = 0; w < kWheels; ++w) {
@@ -585,8 +597,7 @@ SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& po
     out.contact_m[w] =
         v3(circle_point(v(axles[w]), rot, geometry_.wheel_radius_m, c.offset_m, c.alpha_rad));
     out.in_contact[w] = std::fabs(wg.gap_m) <= params_.contact_tol_m;
-    out.wheel_drop_m[w] =
-        footprint_height_range(geometry_, terrain, axles[w].x, axles[w].y, pose.heading_rad);
+    out.wheel_drop_m[w] = footprint_drop_m(geometry_, terrain, plane, axles[w], pose.heading_rad);
     if (std::fabs(wg.gap_m) > worst) worst = std::fabs(wg.gap_m), worst_wheel = w;
   }
   if (!(worst <= params_.residual_tol_m)) {

@@ -7,6 +7,7 @@
 
 #include "ground/rover/geometry.hpp"
 #include "ground/terrain/height_grid.hpp"
+#include "ground/terrain/local_plane.hpp"
 
 namespace rp::ground {
 
@@ -54,8 +55,9 @@ struct SettledState {
   std::array<Vec3, kWheels> contact_m{};  // lowest-gap point of each wheel, world frame
   std::array<double, kWheels> gap_m{};    // wheel-terrain vertical gap (0 when resting)
   std::array<bool, kWheels> in_contact{};
-  // Terrain height range (max - min cell) under each wheel's footprint, 2r long x width wide
-  // around the axle: the settled counterpart of ACE's wheel-drop bound (FACTS §2.6).
+  // Each wheel's drop: the terrain's height range along the local plane's normal under its
+  // footprint (footprint_drop_m), the plane fitted within 2 m of the pose: the settled
+  // counterpart of ACE's wheel-drop bound (FACTS §2.6; docs/rover-model.md, "Wheel drop").
   std::array<double, kWheels> wheel_drop_m{};
   int iterations = 0;
 };
@@ -94,9 +96,10 @@ std::array<Vec3, kWheels> axle_positions(const RoverGeometry& g, const Pose2& po
 // pan's height above that point, measured along body z.
 double belly_clearance(const RoverGeometry& g, const HeightGrid& terrain, const Pose2& pose,
                        const SuspensionState& s);
-// Max - min terrain cell height under a wheel footprint centred at (x, y), its length (2 r) along
-// `heading_rad` and its width across.
-double footprint_height_range(const RoverGeometry& g, const HeightGrid& terrain, double x_m,
-                              double y_m, double heading_rad);
+// Height range of the terrain cells under a wheel's footprint, along the plane's normal: cells
+// within r along the heading (projected onto the plane) and w/2 across it from the axle, both
+// measured on the plane's axes.
+double footprint_drop_m(const RoverGeometry& g, const HeightGrid& terrain, const LocalPlane& plane,
+                        const Vec3& axle, double heading_rad);
 
 }  // namespace rp::ground

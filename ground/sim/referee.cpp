@@ -27,32 +27,6 @@ SafetyReferee::SafetyReferee(const HeightGrid& terrain, const RoverGeometry& geo
   summary_.min_clearance_m = std::numeric_limits<double>::infinity();
 }
 
-double SafetyReferee::wheel_drop_m(const SettledState& s, int wheel) const {
-  const Vec3& a = s.axle_m[wheel];
-  const double c = std::cos(s.pose.heading_rad), sn = std::sin(s.pose.heading_rad);
-  const double hx = geometry_.wheel_radius_m, hy = 0.5 * geometry_.wheel_width_m;
-  // Cells whose centre lies in the oriented footprint; scan its bounding box.
-  const double ex = std::fabs(c) * hx + std::fabs(sn) * hy,
-               ey = std::fabs(sn) * hx + std::fabs(c) * hy;
-  const double r = terrain_.res_m();
-  const int x0 = std::max(0, static_cast<int>(std::floor((a.x - ex - terrain_.x0_m()) / r)));
-  const int x1 =
-      std::min(terrain_.nx() - 1, static_cast<int>(std::ceil((a.x + ex - terrain_.x0_m()) / r)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((a.y - ey - terrain_.y0_m()) / r)));
-  const int y1 =
-      std::min(terrain_.ny() - 1, static_cast<int>(std::ceil((a.y + ey - terrain_.y0_m()) / r)));
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (int iy = y0; iy <= y1; ++iy) {
-    for (int ix = x0; ix <= x1; ++ix) {
-      const double dx = terrain_.cell_x_m(ix) - a.x, dy = terrain_.cell_y_m(iy) - a.y;
-      if (std::fabs(c * dx + sn * dy) > hx || std::fabs(-sn * dx + c * dy) > hy) continue;
-      lo = std::min(lo, terrain_.at(ix, iy));
-      hi = std::max(hi, terrain_.at(ix, iy));
-    }
-  }
-  return hi >= lo ? static_cast<double>(hi) - lo : 0.0;
-}
-
 std::vector<Violation> SafetyReferee::check(const TrajectorySample& s) {
   std::vector<Violation> out;
   ++summary_.samples;
@@ -65,7 +39,7 @@ std::vector<Violation> SafetyReferee::check(const TrajectorySample& s) {
   } else {
     const SettledState& st = s.state;
     for (int w = 0; w < kWheels; ++w)
-      measure_.wheel_drop_m = std::max(measure_.wheel_drop_m, wheel_drop_m(st, w));
+      measure_.wheel_drop_m = std::max(measure_.wheel_drop_m, st.wheel_drop_m[w]);
     measure_.rocker_deg = std::fabs(st.rocker_diff_rad) / kDeg;
     measure_.max_bogie_deg =
         std::max(std::fabs(st.bogie_left_rad), std::fabs(st.bogie_right_rad)) / kDeg;

@@ -14,7 +14,8 @@ namespace rp::ground {
 struct SafetyLimits {
   double min_clearance_m = 0.25;   // FACTS §2 [S]: belly clearance
   double max_tilt_deg = 30.0;      // FACTS §2 [S]
-  double max_wheel_drop_m = 0.35;  // FACTS §2 [S]: terrain height range under a wheel's footprint
+  double max_wheel_drop_m = 0.35;  // FACTS §2 [S]: terrain height range under a wheel's
+                                   // footprint, along the local plane's normal (settle.hpp)
   double max_rocker_deg = 25.0;    // FACTS §2 [A]: |rocker differential|
   double max_bogie_deg = 25.0;     // FACTS §2 [A]: |bogie joint angle|
 };
@@ -54,10 +55,6 @@ class SafetyReferee {
   const SafetyMeasure& last_measure() const { return measure_; }
   const SafetySummary& summary() const { return summary_; }
   const SafetyLimits& limits() const { return limits_; }
-
-  // Height range of the true terrain under one wheel's footprint (2r along the heading, the wheel
-  // width across), centred under the axle: the quantity ACE bounds as "wheel drop".
-  double wheel_drop_m(const SettledState& s, int wheel) const;
 
  private:
   const HeightGrid& terrain_;

@@ -64,8 +64,10 @@ void draw_tile(const RandomTerrainParams& p, long long ix, long long iy, std::ve
     r.x_m = (static_cast<double>(ix) + rng.uniform()) * kTileM;
     r.y_m = (static_cast<double>(iy) + rng.uniform()) * kTileM;
     r.diameter_m = sample_diameter(rng, model.q(), p.d_min_m, p.d_max_m);
-    r.height_m = p.height_ratio * r.diameter_m;
-    r.bury = p.bury;
+    const double u_height = rng.uniform(), u_bury = rng.uniform();
+    r.height_m =
+        (p.height_ratio_min + u_height * (p.height_ratio_max - p.height_ratio_min)) * r.diameter_m;
+    r.bury = p.bury_min + u_bury * (p.bury_max - p.bury_min);
     out.push_back(r);
   }
 }

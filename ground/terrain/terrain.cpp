@@ -152,6 +152,18 @@ Rock parse_rock(const SpecParser& ps, std::string_view args) {
   return r;
 }
 
+// VALUE or LOW-HIGH (both in [lo, hi], LOW <= HIGH): a per-rock range.
+void value_range(const SpecParser& ps, std::string_view val, const char* what, double lo, double hi,
+                 bool lo_open, double* out_min, double* out_max) {
+  const std::size_t dash = val.find('-', 1);
+  *out_min = ps.number(val.substr(0, dash), what);
+  *out_max = dash == std::string_view::npos ? *out_min : ps.number(val.substr(dash + 1), what);
+  ps.range(*out_min, what, lo, hi, lo_open, false);
+  ps.range(*out_max, what, lo, hi, lo_open, false);
+  if (*out_min > *out_max)
+    ps.fail(std::string(what) + " range " + std::string(val) + " runs backwards");
+}
+
 void set_random_key(const SpecParser& ps, RandomTerrainParams& p, std::string_view key,
                     std::string_view val) {
   if (key == "cfa") {
@@ -175,11 +187,9 @@ void set_random_key(const SpecParser& ps, RandomTerrainParams& p, std::string_vi
     p.d_max_m = ps.number(val, "dmax");
     ps.range(p.d_max_m, "dmax", 0.0, 10.0, true, false);
   } else if (key == "bury") {
-    p.bury = ps.number(val, "bury");
-    ps.range(p.bury, "bury", 0.0, 0.95, false, false);
+    value_range(ps, val, "bury", 0.0, 0.95, false, &p.bury_min, &p.bury_max);
   } else if (key == "hratio") {
-    p.height_ratio = ps.number(val, "hratio");
-    ps.range(p.height_ratio, "hratio", 0.0, 2.0, true, false);
+    value_range(ps, val, "hratio", 0.0, 2.0, true, &p.height_ratio_min, &p.height_ratio_max);
   } else if (key == "clear") {
     p.clear_radius_m = ps.number(val, "clear");
     ps.range(p.clear_radius_m, "clear", 0.0, 1000.0, false, false);

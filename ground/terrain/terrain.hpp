@@ -50,8 +50,11 @@ struct RandomTerrainParams {
   double rough_rms_m = 0.03;  // rough=    RMS of the multi-scale roughness [m], [0, 1]
   double d_min_m = 0.1;       // dmin=     smallest rock diameter [m] (FACTS §5 suggests 0.1-2 m)
   double d_max_m = 2.0;       // dmax=     largest rock diameter [m]
-  double bury = 0.2;          // bury=     burial fraction of every rock, [0, 0.95] (assumption)
-  double height_ratio = 0.5;  // hratio=   exposed height / diameter (FACTS §5: ~0.5)
+  // Per rock, drawn uniformly from [min, max] (a single value gives min = max):
+  double bury_min = 0.2, bury_max = 0.2;  // bury=  burial fraction, [0, 0.95] (assumption [A])
+  // hratio= exposed height / diameter: FACTS §5 gives ~0.5 for hemi-ellipsoids; rocks on Mars
+  // stand lower as often as not, and some generators bury part of the rock [A]: 0.25-0.5.
+  double height_ratio_min = 0.25, height_ratio_max = 0.5;
   double clear_radius_m = 0;  // clear=    no rock footprint within this radius of the origin [m]
   // Roughness spectrum: value-noise octaves from the longest to the shortest wavelength, each
   // octave's amplitude scaled by wavelength^hurst, then the sum normalised to rough_rms_m.

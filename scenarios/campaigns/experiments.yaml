@@ -3,17 +3,19 @@
 #   gradient        + gradient-convolution heuristic                          (Experiment 1)
 #   gradient_no_min + no minimum number of ACE evaluations (first feasible)   (Experiment 2)
 #   broad_no_min    + the broad tree (4050 paths)                             (Experiment 3)
-# The learned heuristic is not implemented. 10 terrains per class, 30 m goals.
+# The learned heuristic is not implemented. 10 terrains per class, 80 m goals (the paper's distance).
 version: 1
 name: experiments
 flight: native
 trials: 10
-goal_m: 30
-time_limit_s: 3600
+goal_m: 80
+time_limit_s: 7200
 seed: 2
 terrain_classes:
-  benign: {cfa: [0.02, 0.07], slope_deg: [0, 15]}
-  complex: {cfa: [0.08, 0.15], slope_deg: [5, 20]}
+  # The paper's classes (FACTS §1): complex = CFA > 7 % or slope > 15 deg, up to CFA 20 % and
+  # 25 deg; each trial weighted down the further it lies beyond the benign limits (cmd_campaign).
+  benign: {class: benign, cfa: [0.0, 0.07], slope_deg: [0, 15]}
+  complex: {class: complex, cfa: [0.0, 0.20], slope_deg: [0, 25]}
 variants:
   baseline: {heuristic: none}
   gradient: {heuristic: gradient}

@@ -87,12 +87,20 @@ void BM_AcePose(benchmark::State& state) {
   map.recentre(0, 0);
   map.fold(scene().points.data(), static_cast<int>(scene().points.size()), Pose2{});
   const Ace ace(p.ace, p.rover);
+  Costmap costmap(p.terrain);
+  costmap.recentre(0, 0);
+  costmap.update(map, nullptr, KeepOutZones{});
   // Cycle through poses along a few arcs ahead so the result is not one cached case.
   std::vector<Pose2> poses;
   for (int k = 0; k < 64; ++k)
     poses.push_back({0.25 * (k % 24), 0.1 * (k / 24) - 0.1, 0.05 * (k % 5)});
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(ace.evaluate(map, poses[i++ % poses.size()]));
+  std::vector<TerrainPlane> planes;
+  for (const Pose2& q : poses) planes.push_back(costmap.plane_at(q.x, q.y));
+  for (auto _ : state) {
+    const std::size_t k = i++ % poses.size();
+    benchmark::DoNotOptimize(ace.evaluate(map, planes[k], poses[k]));
+  }
 }
 BENCHMARK(BM_AcePose)->Unit(benchmark::kMicrosecond);
 

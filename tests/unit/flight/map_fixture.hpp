@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "flight/map/heightmap.hpp"
+#include "flight/terrain/costmap.hpp"
 
 namespace rp::flight::test {
 
@@ -28,6 +29,14 @@ inline std::vector<Point3f> cloud(const HeightFn& h, double range_m = 7.9, doubl
     for (double x = -range_m + 0.25 * step; x < range_m; x += step)
       pts.push_back({float(x), float(y), float(h(x, y))});
   return pts;
+}
+
+// The costmap the planner would build from `map`, centred on (cx, cy): ACE's planes come from it.
+inline Costmap costmap_of(const Heightmap& map, double cx = 0.0, double cy = 0.0) {
+  Costmap costmap{TerrainParams{}};
+  costmap.recentre(cx, cy);
+  costmap.update(map, nullptr, KeepOutZones{});
+  return costmap;
 }
 
 }  // namespace rp::flight::test

@@ -13,10 +13,12 @@ namespace {
 const double kDeg = fm::kPi / 180.0;
 const RoverGeometry kRover;
 
+// ACE as the planner runs it: the plane from the costmap's 2 m fit at the pose.
 AceResult ace_on(const test::HeightFn& h, AceParams p = {}, Pose2 pose = {}) {
   Heightmap map(MapParams{});
   test::fill(map, h);
-  return Ace(p, kRover).evaluate(map, pose);
+  const Costmap costmap = test::costmap_of(map);
+  return Ace(p, kRover).evaluate(map, costmap.plane_at(pose.x, pose.y), pose);
 }
 }  // namespace
 
@@ -69,17 +71,35 @@ TEST(SideKinematics, UnreachableHeightsAreInvalid) {
   EXPECT_FALSE(k.solve(0.26, 1.5, 0.26).valid);  // middle 1.24 m above rear: beyond the bogie
 }
 
-TEST(Ace, FlatGroundIsSafeWithZeroTilt) {
+// The roll of articulation range `level` (0 = narrowest): (level + 1) / kTravelLevels of the
+// widest (ace.hpp).
+double range_roll_rad(int level) {
+  return AceParams{}.box_roll_deg * (level + 1) / Ace::kTravelLevels * kDeg;
+}
+
+// The pivots' largest height difference from wheels resting on ground `dz` apart across the
+// track, with the boxes of range `level`: a wheel rolled up to φ off the plane has its axle
+// between r and r·cos φ + w/2·sin φ above the ground it rests on.
+double roll_bound_deg(double dz, int level = 0) {
+  const double phi = range_roll_rad(level), r = kRover.wheel_radius_m;
+  const double above = r * fm::cos(phi) + 0.5 * kRover.wheel_width_m * fm::sin(phi);
+  const double track = 2.0 * (2 * 1.0625 + 1.1845) / 3.0;  // mean wheel track, 2.2067 m
+  return fm::atan((dz + above - r) / track) / kDeg;
+}
+
+TEST(Ace, FlatGroundIsSafeWithTheHandComputedBounds) {
   AceParams p;
   p.perception_margin_m = 0.0;
   const AceResult r = ace_on([](double, double) { return 0.0; }, p);
   ASSERT_TRUE(r.feasible()) << to_string(r.verdict);
-  EXPECT_EQ(r.tilt_max_deg, 0.0);
-  EXPECT_EQ(r.roll_max_deg, 0.0);
-  EXPECT_EQ(r.pitch_max_deg, 0.0);
-  EXPECT_EQ(r.rocker_max_deg, 0.0);
+  EXPECT_EQ(r.plane_tilt_deg, 0.0);
   EXPECT_EQ(r.wheel_drop_max_m, 0.0);
-  EXPECT_NEAR(r.clearance_min_m, kRover.belly_clearance_m, 1e-6);
+  // roll: atan((0.2625·cos 2° + 0.165·sin 2° − 0.2625) / 2.2067) = 0.1454 deg
+  EXPECT_NEAR(r.roll_max_deg, roll_bound_deg(0.0), 1e-9);
+  EXPECT_NEAR(r.roll_max_deg, 0.1454, 1e-4);
+  EXPECT_LT(r.tilt_max_deg, 1.0);
+  EXPECT_LT(r.rocker_max_deg, 1.0);
+  EXPECT_NEAR(r.clearance_min_m, kRover.belly_clearance_m, 0.02);
 }
 
 TEST(Ace, PerceptionMarginWidensTheBoundsConservatively) {
@@ -91,40 +111,81 @@ TEST(Ace, PerceptionMarginWidensTheBoundsConservatively) {
   EXPECT_GT(r.clearance_min_m, kRover.belly_clearance_m - 0.1);
 }
 
-TEST(Ace, PlaneOfKnownSlopeBoundsTiltFromAbove) {
-  for (double deg : {5.0, 10.0, 20.0}) {
+TEST(Ace, PlaneOfKnownSlopeBoundsTiltFromAboveAndTightly) {
+  // On a plane, every height off the plane is 0: the bounds come only from what a wheel rolled
+  // off the plane could do (its axle up to r·cos φ + w/2·sin φ above a contact, φ = 15 deg, vs r:
+  // 0.0337 m of spread per wheel), so the world tilt is the slope plus about a degree, and the
+  // wheel drop is 0 (it was 0.30·tan(slope) in the world-vertical frame).
+  for (double deg : {5.0, 10.0, 20.0, 25.0}) {
     AceParams p;
     p.perception_margin_m = 0.0;
     const double g = fm::tan(deg * kDeg);
     const AceResult pitch = ace_on([&](double x, double) { return g * x; }, p);
-    ASSERT_TRUE(pitch.feasible()) << deg;
-    // Conservative: at least the slope; the boxes' height spread adds a little, never much.
+    ASSERT_TRUE(pitch.feasible()) << deg << " " << to_string(pitch.verdict);
+    EXPECT_NEAR(pitch.plane_tilt_deg, deg, 1e-4);
     EXPECT_GE(pitch.pitch_max_deg, deg - 1e-9);
-    // Each wheel's resting height is known only within its box (0.30·tan(slope) on a plane), so
-    // the corner combinations pitch beyond the plane: about 1.3 times the slope (docs/ace.md).
-    EXPECT_LT(pitch.pitch_max_deg, 1.35 * deg + 1.5);
+    EXPECT_LT(pitch.pitch_max_deg, deg + 1.5);
     EXPECT_GE(pitch.tilt_max_deg, deg - 1e-9);
+    EXPECT_LT(pitch.tilt_max_deg, deg + 2.0);
+    EXPECT_LT(pitch.wheel_drop_max_m, 1e-5);
     const AceResult roll = ace_on([&](double, double y) { return g * y; }, p);
     ASSERT_TRUE(roll.feasible()) << deg;
     EXPECT_GE(roll.roll_max_deg, deg - 1e-9);
-    EXPECT_LT(roll.roll_max_deg, 1.35 * deg + 1.5);
-    EXPECT_GE(roll.tilt_max_deg, roll.roll_max_deg);
+    EXPECT_LT(roll.roll_max_deg, deg + 1.5);
+    EXPECT_GE(roll.tilt_max_deg, deg - 1e-9);
   }
 }
 
-TEST(Ace, UniformlyRaisedSideGivesTheRollComputedByHand) {
-  // Left side 0.1 m higher than the right: each side's linkage is undeflected, the pivots differ
-  // by 0.1 m across the mean wheel track 2·(2·1.0625 + 1.1845)/3 = 2.2067 m: roll = 2.595 deg.
+TEST(Ace, UniformPlanesAreFeasibleAtEveryHeadingUpTo25DegAndTiltInfeasibleFrom31) {
+  for (double deg : {15.0, 25.0, 31.0, 35.0}) {
+    const double g = fm::tan(deg * kDeg);
+    for (int k = 0; k < 8; ++k) {
+      const AceResult r = ace_on([&](double x, double y) { return g * (0.6 * x + 0.8 * y); }, {},
+                                 {0, 0, k * 45 * kDeg});
+      if (deg <= 25.0)
+        EXPECT_TRUE(r.feasible()) << deg << " deg, heading " << 45 * k << ": "
+                                  << to_string(r.verdict);
+      else
+        EXPECT_EQ(r.verdict, AceVerdict::kTilt) << deg << " deg, heading " << 45 * k;
+    }
+  }
+}
+
+TEST(Ace, HeightsAreMeasuredPerpendicularToThePlane) {
+  // A block 0.30 m tall (vertically) on a 20 deg slope stands 0.30·cos 20° = 0.2819 m off the
+  // plane. Under the left front wheel only, its top face (0.6 m square) covers the whole box on
+  // the plane axes, so the front wheel's box holds the block's top and the slope around it: the
+  // drop is the block's perpendicular height.
   AceParams p;
   p.perception_margin_m = 0.0;
-  const AceResult r = ace_on([](double, double y) { return y > 0 ? 0.1 : 0.0; }, p);
+  p.max_wheel_drop_m = 1.0;
+  const double g = fm::tan(20 * kDeg);
+  const double fx = kRover.front_x_m, fy = kRover.front_rear_y_m;
+  const AceResult r = ace_on(
+      [&](double x, double y) {
+        return g * x + ((std::fabs(x - fx) < 0.2 && std::fabs(y - fy) < 0.1) ? 0.30 : 0.0);
+      },
+      p);
+  EXPECT_NEAR(r.plane_tilt_deg, 20.0, 0.5);  // the block barely moves the 2 m fit
+  EXPECT_NEAR(r.wheel_drop_max_m, 0.30 * fm::cos(20 * kDeg), 0.01);
+}
+
+TEST(Ace, UniformlyRaisedSideGivesTheRollComputedByHand) {
+  // Left side 0.1 m higher than the right, measured from the level plane. The narrowest range
+  // (roll 2°) cannot hold the roll its boxes give (2.740°), so ACE takes the next (4°): the pivots
+  // differ by at most 0.1 + (0.2625·cos 4° + 0.165·sin 4° − 0.2625) m across the 2.2067 m track,
+  // a roll of atan(0.11087 / 2.2067) = 2.877 deg.
+  AceParams p;
+  p.perception_margin_m = 0.0;
+  Heightmap map(MapParams{});
+  test::fill(map, [](double, double y) { return y > 0 ? 0.1 : 0.0; });
+  const AceResult r = Ace(p, kRover).evaluate(map, TerrainPlane{}, Pose2{});
   ASSERT_TRUE(r.feasible());
   // Heights are stored as floats: 0.1f differs from 0.1 by 1.5e-9 m.
-  const double track = 2.0 * (2 * 1.0625 + 1.1845) / 3.0;
-  EXPECT_NEAR(r.roll_max_deg, fm::atan(0.1 / track) / kDeg, 1e-6);
-  EXPECT_NEAR(r.roll_max_deg, 2.5951, 1e-3);
-  EXPECT_NEAR(r.pitch_max_deg, 0.0, 1e-9);
-  EXPECT_NEAR(r.rocker_max_deg, 0.0, 1e-9);
+  EXPECT_GT(roll_bound_deg(0.1, 0), range_roll_rad(0) / kDeg);
+  EXPECT_NEAR(r.roll_max_deg, roll_bound_deg(0.1, 1), 1e-6);
+  EXPECT_NEAR(r.roll_max_deg, 2.877, 1e-3);
+  EXPECT_EQ(r.plane_tilt_deg, 0.0);
 }
 
 TEST(Ace, StepUnderOneWheelBoundsContainTheHandComputedState) {
@@ -140,7 +201,10 @@ TEST(Ace, StepUnderOneWheelBoundsContainTheHandComputedState) {
   const SideState up = k.solve(rr, rr + h, rr);
   EXPECT_GE(r.bogie_max_deg + 1e-9, std::fabs(up.bogie_rad) / kDeg);
   EXPECT_GE(r.rocker_max_deg + 1e-9, 0.5 * std::fabs(up.rocker_rad) / kDeg);
-  EXPECT_NEAR(r.wheel_drop_max_m, 0.0, 1e-6);  // the block covers the whole wheel box (margin 0)
+  // The middle wheel's box reaches past the block (the bogie swings the axle along the heading),
+  // so the drop is the block plus the fitted plane's tilt across the box (the block tilts the fit).
+  EXPECT_GT(r.wheel_drop_max_m, h * 0.9);
+  EXPECT_LT(r.wheel_drop_max_m, h + 0.03);
   EXPECT_GT(r.bogie_max_deg, 10.0);
 }
 
@@ -170,17 +234,24 @@ TEST(Ace, StepBeyondTheWheelDropLimitIsInfeasible) {
 TEST(Ace, UnmappedGroundUnderTheWheelsIsInfeasible) {
   Heightmap map(MapParams{});
   map.recentre(0, 0);
-  EXPECT_EQ(Ace(AceParams{}, kRover).evaluate(map, Pose2{}).verdict, AceVerdict::kUnknownTerrain);
+  EXPECT_EQ(Ace(AceParams{}, kRover).evaluate(map, TerrainPlane{}, Pose2{}).verdict,
+            AceVerdict::kUnknownTerrain);
 }
 
-TEST(Ace, SteepSlopeViolatesTheTiltLimit) {
-  // 31 deg: the wheel boxes' height range (0.825·tan 31° = 0.50 m) alone already fails the
-  // wheel-drop limit, so lift that limit to see the tilt check on its own.
-  AceParams p;
-  p.max_wheel_drop_m = 1.0;
-  const double g = fm::tan(31 * kDeg);
-  EXPECT_EQ(ace_on([&](double x, double) { return g * x; }, p).verdict, AceVerdict::kTilt);
-  EXPECT_EQ(ace_on([&](double x, double) { return g * x; }).verdict, AceVerdict::kWheelDrop);
+TEST(Ace, WheelTravelCoversTheArticulationRange) {
+  // With no articulation the axles do not move (the 5 mm slack alone); a rocker rotation of a
+  // moves the front axle (1.083 m from the pivot, FACTS §3) along the heading by the chord's
+  // projection, at least l·(1 − cos a) and at most l·sin a + l·(1 − cos a).
+  const WheelTravel none = wheel_travel(kRover, 0, 0, 0);
+  for (int w = 0; w < 3; ++w) EXPECT_NEAR(none.along_m[w], 0.005, 1e-12);
+  const double a = 25 * kDeg, l = 1.083;
+  const WheelTravel rocker = wheel_travel(kRover, a, 0, 0);
+  EXPECT_GT(rocker.along_m[0], l * (1 - fm::cos(a)));
+  EXPECT_LT(rocker.along_m[0], l * fm::sin(a) + l * (1 - fm::cos(a)) + 0.006);
+  EXPECT_NEAR(rocker.across_m[0], 0.005, 1e-12);  // rotation about the wheel axis
+  const WheelTravel roll = wheel_travel(kRover, 0, 0, 15 * kDeg);
+  // The axle 0.2625 m above the origin, rolled 15 deg: it moves across by about r·sin 15°.
+  EXPECT_GT(roll.across_m[1], kRover.wheel_radius_m * fm::sin(15 * kDeg));
 }
 
 TEST(Ace, CostGrowsTowardTheLimits) {

@@ -100,7 +100,13 @@ TEST(RoverSettle, StepUnderFrontWheelsGivesHandComputedAngles) {
   EXPECT_NEAR(s.bogie_right_rad, gamma, 1e-6);
   EXPECT_NEAR(s.axle_m[rg::kLeftFront].z, h + 0.2625, 1e-6);
   EXPECT_NEAR(s.axle_m[rg::kLeftRear].z, 0.2625, 1e-6);
-  EXPECT_FLOAT_EQ(s.wheel_drop_m[rg::kLeftFront], 0.0f);  // on the flat top, away from the edge
+  // On the flat top, away from the edge: the drop is only the 2 m fit's tilt (the fit takes the
+  // step in) across the footprint's cells: centres from x = 0.95 to 1.40 m (the footprint is
+  // 1.185 ± 0.2625 m on the 0.05 m grid), 0.45 m.
+  const rg::LocalPlane plane = rg::fit_local_plane(g, 0.0, 0.0);
+  const double fit_sin = plane.slope_x / std::hypot(1.0, plane.slope_x);
+  EXPECT_GT(fit_sin, 0.03);
+  EXPECT_NEAR(s.wheel_drop_m[rg::kLeftFront], 0.45 * fit_sin, 1e-3);
   expect_all_in_contact(s);
 }
 
@@ -165,12 +171,28 @@ TEST(RoverSettle, WheelUpAWallHasNoSettledState) {
 }
 
 TEST(RoverSettle, WheelDropIsTheHeightRangeUnderTheFootprint) {
-  // Step edge under the middle of the left front wheel's footprint: range = the step.
+  // Step edge under the middle of the left front wheel's footprint: range = the step (level
+  // plane; axle at wheel-radius height).
   const rg::HeightGrid g = rg::make_terrain("step:0.1@1.19", extent());
-  EXPECT_FLOAT_EQ(rg::footprint_height_range(rg::RoverGeometry{}, g, 1.185, 1.0625, 0.0), 0.1f);
-  EXPECT_FLOAT_EQ(rg::footprint_height_range(rg::RoverGeometry{}, g, 0.0, 1.0625, 0.0), 0.0f);
+  const rg::RoverGeometry geo;
+  const rg::LocalPlane level;
+  EXPECT_FLOAT_EQ(rg::footprint_drop_m(geo, g, level, {1.185, 1.0625, 0.2625}, 0.0), 0.1f);
+  EXPECT_FLOAT_EQ(rg::footprint_drop_m(geo, g, level, {0.0, 1.0625, 0.2625}, 0.0), 0.0f);
   // Turned 90 degrees the footprint is 0.33 m along x: still straddles the edge.
-  EXPECT_FLOAT_EQ(rg::footprint_height_range(rg::RoverGeometry{}, g, 1.185, 1.0625, 1.5708), 0.1f);
+  EXPECT_FLOAT_EQ(rg::footprint_drop_m(geo, g, level, {1.185, 1.0625, 0.2625}, 1.5708), 0.1f);
+}
+
+TEST(RoverSettle, WheelDropIsMeasuredFromTheLocalPlane) {
+  // On a uniform 16 deg slope the ground under every footprint lies in the plane: no drop,
+  // where the vertical range across a footprint is 0.525·tan 16° = 0.15 m.
+  rg::RoverSettler settler;
+  const rg::HeightGrid g = rg::make_terrain("plane:16", extent());
+  const rg::LocalPlane plane = rg::fit_local_plane(g, 0.3, -0.2);
+  EXPECT_NEAR(std::hypot(plane.slope_x, plane.slope_y), std::tan(16 * M_PI / 180), 1e-5);
+  for (double h : {0.0, 0.7, 2.0}) {
+    const rg::SettledState s = settler.settle(g, {0.3, -0.2, h});
+    for (int w = 0; w < rg::kWheels; ++w) EXPECT_LT(s.wheel_drop_m[w], 1e-5) << h << " " << w;
+  }
 }
 
 // Driving over a 0.2 m step (shorter than the wheel radius): every pose from all six wheels

@@ -56,8 +56,18 @@ TEST(TerrainSpec, RandomRequiredAndOptionalKeys) {
   EXPECT_DOUBLE_EQ(all.random.rough_rms_m, 0.01);
   EXPECT_DOUBLE_EQ(all.random.d_min_m, 0.2);
   EXPECT_DOUBLE_EQ(all.random.d_max_m, 1.5);
-  EXPECT_DOUBLE_EQ(all.random.bury, 0.3);
-  EXPECT_DOUBLE_EQ(all.random.height_ratio, 0.4);
+  EXPECT_DOUBLE_EQ(all.random.bury_min, 0.3);
+  EXPECT_DOUBLE_EQ(all.random.bury_max, 0.3);
+  EXPECT_DOUBLE_EQ(all.random.height_ratio_min, 0.4);
+  EXPECT_DOUBLE_EQ(all.random.height_ratio_max, 0.4);
+  const TerrainSpec spread =
+      parse_terrain_spec("random:seed=7,slope=2,cfa=0.1,hratio=0.25-0.5,bury=0-0.3");
+  EXPECT_DOUBLE_EQ(spread.random.height_ratio_min, 0.25);
+  EXPECT_DOUBLE_EQ(spread.random.height_ratio_max, 0.5);
+  EXPECT_DOUBLE_EQ(spread.random.bury_min, 0.0);
+  EXPECT_DOUBLE_EQ(spread.random.bury_max, 0.3);
+  EXPECT_THROW(parse_terrain_spec("random:seed=7,slope=2,cfa=0.1,hratio=0.5-0.25"),
+               TerrainSpecError);
   EXPECT_DOUBLE_EQ(all.random.clear_radius_m, 3.0);
 }
 

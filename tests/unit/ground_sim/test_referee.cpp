@@ -81,9 +81,12 @@ TEST(Referee, WheelDropIsTheHeightRangeUnderAFootprint) {
   // x in [0.9225, 1.4475], both sides of the edge, so the drop is the full 0.4 m.
   const rg::HeightGrid g = rg::make_terrain("step:0.4@1.0", {-5, 5, -5, 5, 0.05});
   rg::SafetyReferee ref(g);
-  const rg::SettledState st = flat_axles({0, 0, 0});
-  EXPECT_NEAR(ref.wheel_drop_m(st, rg::kLeftFront), 0.4, 1e-6);
-  EXPECT_NEAR(ref.wheel_drop_m(st, rg::kLeftMiddle), 0.0, 1e-12);
+  rg::SettledState st = flat_axles({0, 0, 0});
+  // Measured from the level plane (the test's choice; the settler takes the 2 m fit).
+  for (int w = 0; w < rg::kWheels; ++w)
+    st.wheel_drop_m[w] = rg::footprint_drop_m(rg::RoverGeometry{}, g, {}, st.axle_m[w], 0.0);
+  EXPECT_NEAR(st.wheel_drop_m[rg::kLeftFront], 0.4, 1e-6);
+  EXPECT_NEAR(st.wheel_drop_m[rg::kLeftMiddle], 0.0, 1e-12);
   const auto v = ref.check(sample_at(st, 0));
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].limit, "wheel_drop");
