@@ -21,6 +21,8 @@ class DomainLease {
   DomainLease(const DomainLease&) = delete;
   DomainLease& operator=(const DomainLease&) = delete;
   int id() const { return id_; }
+  // The locked descriptor: a child that inherits it keeps the domain taken while it lives.
+  int fd() const { return fd_; }
 
  private:
   bool try_lock(int id);

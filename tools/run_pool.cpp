@@ -1,6 +1,8 @@
 #include "tools/run_pool.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,14 +16,16 @@ namespace rp::tools {
 namespace {
 
 pid_t start(const PoolRun& e, const std::string& flight) {
+  const std::string exe = self_executable();
+  std::vector<std::string> args = {exe, "run", e.scenario, "--out", e.out, "--quiet"};
+  if (!flight.empty()) args.insert(args.end(), {"--flight", flight});
+  std::vector<char*> argv;  // built before fork: only async-signal-safe calls after it
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string exe = self_executable();
-    std::vector<std::string> args = {exe, "run", e.scenario, "--out", e.out, "--quiet"};
-    if (!flight.empty()) args.insert(args.end(), {"--flight", flight});
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
     const int null = open("/dev/null", O_WRONLY);
     if (null >= 0) dup2(null, 1);
     execv(argv[0], argv.data());
@@ -32,7 +36,8 @@ pid_t start(const PoolRun& e, const std::string& flight) {
 
 }  // namespace
 
-void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs) {
+void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
+             const PoolProgress& progress) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   while (next < runs.size() || !running.empty()) {
@@ -40,6 +45,9 @@ void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs) {
       const pid_t pid = start(runs[next], flight);
       if (pid < 0) throw UsageError{"cannot start a run process"};
       running[pid] = next++;
+      if (progress)
+        progress(static_cast<int>(next - running.size()), static_cast<int>(running.size()),
+                 static_cast<int>(runs.size() - next));
     }
     int status = 0;
     const pid_t done = wait(&status);
@@ -49,6 +57,9 @@ void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs) {
     e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 3;
     std::ifstream f(e.out + "/summary.json");
     e.summary = nlohmann::json::parse(f, nullptr, false);
+    if (progress)
+      progress(static_cast<int>(next - running.size()), static_cast<int>(running.size()),
+               static_cast<int>(runs.size() - next));
   }
 }
 

@@ -2,6 +2,7 @@
 // Many scenario runs at once: each scenario file becomes its own `roverpil run` process pair
 // (ground + flight, on a DDS domain it leases itself), `jobs` at a time. Used by `suite` and
 // `campaign`.
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -14,7 +15,12 @@ struct PoolRun {
   nlohmann::json summary;           // its summary.json (discarded value when there is none)
 };
 
-// Runs every entry; `flight` ("" = each scenario's own) overrides the flight mode.
-void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs);
+// Called as runs start and end: how many are done, running and waiting.
+using PoolProgress = std::function<void(int done, int running, int waiting)>;
+
+// Runs every entry; `flight` ("" = each scenario's own) overrides the flight mode. The runs die
+// with this process (PR_SET_PDEATHSIG), and their flights with them.
+void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
+             const PoolProgress& progress = {});
 
 }  // namespace rp::tools

@@ -7,8 +7,8 @@
 
 namespace rp::emu {
 
-PilBridge::PilBridge(std::uint32_t domain, double watchdog_s)
-    : participant_(domain),
+PilBridge::PilBridge(std::uint32_t domain, const std::string& partition, double watchdog_s)
+    : participant_(domain, partition),
       frame_reader_(participant_, link::Topic::kSensorFrame),
       shutdown_reader_(participant_, link::Topic::kShutdown),
       command_writer_(participant_, link::Topic::kDriveCommand),

@@ -20,7 +20,8 @@ namespace rp::emu {
 
 class PilBridge {
  public:
-  PilBridge(std::uint32_t domain, double watchdog_s);
+  // `partition`: the run's DDS partition (the ground names it), so that only its ground is heard.
+  PilBridge(std::uint32_t domain, const std::string& partition, double watchdog_s);
   GuestDevice* frames() { return &frames_; }
   GuestDevice* commands() { return &commands_; }
   const std::string& error() const { return error_; }

@@ -15,7 +15,10 @@ namespace rp::ground {
 
 struct RunOptions {
   std::string out_dir = "out/run";
-  std::uint32_t domain = 0;                 // DDS domain of this run (parallel runs differ)
+  std::uint32_t domain = 0;            // DDS domain of this run (parallel runs differ)
+  std::string partition = "roverpil";  // DDS partition of this run (the flight is told it)
+  int inherit_fd = -1;  // a descriptor the flight keeps (as its fd 3): the domain lock, so that
+                        // the domain stays taken until the flight, too, has exited
   std::vector<std::string> flight_command;  // argv of the flight process to start
   bool progress = true;                     // progress on stderr, at most once a second
   std::string record_frames;                // if set: every SensorFrame sent, framed, to this file

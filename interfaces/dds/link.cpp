@@ -1,5 +1,13 @@
 #include "interfaces/dds/link.hpp"
 
+#include <arpa/inet.h>
+#include <dlfcn.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <ctime>
 #include <vector>
@@ -75,7 +83,13 @@ std::string loopback_config() {
          "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>";
 }
 
-Participant::Participant(std::uint32_t domain_id) : domain_id_(domain_id) {
+std::string run_partition() {
+  static std::atomic<int> counter{0};
+  return "roverpil/" + std::to_string(getpid()) + "-" + std::to_string(++counter);
+}
+
+Participant::Participant(std::uint32_t domain_id, const std::string& partition)
+    : domain_id_(domain_id), partition_(partition) {
   if (domain_id > 230)
     throw LinkError("DDS: domain id " + std::to_string(domain_id) + " outside [0, 230]");
   const std::string xml = loopback_config();
@@ -86,17 +100,29 @@ Participant::Participant(std::uint32_t domain_id) : domain_id_(domain_id) {
     dds_delete(domain_);
     fail("create participant in domain " + std::to_string(domain_id), participant_);
   }
+  // Partition is a publisher/subscriber policy: every endpoint of this participant gets it.
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_partition1(q, partition_.c_str());
+  publisher_ = dds_create_publisher(participant_, q, nullptr);
+  subscriber_ = dds_create_subscriber(participant_, q, nullptr);
+  dds_delete_qos(q);
+  if (publisher_ < 0 || subscriber_ < 0) {
+    const dds_return_t rc = publisher_ < 0 ? publisher_ : subscriber_;
+    dds_delete(participant_);
+    dds_delete(domain_);
+    fail("create publisher/subscriber in partition " + partition_, rc);
+  }
 }
 
 Participant::~Participant() {
-  dds_delete(participant_);
+  dds_delete(participant_);  // deletes its publisher, subscriber and endpoints too
   dds_delete(domain_);
 }
 
 Writer::Writer(Participant& p, Topic topic) : topic_(topic) {
   topic_entity_ = make_topic(p, topic);
   dds_qos_t* q = link_qos();
-  writer_ = dds_create_writer(p.handle(), topic_entity_, q, nullptr);
+  writer_ = dds_create_writer(p.publisher(), topic_entity_, q, nullptr);
   dds_delete_qos(q);
   check(writer_, std::string("create writer for ") + info(topic).name);
   check_rc(dds_set_status_mask(writer_, DDS_PUBLICATION_MATCHED_STATUS), "set writer status mask");
@@ -202,7 +228,7 @@ void Writer::write_shutdown() {
 Reader::Reader(Participant& p, Topic topic) : topic_(topic) {
   topic_entity_ = make_topic(p, topic);
   dds_qos_t* q = link_qos();
-  reader_ = dds_create_reader(p.handle(), topic_entity_, q, nullptr);
+  reader_ = dds_create_reader(p.subscriber(), topic_entity_, q, nullptr);
   dds_delete_qos(q);
   check(reader_, std::string("create reader for ") + info(topic).name);
   waitset_ = check(dds_create_waitset(p.handle()), "create waitset");
@@ -295,3 +321,27 @@ bool Reader::take_shutdown(double timeout_s) {
 }
 
 }  // namespace rp::link
+
+// Cyclone DDS 0.10.2 binds its unicast receive sockets to INADDR_ANY whatever the configuration
+// says (ddsi_udp_create_conn: bind_to_any for every DDSI_TRAN_QOS_RECV_UC socket), so the ports
+// of a run would listen on every interface. Every program that links this file defines bind()
+// itself; the dynamic linker resolves libddsc's calls to it first, and an IPv4 wildcard bind
+// becomes a bind to 127.0.0.1 (ARCHITECTURE.md: no packet leaves the machine). Other binds pass
+// through unchanged. tests/integration/dds_loopback.sh reads the bound addresses of a live run.
+extern "C" int bind(int fd, const struct sockaddr* addr, socklen_t len) {
+  using BindFn = int (*)(int, const struct sockaddr*, socklen_t);
+  static const BindFn real = reinterpret_cast<BindFn>(dlsym(RTLD_NEXT, "bind"));
+  if (!real) {
+    errno = ENOSYS;
+    return -1;
+  }
+  if (addr && addr->sa_family == AF_INET && len >= sizeof(sockaddr_in)) {
+    sockaddr_in in;
+    std::memcpy(&in, addr, sizeof in);
+    if (in.sin_addr.s_addr == htonl(INADDR_ANY)) {
+      in.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      return real(fd, reinterpret_cast<const sockaddr*>(&in), sizeof in);
+    }
+  }
+  return real(fd, addr, len);
+}

@@ -18,22 +18,35 @@ class LinkError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Partitions of a run are "roverpil/<pid>-<n>"; tools that only watch use the wildcard.
+inline const std::string kDefaultPartition = "roverpil";
+inline const std::string kWatchPartition = "roverpil*";
+// A partition name no other live run on this machine holds (from the process id and a counter).
+std::string run_partition();
+
 // The Cyclone DDS XML used for every domain: loopback interface, no multicast, unicast discovery
 // to 127.0.0.1 with automatic participant indices.
 std::string loopback_config();
 
+// A participant in `domain_id` whose readers and writers all live in DDS partition `partition`.
+// A run names its own partition and hands it to the flight it starts, so that a stale flight left
+// on the same domain (one whose ground was killed) never matches the next run's endpoints.
 class Participant {
  public:
-  explicit Participant(std::uint32_t domain_id);
+  explicit Participant(std::uint32_t domain_id, const std::string& partition = kDefaultPartition);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
   dds_entity_t handle() const { return participant_; }
+  dds_entity_t publisher() const { return publisher_; }
+  dds_entity_t subscriber() const { return subscriber_; }
+  const std::string& partition() const { return partition_; }
   std::uint32_t domain_id() const { return domain_id_; }
 
  private:
   std::uint32_t domain_id_;
-  dds_entity_t domain_ = 0, participant_ = 0;
+  std::string partition_;
+  dds_entity_t domain_ = 0, participant_ = 0, publisher_ = 0, subscriber_ = 0;
 };
 
 // One topic's writer or reader, on the codec's message types.
