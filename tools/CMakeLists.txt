@@ -1,8 +1,9 @@
 # The roverpil CLI. Every tools/cmd_*.cpp registers one subcommand (see command.hpp).
 add_library(rp_tools_support STATIC plan_run.cpp figures.cpp scenario_run.cpp self_path.cpp
+  cli.cpp run_report.cpp out_lock.cpp
   domain_lease.cpp run_pool.cpp)
 target_include_directories(rp_tools_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rp_tools_support PUBLIC rp_flight_app rp_ground rp_link opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+target_link_libraries(rp_tools_support PUBLIC rp_flight_app rp_ground rp_link rp_emulator opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 file(GLOB RP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(roverpil-cli main.cpp ${RP_COMMAND_SOURCES})

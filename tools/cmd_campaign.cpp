@@ -6,8 +6,6 @@
 // of error, path inefficiency, overthink rates, ACE evaluations, planning p95) and prints the
 // table. Deterministic: the same file gives the same trials and, run after run, the same results.
 // Exit 0 when every run ran, 3 if any could not, 2 on a malformed campaign.
-#include <yaml-cpp/yaml.h>
-
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -20,8 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "ground/ops/strict_yaml.hpp"
-#include "tools/args.hpp"
+#include "ground/ops/campaign_file.hpp"
+#include "ground/ops/scenario.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
 
@@ -29,138 +28,10 @@ namespace {
 
 using rp::tools::UsageError;
 
-struct Range {
-  double lo = 0, hi = 0;
-};
-
-struct TerrainClass {
-  std::string name;
-  Range cfa, slope_deg;
-};
-
-struct Variant {
-  std::string name, heuristic = "none", tree = "baseline";
-  int min_evaluations = 250;
-  bool first_feasible = false;
-};
-
-struct Campaign {
-  std::string name = "campaign", flight = "native";
-  int trials = 10;
-  double goal_m = 30, time_limit_s = 3600;
-  std::uint64_t seed = 1;
-  std::vector<TerrainClass> classes;
-  std::vector<Variant> variants;
-};
-
-using rp::ground::YamlFile;
-
-Range range(const YamlFile& f, const YAML::Node& n, const std::string& key, double lo, double hi) {
-  if (!n.IsSequence() || n.size() != 2) f.fail(n, key, "expected [low, high]");
-  const Range r{number(f, n[0], key, lo, hi), number(f, n[1], key, lo, hi)};
-  if (r.lo > r.hi) f.fail(n, key, "low above high");
-  return r;
-}
-
-// Class and variant names become file names: letters, digits, '_' and '-' only.
-void check_name(const YamlFile& f, const YAML::Node& at, const std::string& key,
-                const std::string& name) {
-  bool ok = !name.empty();
-  for (char ch : name)
-    ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
-  if (!ok) f.fail(at, key, "names may hold only letters, digits, '_' and '-'");
-}
-
-// A mapping of named entries (`terrain_classes`, `variants`), each read by `read`.
-template <class T, class F>
-std::vector<T> named(const YamlFile& f, const YAML::Node& n, const std::string& key, F&& read) {
-  if (!n.IsMap() || n.size() == 0) f.fail(n, key, "expected a mapping of named entries");
-  std::vector<T> out;
-  for (const auto& kv : n) {
-    const std::string name = kv.first.as<std::string>(), at = key + "." + name;
-    check_name(f, kv.first, at, name);
-    out.push_back(read(name, at, kv.second));
-  }
-  return out;
-}
-
-TerrainClass terrain_class(const YamlFile& f, const std::string& name, const std::string& at,
-                           const YAML::Node& n) {
-  TerrainClass c;
-  c.name = name;
-  rp::ground::walk(
-      f, n, at,
-      {{"cfa", [&](const YAML::Node& v) { c.cfa = range(f, v, at + ".cfa", 0, 0.3); }},
-       {"slope_deg",
-        [&](const YAML::Node& v) { c.slope_deg = range(f, v, at + ".slope_deg", 0, 30); }}},
-      {"cfa", "slope_deg"});
-  return c;
-}
-
-Variant variant(const YamlFile& f, const std::string& name, const std::string& at,
-                const YAML::Node& n) {
-  Variant v;
-  v.name = name;
-  rp::ground::walk(
-      f, n, at,
-      {{"heuristic",
-        [&](const YAML::Node& x) {
-          v.heuristic = text(f, x, at + ".heuristic", {"none", "gradient"});
-        }},
-       {"tree",
-        [&](const YAML::Node& x) {
-          v.tree = text(f, x, at + ".tree", {"baseline", "broad", "deep"});
-        }},
-       {"min_evaluations",
-        [&](const YAML::Node& x) {
-          v.min_evaluations = static_cast<int>(number(f, x, at + ".min_evaluations", 0, 1e6));
-        }},
-       {"first_feasible",
-        [&](const YAML::Node& x) { v.first_feasible = boolean(f, x, at + ".first_feasible"); }}});
-  return v;
-}
-
-Campaign load_campaign(const std::string& file) {
-  const YamlFile f(file);
-  const YAML::Node root = f.load();
-  Campaign c;
-  rp::ground::walk(
-      f, root, "",
-      {{"version",
-        [&](const YAML::Node& v) {
-          if (number(f, v, "version", 1, 1e9) != 1)
-            f.fail(v, "version", "this build reads version 1");
-        }},
-       {"name", [&](const YAML::Node& v) { c.name = text(f, v, "name"); }},
-       {"flight",
-        [&](const YAML::Node& v) {
-          c.flight = text(f, v, "flight", {"native", "emulated"});
-        }},
-       {"trials",
-        [&](const YAML::Node& v) {
-          c.trials = static_cast<int>(number(f, v, "trials", 1, 10000));
-        }},
-       {"goal_m", [&](const YAML::Node& v) { c.goal_m = number(f, v, "goal_m", 2, 90); }},
-       {"time_limit_s",
-        [&](const YAML::Node& v) { c.time_limit_s = number(f, v, "time_limit_s", 1, 1e7); }},
-       {"seed",
-        [&](const YAML::Node& v) {
-          c.seed = static_cast<std::uint64_t>(number(f, v, "seed", 0, 1e15));
-        }},
-       {"terrain_classes",
-        [&](const YAML::Node& v) {
-          c.classes = named<TerrainClass>(f, v, "terrain_classes",
-                                          [&](auto&&... a) { return terrain_class(f, a...); });
-        }},
-       {"variants",
-        [&](const YAML::Node& v) {
-          c.variants =
-              named<Variant>(f, v, "variants", [&](auto&&... a) { return variant(f, a...); });
-        }}},
-      {"version", "terrain_classes", "variants"});
-  check_name(f, root, "name", c.name);  // it names the output folder
-  return c;
-}
+using rp::ground::Campaign;
+using rp::ground::Range;
+using rp::ground::TerrainClass;
+using rp::ground::Variant;
 
 // SplitMix64: a fixed, portable sequence (std:: distributions differ between libraries).
 struct Draw {
@@ -243,7 +114,9 @@ nlohmann::ordered_json aggregate(const Tally& t) {
   j["trials"] = t.n;
   j["success_rate"] = p;
   j["success_moe95"] = t.n ? 1.96 * std::sqrt(p * (1 - p) / t.n) : 0.0;
-  j["path_inefficiency_mean"] = t.success ? t.inefficiency / t.success : 0.0;
+  // A mean over no successes does not exist: null, not 0 (which would read as a perfect path).
+  j["path_inefficiency_mean"] = t.success ? nlohmann::ordered_json(t.inefficiency / t.success)
+                                          : nlohmann::ordered_json(nullptr);
   j["overthink_rate_ace"] = t.over_ace / cyc;
   j["overthink_rate_time"] = t.over_time / cyc;
   j["ace_evaluations_mean"] = t.ace / cyc;
@@ -284,12 +157,24 @@ std::string trials_csv(const std::vector<Trial>& trials, const std::vector<rp::t
 }
 
 int cmd_campaign(int argc, char** argv) {
+  std::string path, out;
+  double jobs_arg = 2;
+  rp::tools::Cli cli("campaign",
+                     "Monte Carlo trials per terrain class and planner variant, as the paper's "
+                     "experiments: writes OUT/trials.csv and OUT/campaign.json (success rate with "
+                     "its 95 % margin of error, path inefficiency, overthink, ACE evaluations). "
+                     "Exit 0 every run ran, 2 bad input, 3 a run could not run.");
+  cli.app().add_option("campaign", path, "the campaign file (YAML)")->required()->type_name("FILE");
+  cli.number("--jobs", jobs_arg, 1, 64, "runs at a time", true);
+  cli.app()
+      .add_option("--out", out, "output folder")
+      ->type_name("DIR")
+      ->default_str("out/campaign/NAME");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
-    rp::tools::Args a(argc, argv, {"jobs", "out"}, {});
-    if (a.positional().size() != 1) throw UsageError{"expected one CAMPAIGN.yaml"};
-    const Campaign c = load_campaign(a.positional()[0]);
-    const int jobs = std::max(1, static_cast<int>(a.number("jobs", 2)));
-    const std::string out = a.get("out", "out/campaign/" + c.name);
+    const Campaign c = rp::ground::load_campaign(path);
+    const int jobs = static_cast<int>(jobs_arg);
+    if (out.empty()) out = "out/campaign/" + c.name;
     std::filesystem::create_directories(out + "/trials");
     for (const char* f : {"trials.csv", "campaign.json"}) std::filesystem::remove(out + "/" + f);
     const std::vector<Trial> trials = make_trials(c);
@@ -324,11 +209,14 @@ int cmd_campaign(int argc, char** argv) {
       for (const Variant& v : c.variants) {
         const auto agg = aggregate(tally[{tc.name, v.name}]);
         j["results"][tc.name][v.name] = agg;
-        std::printf("%-10s %-16s %6d %7.1f%% ±%4.1f %11.1f%% %13.1f%% %14.1f%% %9.0f\n",
+        const auto& ineff = agg["path_inefficiency_mean"];
+        char ineff_text[32] = "-";  // no success: no inefficiency
+        if (ineff.is_number())
+          std::snprintf(ineff_text, sizeof ineff_text, "%.1f%%", 100 * ineff.get<double>());
+        std::printf("%-10s %-16s %6d %7.1f%% ±%4.1f %12s %13.1f%% %14.1f%% %9.0f\n",
                     tc.name.c_str(), v.name.c_str(), agg["trials"].get<int>(),
                     100 * agg["success_rate"].get<double>(),
-                    100 * agg["success_moe95"].get<double>(),
-                    100 * agg["path_inefficiency_mean"].get<double>(),
+                    100 * agg["success_moe95"].get<double>(), ineff_text,
                     100 * agg["overthink_rate_ace"].get<double>(),
                     100 * agg["overthink_rate_time"].get<double>(),
                     agg["ace_evaluations_mean"].get<double>());

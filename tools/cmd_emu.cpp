@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -9,25 +10,22 @@
 #include "emulator/core/emulator.hpp"
 #include "emulator/core/stats_json.hpp"
 #include "emulator/pil/pil_bridge.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 
 namespace {
 
 using rp::tools::UsageError;
 
-constexpr const char* kUsage =
-    "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
-    "                    [--profile-functions FILE] [--profile-blocks FILE] [--env NAME=VALUE]...\n"
-    "                    [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
-    "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
-    "and exit status are passed through. The guest's environment holds only the --env entries.\n"
+constexpr const char* kDescription =
+    "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr "
+    "and exit status are passed through. The guest's environment holds only the --env entries. "
     "--pil-domain N serves the guest's fd 3 (frames) and fd 4 (commands) over DDS domain N with "
-    "the\n"
-    "emulated clock held at each frame's t_ready (the processor-in-the-loop flight, "
-    "docs/link.md).\n"
-    "--profile-functions FILE writes instructions, cycles and calls per ELF symbol, most\n"
-    "instructions first (tab-separated; docs/emulator.md); --profile-blocks FILE the same per\n"
-    "basic block, by address (loop trip counts).\n";
+    "the emulated clock held at each frame's t_ready (the processor-in-the-loop flight, "
+    "docs/link.md); a ground that never sends a frame within --pil-watchdog is exit 3. "
+    "--profile-functions FILE writes instructions, cycles and calls per ELF symbol, most "
+    "instructions first (tab-separated; docs/emulator.md); --profile-blocks FILE the same per "
+    "basic block, by address (loop trip counts).";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
@@ -35,54 +33,59 @@ struct EmuArgs {
   std::string stats_path;
   std::string functions_path;
   std::string blocks_path;
-  int pil_domain = -1;
+  std::string pil_partition = rp::link::kDefaultPartition;
+  double pil_domain = -1;
   double pil_watchdog_s = 120.0;
 };
 
-EmuArgs parse(int argc, char** argv) {
-  EmuArgs a;
-  int i = 1;
-  auto value = [&](const char* flag) -> std::string {
-    if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
-    return argv[++i];
-  };
-  for (; i < argc && argv[i][0] == '-'; ++i) {
-    const std::string f = argv[i];
-    if (f == "--profile")
-      a.profile = value("--profile");
-    else if (f == "--stats")
-      a.stats_path = value("--stats");
-    else if (f == "--trace")
-      a.options.trace_path = value("--trace");
-    else if (f == "--profile-functions")
-      a.functions_path = value("--profile-functions");
-    else if (f == "--profile-blocks")
-      a.blocks_path = value("--profile-blocks");
-    else if (f == "--pil-domain")
-      a.pil_domain = std::stoi(value("--pil-domain"));
-    else if (f == "--pil-watchdog")
-      a.pil_watchdog_s = std::stod(value("--pil-watchdog"));
-    else if (f == "--env")
-      a.options.process.env.push_back(value("--env"));
-    else if (f == "--timing") {
-      const std::string t = value("--timing");
-      if (t != "rad750" && t != "off") throw UsageError{"--timing must be rad750 or off"};
-      a.options.timing = t == "rad750";
-    } else if (f == "--help" || f == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (f == "--") {
-      ++i;
-      break;
-    } else {
-      throw UsageError{"unknown option " + f};
-    }
+// Returns -1 to run, else the exit code (help printed, or a mistake reported).
+int parse(int argc, char** argv, EmuArgs& a) {
+  rp::tools::Cli cli("emu", kDescription);
+  auto& app = cli.app();
+  app.add_option("--profile", a.profile,
+                 "timing profile: a name in emulator/timing/profiles or "
+                 "a .json path")
+      ->capture_default_str();
+  std::string timing = "rad750";
+  cli.choice("--timing", timing, {"rad750", "off"}, "timing model, or off (functional only)");
+  app.add_option("--stats", a.stats_path, "write run statistics (JSON) to FILE")->type_name("FILE");
+  app.add_option("--trace", a.options.trace_path, "write an instruction trace to FILE")
+      ->type_name("FILE");
+  app.add_option("--profile-functions", a.functions_path, "per-symbol profile to FILE")
+      ->type_name("FILE");
+  app.add_option("--profile-blocks", a.blocks_path, "per-basic-block profile to FILE")
+      ->type_name("FILE");
+  app.add_option("--env", a.options.process.env, "an environment entry for the guest")
+      ->type_name("NAME=VALUE")
+      ->take_all();
+  cli.number("--pil-domain", a.pil_domain, 1, 100, "serve fds 3/4 over this DDS domain", true)
+      ->default_str("off");
+  app.add_option("--pil-partition", a.pil_partition, "DDS partition of the run")
+      ->capture_default_str();
+  cli.number("--pil-watchdog", a.pil_watchdog_s, 1, 3600,
+             "host seconds to wait for a frame before giving up [s]");
+  app.prefix_command();  // PROGRAM and everything after it belong to the guest
+  app.footer("PROGRAM [ARGS...] follow the options.");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
+  std::vector<std::string> rest = app.remaining();
+  if (!rest.empty() && rest[0] == "--") rest.erase(rest.begin());
+  if (rest.empty()) {
+    std::fprintf(stderr,
+                 "roverpil emu: no PROGRAM given (roverpil emu --help lists the options)\n");
+    return rp::tools::kBadInput;
   }
-  if (i >= argc) throw UsageError{"no PROGRAM given"};
-  a.options.process.program_path = argv[i++];
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(rest[0], ec)) {
+    std::fprintf(stderr, "roverpil emu: PROGRAM %s: %s\n", rest[0].c_str(),
+                 std::filesystem::exists(rest[0], ec) ? "not a regular file (a directory?)"
+                                                      : "no such file");
+    return rp::tools::kBadInput;
+  }
+  a.options.timing = timing == "rad750";
+  a.options.process.program_path = rest[0];
+  a.options.process.args.assign(rest.begin() + 1, rest.end());
   a.options.profile_functions = !a.functions_path.empty() || !a.blocks_path.empty();
-  for (; i < argc; ++i) a.options.process.args.push_back(argv[i]);
-  return a;
+  return -1;
 }
 
 bool write_file(const std::string& path, const std::string& text) {
@@ -106,12 +109,9 @@ bool write_profiles(const EmuArgs& a, const rp::emu::RunResult& r) {
 
 static int cmd_emu(int argc, char** argv) {
   EmuArgs args;
+  if (const int rc = parse(argc, argv, args); rc >= 0) return rc;
   try {
-    args = parse(argc, argv);
     args.options.profile = rp::emu::timing::load_profile(args.profile);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "roverpil emu: %s\n%s", e.what.c_str(), kUsage);
-    return rp::tools::kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "roverpil emu: %s\n", e.what());
     return rp::tools::kBadInput;
@@ -121,7 +121,7 @@ static int cmd_emu(int argc, char** argv) {
   try {
     if (args.pil_domain >= 0) {
       pil = std::make_unique<rp::emu::PilBridge>(static_cast<std::uint32_t>(args.pil_domain),
-                                                 args.pil_watchdog_s);
+                                                 args.pil_partition, args.pil_watchdog_s);
       args.options.devices = {{3, pil->frames()}, {4, pil->commands()}};
     }
     rp::emu::Emulator emulator(args.options);
@@ -134,8 +134,10 @@ static int cmd_emu(int argc, char** argv) {
     return rp::tools::kInfrastructure;
   }
   std::fflush(stdout);
-  if (pil && !pil->error().empty())
-    std::fprintf(stderr, "roverpil emu: PIL bridge: %s\n", pil->error().c_str());
+  // A PIL flight that lost its ground (or wrote garbage) did not do its job, whatever the
+  // guest's own exit status says.
+  const bool pil_failed = pil && !pil->error().empty();
+  if (pil_failed) std::fprintf(stderr, "roverpil emu: PIL bridge: %s\n", pil->error().c_str());
   if (!write_file(args.stats_path, rp::emu::stats_json(result))) {
     std::fprintf(stderr, "roverpil emu: cannot write %s\n", args.stats_path.c_str());
     return rp::tools::kInfrastructure;
@@ -144,6 +146,7 @@ static int cmd_emu(int argc, char** argv) {
     std::fprintf(stderr, "roverpil emu: cannot write the profile\n");
     return rp::tools::kInfrastructure;
   }
+  if (pil_failed) return rp::tools::kInfrastructure;
   switch (result.reason) {
     case rp::emu::StopReason::Exited:
     case rp::emu::StopReason::Signalled:

@@ -1,5 +1,5 @@
-// roverpil flight --domain N --params FILE [--ace-seconds S] [--overhead-seconds S]
-// The native flight: the same main loop as flight-nav, its port backed by DDS instead of file
+// roverpil flight --domain N --partition NAME --params FILE [--ace-seconds S] [--overhead-seconds
+// S] The native flight: the same main loop as flight-nav, its port backed by DDS instead of file
 // descriptors. Host time would make runs irreproducible, so the issue time follows the paper's
 // model: t_issue = t_ready + n_ACE × ace_seconds + overhead_seconds (ARCHITECTURE.md).
 // Exits when the ground says shutdown, or when the ground process that started it is gone.
@@ -12,15 +12,15 @@
 #include "flight/app/cycle_record.hpp"
 #include "flight/app/flight_loop.hpp"
 #include "interfaces/dds/link.hpp"
-#include "tools/args.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 
 namespace {
 
 class DdsPort final : public rp::flight::FlightPort {
  public:
-  DdsPort(std::uint32_t domain, double ace_s, double overhead_s)
-      : participant_(domain),
+  DdsPort(std::uint32_t domain, const std::string& partition, double ace_s, double overhead_s)
+      : participant_(domain, partition),
         frames_(participant_, rp::link::Topic::kSensorFrame),
         shutdown_(participant_, rp::link::Topic::kShutdown),
         commands_(participant_, rp::link::Topic::kDriveCommand),
@@ -70,27 +70,40 @@ class DdsPort final : public rp::flight::FlightPort {
 };
 
 int cmd_flight(int argc, char** argv) {
+  double domain = 0, ace_s = 0.015, overhead_s = 0.5;
+  std::string path, partition = rp::link::kDefaultPartition;
+  rp::tools::Cli cli("flight",
+                     "The native flight over DDS. roverpil run starts it; by hand, give it the "
+                     "domain and partition of a ground that is waiting for it.");
+  cli.number("--domain", domain, 1, 100, "DDS domain id", true)->required();
+  cli.app().add_option("--partition", partition, "DDS partition of the run")->capture_default_str();
+  cli.app()
+      .add_option("--params", path, "the planner parameters (a cycle record, .rpcy)")
+      ->required()
+      ->type_name("FILE");
+  cli.number("--ace-seconds", ace_s, 0, 10, "modelled seconds per ACE evaluation [s]");
+  cli.number("--overhead-seconds", overhead_s, 0, 600, "modelled non-ACE planning time [s]");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
-    rp::tools::Args a(argc, argv, {"domain", "params", "ace-seconds", "overhead-seconds"}, {});
-    if (!a.has("domain") || !a.has("params"))
-      throw rp::tools::UsageError{"--domain N and --params FILE are required"};
-    const std::string path = a.get("params", "");
     std::ifstream f(path, std::ios::binary);
+    if (!f) throw rp::tools::UsageError{"--params " + path + ": cannot be opened"};
     const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
                                           std::istreambuf_iterator<char>());
-    if (!f.good() && !f.eof()) throw rp::tools::UsageError{"cannot read '" + path + "'"};
+    if (f.bad()) throw rp::tools::UsageError{"--params " + path + ": cannot be read"};
     rp::flight::CycleRecord record;
     std::string error;
     if (!rp::flight::decode_record(bytes.data(), bytes.size(), record, error))
       throw rp::tools::UsageError{path + ": " + error};
     rp::flight::Planner planner(record.params);
-    DdsPort port(static_cast<std::uint32_t>(a.number("domain", 0)), a.number("ace-seconds", 0.015),
-                 a.number("overhead-seconds", 0.5));
+    DdsPort port(static_cast<std::uint32_t>(domain), partition, ace_s, overhead_s);
     const int rc = rp::flight::run_flight_loop(planner, port, error);
     if (rc != 0) std::fprintf(stderr, "roverpil flight: %s\n", error.c_str());
     return rc;
   } catch (const rp::tools::UsageError& e) {
     std::fprintf(stderr, "roverpil flight: %s\n", e.what.c_str());
+    return rp::tools::kBadInput;
+  } catch (const std::ios_base::failure& e) {  // a directory given as --params
+    std::fprintf(stderr, "roverpil flight: --params %s: %s\n", path.c_str(), e.what());
     return rp::tools::kBadInput;
   } catch (const rp::link::LinkError& e) {
     std::fprintf(stderr, "roverpil flight: %s\n", e.what());

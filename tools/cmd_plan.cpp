@@ -1,51 +1,39 @@
 // roverpil plan: one planning cycle with the rover at the origin.
 #include <cstdio>
 
-#include "tools/args.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/plan_run.hpp"
 
 namespace {
 
-const char* kUsage =
-    "usage: roverpil plan --terrain SPEC --goal X,Y [--heading DEG] [--heuristic none|gradient]\n"
-    "                     [--tree baseline|broad|deep] [--min-evals M] [--first-feasible]\n"
-    "                     [--json] [--figures DIR] [--record FILE]\n"
-    "SPEC: flat | plane:SLOPE_DEG | step:HEIGHT_M@X_M | rock:DIAMETER_M@X,Y |\n"
-    "      random:cfa=K,slope=DEG,seed=N   (docs/terrain.md)\n";
-
 int cmd_plan(int argc, char** argv) {
-  using rp::tools::Args;
+  rp::tools::PlanOptions o;
+  double min_evals = -1;
+  rp::tools::Cli cli("plan",
+                     "One planning cycle with the rover at the origin facing --heading, on a "
+                     "generated terrain or a DEM; prints the chosen path and the cycle's "
+                     "statistics (or JSON). SPEC: flat | plane:SLOPE_DEG | step:HEIGHT_M@X_M | "
+                     "rock:DIAMETER_M@X,Y | random:cfa=K,slope=DEG,seed=N | dem:FILE.tif "
+                     "(docs/terrain.md).");
+  auto& app = cli.app();
+  app.add_option("--terrain", o.terrain, "terrain SPEC")->type_name("SPEC")->capture_default_str();
+  cli.pair("--goal", o.goal_x, o.goal_y, -1e4, 1e4, "goal in the rover frame [m]")->required();
+  cli.number("--heading", o.heading_deg, -360, 360, "rover heading [deg]");
+  cli.choice("--heuristic", o.heuristic, {"none", "gradient"}, "ranking heuristic");
+  cli.choice("--tree", o.tree, {"baseline", "broad", "deep"}, "path tree");
+  cli.number("--min-evals", min_evals, 0, 1e6, "the stop rule's M (ACE evaluations)", true)
+      ->default_str("250");
+  app.add_flag("--first-feasible", o.first_feasible, "stop at the first feasible path");
+  app.add_flag("--json", o.json, "print the cycle as JSON");
+  app.add_option("--figures", o.figures_dir, "write the cycle's PNGs to DIR")->type_name("DIR");
+  app.add_option("--record", o.record_path, "write the cycle record to FILE")->type_name("FILE");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
+  o.min_evals = static_cast<int>(min_evals);
   try {
-    Args a(argc, argv,
-           {"terrain", "goal", "heading", "heuristic", "tree", "min-evals", "figures", "record"},
-           {"json", "first-feasible", "help"});
-    if (a.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return rp::tools::kOk;
-    }
-    if (!a.positional().empty())
-      throw rp::tools::UsageError{"unexpected argument '" + a.positional()[0] + "'"};
-    if (!a.has("goal")) throw rp::tools::UsageError{"--goal X,Y is required"};
-    rp::tools::PlanOptions o;
-    o.terrain = a.get("terrain", "flat");
-    Args::parse_pair("--goal", a.get("goal", ""), &o.goal_x, &o.goal_y);
-    o.heading_deg = a.number("heading", 0.0);
-    o.heuristic = a.get("heuristic", "none");
-    o.tree = a.get("tree", "baseline");
-    if (a.has("min-evals")) {
-      const double m = a.number("min-evals", 0);
-      if (m < 0 || m != static_cast<int>(m))
-        throw rp::tools::UsageError{"--min-evals: must be a whole number >= 0"};
-      o.min_evals = static_cast<int>(m);
-    }
-    o.first_feasible = a.flag("first-feasible");
-    o.json = a.flag("json");
-    o.figures_dir = a.get("figures", "");
-    o.record_path = a.get("record", "");
     return rp::tools::run_plan(o, "plan");
   } catch (const rp::tools::UsageError& e) {
-    std::fprintf(stderr, "roverpil plan: %s\n%s", e.what.c_str(), kUsage);
+    std::fprintf(stderr, "roverpil plan: %s\n", e.what.c_str());
     return rp::tools::kBadInput;
   }
 }

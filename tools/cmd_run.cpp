@@ -1,14 +1,12 @@
-// roverpil run SCENARIO.yaml [--flight native|emulated] [--seed N] [--out DIR] [--domain N]
-// [--quiet]
-//                            [--record-frames FILE]
-// Starts the ground (this process) and the flight (a second process) over DDS and runs the
-// scenario in lockstep (ground/ops/run.hpp). Exit codes: 0 met expectations, 1 did not,
-// 2 bad input, 3 infrastructure (e.g. the flight stopped answering).
+// roverpil run SCENARIO.yaml: the ground (this process) and the flight (a second process) over
+// DDS, in lockstep (ground/ops/run.hpp). Prints the outcome line; exit codes 0 met expectations,
+// 1 did not, 2 bad input, 3 infrastructure (e.g. the flight stopped answering).
 #include <cstdio>
 #include <filesystem>
 
-#include "tools/args.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
+#include "tools/run_report.hpp"
 #include "tools/scenario_run.hpp"
 
 namespace {
@@ -16,25 +14,35 @@ namespace {
 int cmd_run(int argc, char** argv) {
   rp::tools::ScenarioRunOptions o;
   std::string path;
-  try {
-    rp::tools::Args a(argc, argv, {"flight", "seed", "out", "domain", "record-frames"}, {"quiet"});
-    if (a.positional().size() != 1) throw rp::tools::UsageError{"expected one SCENARIO.yaml"};
-    path = a.positional()[0];
-    o.flight = a.get("flight", "");
-    o.out_dir = a.get("out", "");
-    o.seed = static_cast<long long>(a.number("seed", -1));
-    o.domain = static_cast<long long>(a.number("domain", -1));
-    o.quiet = a.flag("quiet");
-    o.record_frames = a.get("record-frames", "");
-  } catch (const rp::tools::UsageError& e) {
-    std::fprintf(stderr, "roverpil run: %s\n", e.what.c_str());
-    return rp::tools::kBadInput;
-  }
+  double seed = -1, domain = -1;
+  rp::tools::Cli cli("run",
+                     "Runs a scenario: ground and flight as two processes over DDS (loopback). "
+                     "Writes OUT/summary.json, cycles.csv, trajectory.csv, path.png and "
+                     "planning_time.png (docs/scenario-format.md).");
+  auto& app = cli.app();
+  app.add_option("scenario", path, "the scenario file (YAML)")->required()->type_name("FILE");
+  cli.choice("--flight", o.flight, {"native", "emulated"},
+             "flight build: native (host, ACE-count clock) or emulated (PowerPC under the RAD750 "
+             "emulator)")
+      ->default_str("the scenario's");
+  cli.number("--seed", seed, 0, 9007199254740992.0, "random seed of terrain, noise and slip", true)
+      ->default_str("the scenario's");
+  app.add_option("--out", o.out_dir, "output folder")->type_name("DIR")->default_str("out/NAME");
+  cli.number("--domain", domain, 1, 100, "DDS domain id", true)->default_str("first free");
+  app.add_flag("--quiet", o.quiet, "no progress lines on stderr");
+  app.add_option("--record-frames", o.record_frames,
+                 "also write every SensorFrame sent, framed, to FILE (for replays)")
+      ->type_name("FILE");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
+  o.seed = static_cast<long long>(seed);
+  o.domain = static_cast<long long>(domain);
   std::string out;
   const int rc = rp::tools::run_scenario_file(path, o, "run", &out);
-  if (!out.empty() && std::filesystem::exists(out + "/summary.json"))
+  if (!out.empty() && std::filesystem::exists(out + "/summary.json")) {
+    rp::tools::print_outcome_line(out, stdout);
     std::printf("%s: wrote %s/{summary.json,cycles.csv,trajectory.csv}\n", path.c_str(),
                 out.c_str());
+  }
   return rc;
 }
 

@@ -1,9 +1,9 @@
-// roverpil suite SUITE.yaml [--jobs N] [--junit FILE] [--out DIR]
+// roverpil suite SUITE.yaml [--jobs N] [--junit FILE] [--out DIR] [--flight MODE]
 // Runs a list of scenarios in parallel (each a `roverpil run` process pair on its own DDS
-// domain), checks each against its `expect:` bounds, prints a table, writes JUnit XML, and exits
-// 1 if any scenario regressed, 3 if any could not run, 2 on a malformed suite.
-#include <yaml-cpp/yaml.h>
-
+// domain), checks each against its `expect:` bounds, prints a table, writes JUnit XML. Exit: the
+// worst of its runs' codes (1 regressed, 2 bad input, 3 could not run); 2 on a malformed suite.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,53 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "tools/args.hpp"
+#include "ground/ops/scenario.hpp"
+#include "ground/ops/suite_file.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
 
 namespace {
 
 using Entry = rp::tools::PoolRun;
-
-std::vector<std::string> load_suite(const std::string& path, std::string* name,
-                                    std::string* flight) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw rp::tools::UsageError{path + ": cannot read the file"};
-  } catch (const YAML::Exception& e) {
-    throw rp::tools::UsageError{path + ":" + std::to_string(e.mark.line + 1) +
-                                ": malformed YAML: " + e.msg};
-  }
-  if (!root.IsMap()) throw rp::tools::UsageError{path + ": expected a mapping"};
-  std::vector<std::string> list;
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const int line = kv.first.Mark().line + 1;
-    const std::string where = path + ":" + std::to_string(line) + ": key '" + key + "': ";
-    if (key == "version") {
-      if (kv.second.as<std::string>() != "1")
-        throw rp::tools::UsageError{where + "this build reads version 1"};
-    } else if (key == "name") {
-      *name = kv.second.as<std::string>();
-    } else if (key == "flight") {
-      *flight = kv.second.as<std::string>();
-      if (*flight != "native" && *flight != "emulated")
-        throw rp::tools::UsageError{where + "native or emulated"};
-    } else if (key == "scenarios") {
-      if (!kv.second.IsSequence())
-        throw rp::tools::UsageError{where + "expected a list of scenario files"};
-      for (const auto& s : kv.second)
-        list.push_back((base / s.as<std::string>()).lexically_normal().string());
-    } else {
-      throw rp::tools::UsageError{where + "unknown key"};
-    }
-  }
-  if (list.empty()) throw rp::tools::UsageError{path + ": key 'scenarios': required, non-empty"};
-  return list;
-}
 
 std::string xml_escape(const std::string& s) {
   std::string o;
@@ -115,26 +77,70 @@ void write_junit(const std::string& path, const std::string& suite, const std::v
   std::filesystem::rename(path + ".partial", path);
 }
 
+// The JUnit file is written after the whole suite ran: find out now whether it can be.
+void check_writable(const std::string& path) {
+  if (path.empty()) return;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw rp::tools::UsageError{"--junit " + path + ": is a directory; give a file name"};
+  std::ofstream probe(path + ".partial");
+  if (!probe)
+    throw rp::tools::UsageError{"--junit " + path + ": cannot be written (does its folder exist?)"};
+  probe.close();
+  std::filesystem::remove(path + ".partial", ec);
+}
+
+// "suite regression: 2 done, 2 running, 1 to go" on stderr, at most once a second and at the end.
+void progress(const std::string& suite, int done, int running, int waiting) {
+  static auto last = std::chrono::steady_clock::time_point{};
+  const auto now = std::chrono::steady_clock::now();
+  if (running > 0 && now - last < std::chrono::seconds(1)) return;
+  last = now;
+  std::fprintf(stderr, "suite %s: %d done, %d running, %d to go\n", suite.c_str(), done, running,
+               waiting);
+}
+
+int worst_code(const std::vector<Entry>& all) {
+  int worst = rp::tools::kOk;
+  for (const auto& e : all) worst = std::max(worst, e.exit_code < 0 ? 3 : std::min(e.exit_code, 3));
+  return worst;
+}
+
 int cmd_suite(int argc, char** argv) {
+  std::string path, junit, out, flight;
+  double jobs = 2;
+  rp::tools::Cli cli("suite",
+                     "Runs a suite of scenarios in parallel (each a roverpil run on its own DDS "
+                     "domain), checks each against its expect: bounds, prints a table and writes "
+                     "JUnit XML. Exit 0 all passed, 1 a scenario regressed, 2 bad input (every "
+                     "entry is checked before any runs), 3 a run could not run.");
+  cli.app().add_option("suite", path, "the suite file (YAML)")->required()->type_name("FILE");
+  cli.number("--jobs", jobs, 1, 64, "runs at a time", true);
+  cli.app().add_option("--junit", junit, "also write JUnit XML to FILE")->type_name("FILE");
+  cli.app()
+      .add_option("--out", out, "output folder")
+      ->type_name("DIR")
+      ->default_str("out/suite/NAME");
+  cli.choice("--flight", flight, {"native", "emulated"}, "override every scenario's flight mode")
+      ->default_str("the suite's");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
-    rp::tools::Args a(argc, argv, {"jobs", "junit", "out"}, {});
-    if (a.positional().size() != 1) throw rp::tools::UsageError{"expected one SUITE.yaml"};
-    std::string name = "suite", flight;
-    const auto scenarios = load_suite(a.positional()[0], &name, &flight);
-    const int jobs = std::max(1, static_cast<int>(a.number("jobs", 2)));
-    const std::string out = a.get("out", "out/suite/" + name);
+    const rp::ground::Suite suite = rp::ground::load_suite(path);
+    check_writable(junit);
+    if (flight.empty()) flight = suite.flight;
+    if (out.empty()) out = "out/suite/" + suite.name;
     std::vector<Entry> all;
-    for (const auto& s : scenarios) {
+    for (std::size_t i = 0; i < suite.scenarios.size(); ++i) {
       Entry e;
-      e.scenario = s;
-      e.name = std::filesystem::path(s).stem().string();
+      e.scenario = suite.scenarios[i];
+      e.name = suite.names[i];
       e.out = out + "/" + e.name;
       all.push_back(e);
     }
-    rp::tools::run_all(all, flight, jobs);
+    rp::tools::run_all(all, flight, static_cast<int>(jobs),
+                       [&](int d, int r, int w) { progress(suite.name, d, r, w); });
     std::printf("%-22s %-10s %-20s %7s %9s %9s %9s\n", "scenario", "verdict", "outcome", "cycles",
                 "ACE mean", "plan p95", "overthink");
-    int worst = rp::tools::kOk;
     for (const auto& e : all) {
       const auto& s = e.summary;
       const bool ok = s.is_object() && s.contains("planning_time_s");
@@ -144,13 +150,14 @@ int cmd_suite(int argc, char** argv) {
                   ok ? s["ace_evaluations_mean"].get<double>() : 0.0,
                   ok ? s["planning_time_s"]["p95"].get<double>() : 0.0,
                   ok ? 100 * s["overthink_rate_time"].get<double>() : 0.0);
-      if (e.exit_code == 1 && worst == rp::tools::kOk) worst = rp::tools::kExpectationFailed;
-      if (e.exit_code > 1) worst = rp::tools::kInfrastructure;
     }
-    if (a.has("junit")) write_junit(a.get("junit", ""), name, all);
-    return worst;
+    if (!junit.empty()) write_junit(junit, suite.name, all);
+    return worst_code(all);
   } catch (const rp::tools::UsageError& e) {
     std::fprintf(stderr, "roverpil suite: %s\n", e.what.c_str());
+    return rp::tools::kBadInput;
+  } catch (const rp::ground::ScenarioError& e) {
+    std::fprintf(stderr, "roverpil suite: %s\n", e.what());
     return rp::tools::kBadInput;
   }
 }

@@ -9,6 +9,7 @@
 #include "flight/math/fmath.hpp"
 #include "ground/sensors/truth_scan.hpp"
 #include "ground/terrain/terrain.hpp"
+#include "ground/terrain/terrain_io.hpp"
 #include "tools/command.hpp"
 #include "tools/figures.hpp"
 
@@ -91,6 +92,8 @@ int run_plan(const PlanOptions& o, const char* cmd) {
     terrain = ground::make_terrain(o.terrain, ground::TerrainExtent{});
   } catch (const ground::TerrainSpecError& e) {
     throw UsageError{e.what()};
+  } catch (const ground::TerrainIoError& e) {  // a DEM that is missing, corrupt, NaN, too big
+    throw UsageError{"--terrain: " + std::string(e.what())};
   }
   rec.pose = {0.0, 0.0, fm::deg2rad(o.heading_deg)};
   rec.goal = {o.goal_x, o.goal_y, 1.0};

@@ -9,13 +9,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "emulator/timing/profile.hpp"
 #include "flight/app/cycle_record.hpp"
 #include "ground/ops/run.hpp"
 #include "ground/ops/scenario.hpp"
+#include "ground/ops/strict_yaml.hpp"
 #include "ground/terrain/terrain.hpp"
+#include "ground/terrain/terrain_io.hpp"
 #include "interfaces/dds/link.hpp"
 #include "tools/command.hpp"
 #include "tools/domain_lease.hpp"
+#include "tools/out_lock.hpp"
 
 namespace rp::tools {
 
@@ -41,8 +45,10 @@ std::string write_flight_params(const rp::ground::Scenario& sc, const std::strin
     throw rp::tools::UsageError{sc.path + ": planner: " + err.message};
   const std::string path = dir + "/flight_params.rpcy";
   const auto bytes = rp::flight::encode_record(rec);
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  std::ofstream f(path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + path);
   return path;
 }
 
@@ -79,21 +85,37 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
     if (sc.flight != "native" && sc.flight != "emulated")
       throw UsageError{"--flight: native or emulated"};
     if (o.seed >= 0) sc.seed = static_cast<std::uint64_t>(o.seed);
+    // Everything the user gave is checked before anything starts: the timing profile, the
+    // terrain (a DEM's problems are the scenario's, at its terrain line), the output folder.
+    const std::string terrain_at =
+        sc.path + ":" + std::to_string(sc.terrain_line) + ": key 'terrain': ";
+    if (sc.flight == "emulated") {
+      try {
+        (void)rp::emu::timing::load_profile(sc.emulator_profile);
+      } catch (const std::exception& e) {
+        throw UsageError{sc.path + ":" + std::to_string(sc.emulator_profile_line) +
+                         ": key 'emulator_profile': " + e.what()};
+      }
+    }
     rp::ground::HeightGrid terrain;
     try {
       terrain = rp::ground::make_terrain(sc.terrain, rp::ground::TerrainExtent{});
     } catch (const rp::ground::TerrainSpecError& e) {
-      throw UsageError{sc.path + ": terrain: " + e.what()};
+      throw UsageError{terrain_at + e.what()};
+    } catch (const rp::ground::TerrainIoError& e) {
+      throw UsageError{terrain_at + e.what()};
     }
     rp::ground::RunOptions opt;
     opt.out_dir =
         o.out_dir.empty() ? "out/" + (sc.name.empty() ? std::string("run") : sc.name) : o.out_dir;
-    const DomainLease domain(o.domain);  // held until the flight has exited
+    const OutputLock out_lock(opt.out_dir);  // one run per folder
+    const DomainLease domain(o.domain);      // held until the flight, too, has exited
     opt.domain = static_cast<std::uint32_t>(domain.id());
+    opt.inherit_fd = domain.fd();
+    opt.partition = rp::link::run_partition();
     opt.progress = !o.quiet;
     opt.record_frames = o.record_frames;
     if (out_dir) *out_dir = opt.out_dir;
-    std::filesystem::create_directories(opt.out_dir);
     // Results of an earlier run in the same folder must not pass for this run's.
     for (const char* f : {"summary.json", "cycles.csv", "trajectory.csv", "path.png",
                           "planning_time.png", "performance.json", "emulator_stats.json"})
@@ -111,8 +133,10 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
                             sc.emulator_profile,
                             "--pil-domain",
                             std::to_string(opt.domain),
+                            "--pil-partition",
+                            opt.partition,
                             "--pil-watchdog",
-                            std::to_string(sc.timing.watchdog_s),
+                            rp::ground::plain(sc.timing.watchdog_s),
                             "--stats",
                             opt.out_dir + "/emulator_stats.json",
                             nav,
@@ -122,12 +146,14 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
                             "flight",
                             "--domain",
                             std::to_string(opt.domain),
+                            "--partition",
+                            opt.partition,
                             "--params",
                             params,
                             "--ace-seconds",
-                            std::to_string(sc.timing.ace_seconds),
+                            rp::ground::plain(sc.timing.ace_seconds),
                             "--overhead-seconds",
-                            std::to_string(sc.timing.overhead_seconds)};
+                            rp::ground::plain(sc.timing.overhead_seconds)};
     }
     const int rc = rp::ground::run_scenario(sc, terrain, opt);
     if (sc.flight == "emulated") merge_emulator_stats(opt.out_dir);

@@ -1,6 +1,9 @@
 #include "ground/ops/run.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -80,13 +83,26 @@ void write_atomically(const std::string& path, const std::string& text) {
 
 class FlightProcess {
  public:
-  explicit FlightProcess(const std::vector<std::string>& argv) {
+  // Starts argv[0] with argv. The child keeps only stdin/out/err and `inherit_fd` (as fd 3): the
+  // ground's DDS sockets and open files are not its business. It dies with the ground
+  // (PR_SET_PDEATHSIG), so a killed ground never leaves a flight answering on its domain.
+  FlightProcess(const std::vector<std::string>& argv, int inherit_fd) {
+    std::vector<char*> args;  // built before fork: only async-signal-safe calls after it
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const pid_t ground = getpid();
     pid_ = fork();
     if (pid_ < 0) throw std::runtime_error("cannot start the flight process");
     if (pid_ == 0) {
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
+      if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != ground) _exit(127);
+      int first_closed = 3;
+      if (inherit_fd >= 0) {
+        // dup2 onto another number clears close-on-exec; onto itself it does not.
+        if (inherit_fd != 3 ? dup2(inherit_fd, 3) != 3 : fcntl(3, F_SETFD, 0) != 0) _exit(127);
+        first_closed = 4;
+      }
+      if (syscall(SYS_close_range, first_closed, ~0u, 0) != 0)
+        for (int fd = first_closed; fd < 4096; ++fd) close(fd);  // kernels before 5.9
       execv(args[0], args.data());
       _exit(127);
     }
@@ -125,6 +141,9 @@ struct Run {
   std::vector<CycleRow> cycles;
   Pose pose;
   double t = 0, path_length = 0, stopped_total = 0;
+  // Straight lines from the start through the true pose at the end of each AutoNav segment.
+  double straight_reached = 0;
+  Pose leg_from;
   std::string outcome = "reached_goal";
   std::string detail;
   bool complete = true;
@@ -193,6 +212,11 @@ bool drive(Run& r, const ground::Maneuver& m) {
   bool safe = true;
   r.motion->execute(m, [&](const TrajectorySample& s) {
     if (s.settled) r.last_z = s.state.z_m;
+    // The driven length: the body origin's true path, slip included (as `roverpil drive`
+    // reports it), not the commanded maneuver lengths.
+    if (!r.trajectory.empty())
+      r.path_length +=
+          std::hypot(s.pose.x_m - r.trajectory.back().x, s.pose.y_m - r.trajectory.back().y);
     r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad,
                             s.settled ? s.state.roll_rad / kDeg : 0.0,
                             s.settled ? -s.state.pitch_rad / kDeg : 0.0,
@@ -212,7 +236,6 @@ bool drive(Run& r, const ground::Maneuver& m) {
   const PoseEstimate& e = r.estimator->update(st.pose, r.last_z);
   r.max_estimate_error =
       std::max(r.max_estimate_error, std::hypot(e.pose.x_m - r.pose.x, e.pose.y_m - r.pose.y));
-  r.path_length += m.kind == ground::Maneuver::Kind::kArc ? std::fabs(m.length_m) : 0.0;
   r.t = st.t_s;
   return safe;
 }
@@ -506,9 +529,13 @@ nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectat
   j["seed"] = r.sc.seed;
   j["path_length_m"] = r.path_length;
   j["straight_line_m"] = straight_line;
-  // Only a completed traverse has an inefficiency (path driven over straight line, minus one).
-  if (success && straight_line > 0)
-    j["path_inefficiency"] = r.path_length / straight_line - 1.0;
+  // The paper's path inefficiency (driven length over the straight line, minus one), with the
+  // straight line drawn to where the rover truly reached each waypoint's goal circle rather than
+  // to its centre: a rover that stops inside the tolerance short of the goal would otherwise
+  // score below zero. Only a completed traverse has one.
+  j["straight_line_reached_m"] = r.straight_reached;
+  if (success && r.straight_reached > 0)
+    j["path_inefficiency"] = r.path_length / r.straight_reached - 1.0;
   else
     j["path_inefficiency"] = nullptr;
   j["cycles"] = r.cycles.size();
@@ -599,6 +626,7 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
     return referee.check(s).empty();
   });
   const Pose start = r.pose;
+  r.leg_from = start;
   double straight = 0.0;
   Pose from = start;
   for (const auto& s : sc.sequence)
@@ -608,12 +636,12 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
     }
   int code = 0;
   {
-    link::Participant participant(opt.domain);
+    link::Participant participant(opt.domain, opt.partition);
     link::Writer frames(participant, link::Topic::kSensorFrame),
         shutdown(participant, link::Topic::kShutdown);
     link::Reader commands(participant, link::Topic::kDriveCommand),
         reports(participant, link::Topic::kCycleReport);
-    FlightProcess flight(opt.flight_command);
+    FlightProcess flight(opt.flight_command, opt.inherit_fd);
     bool joined = false;
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
@@ -631,6 +659,8 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
         if (s.kind == SequenceStep::Kind::kAutonav) {
           r.last_goal = &s;
           ok = autonav(r, s, frames, commands, reports, flight);
+          r.straight_reached += std::hypot(r.pose.x - r.leg_from.x, r.pose.y - r.leg_from.y);
+          r.leg_from = r.pose;
         } else if (s.kind == SequenceStep::Kind::kDrive)
           ok = blind(r, s);
         else

@@ -11,23 +11,22 @@ namespace {
 
 // The planner keys; in a `set` step (`in_set`) the tree, fixed at boot, is refused.
 Handlers planner_keys(const YamlFile& c, PlannerConfig& p, const std::string& at, bool in_set) {
-  return {{"heuristic",
-           [&, at](const YAML::Node& v) {
-             p.heuristic = text(c, v, at + ".heuristic", {"none", "gradient"});
-           }},
-          {"tree",
-           [&, at, in_set](const YAML::Node& v) {
-             if (in_set)
-               c.fail(v, at + ".tree", "the path tree is fixed at boot; set it in planner");
-             p.tree = text(c, v, at + ".tree", {"baseline", "broad", "deep"});
-           }},
-          {"min_evaluations",
-           [&, at](const YAML::Node& v) {
-             p.min_evaluations = static_cast<int>(number(c, v, at + ".min_evaluations", 0, 1e6));
-           }},
-          {"first_feasible", [&, at](const YAML::Node& v) {
-             p.first_feasible = boolean(c, v, at + ".first_feasible");
-           }}};
+  return {
+      {"heuristic",
+       [&, at](const YAML::Node& v) {
+         p.heuristic = text(c, v, at + ".heuristic", {"none", "gradient"});
+       }},
+      {"tree",
+       [&, at, in_set](const YAML::Node& v) {
+         if (in_set) c.fail(v, at + ".tree", "the path tree is fixed at boot; set it in planner");
+         p.tree = text(c, v, at + ".tree", {"baseline", "broad", "deep"});
+       }},
+      {"min_evaluations",
+       [&, at](const YAML::Node& v) {
+         p.min_evaluations = static_cast<int>(whole_number(c, v, at + ".min_evaluations", 0, 1e6));
+       }},
+      {"first_feasible",
+       [&, at](const YAML::Node& v) { p.first_feasible = boolean(c, v, at + ".first_feasible"); }}};
 }
 
 // The timing keys; a `set` step may change only what the ground applies per cycle.
@@ -85,7 +84,9 @@ class StepParser {
     } catch (const SequenceError& e) {
       throw ScenarioError(e.what());
     }
-    const std::string cmd = n.begin()->first.as<std::string>();
+    if (!n.begin()->first.IsScalar())
+      c_.fail(n.begin()->first, "sequence", "a command must be a plain word");
+    const std::string cmd = n.begin()->first.Scalar();
     const YAML::Node v = n.begin()->second;
     s.line = n.Mark().line + 1;
     s.text = cmd;
@@ -161,15 +162,23 @@ Scenario load_scenario(const std::string& path) {
   walk(c, root, "",
        {{"version",
          [&](const YAML::Node& n) {
-           s.version = static_cast<int>(number(c, n, "version", 1, 1e9));
+           s.version = static_cast<int>(whole_number(c, n, "version", 1, 1e9));
            if (s.version != 1) c.fail(n, "version", "this build reads version 1");
          }},
-        {"name", [&](const YAML::Node& n) { s.name = text(c, n, "name"); }},
+        {"name",
+         [&](const YAML::Node& n) {
+           s.name = text(c, n, "name");
+           check_file_name(c, n, "name", s.name);
+         }},
         {"seed",
          [&](const YAML::Node& n) {
-           s.seed = static_cast<std::uint64_t>(number(c, n, "seed", 0, 9007199254740992.0));
+           s.seed = static_cast<std::uint64_t>(whole_number(c, n, "seed", 0, 9007199254740992.0));
          }},
-        {"terrain", [&](const YAML::Node& n) { s.terrain = text(c, n, "terrain"); }},
+        {"terrain",
+         [&](const YAML::Node& n) {
+           s.terrain = text(c, n, "terrain");
+           s.terrain_line = n.Mark().line + 1;
+         }},
         {"flight",
          [&](const YAML::Node& n) {
            s.flight = text(c, n, "flight", {"native", "emulated"});
@@ -179,7 +188,10 @@ Scenario load_scenario(const std::string& path) {
            s.pose_estimate = text(c, n, "pose_estimate", {"visual_odometry", "perfect"});
          }},
         {"emulator_profile",
-         [&](const YAML::Node& n) { s.emulator_profile = text(c, n, "emulator_profile"); }},
+         [&](const YAML::Node& n) {
+           s.emulator_profile = text(c, n, "emulator_profile");
+           s.emulator_profile_line = n.Mark().line + 1;
+         }},
         {"time_limit_s",
          [&](const YAML::Node& n) { s.time_limit_s = number(c, n, "time_limit_s", 1, 1e7); }},
         {"start",

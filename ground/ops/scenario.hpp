@@ -61,6 +61,7 @@ struct Scenario {
   std::string name;
   std::uint64_t seed = 1;
   std::string terrain = "flat";
+  int terrain_line = 0, emulator_profile_line = 0;  // where they were written, for messages
   double start_x_m = 0, start_y_m = 0, start_heading_deg = 0;
   PlannerConfig planner;
   TimingConfig timing;

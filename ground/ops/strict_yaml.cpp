@@ -1,6 +1,11 @@
 #include "ground/ops/strict_yaml.hpp"
 
+#include <sys/stat.h>
+
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 namespace rp::ground {
@@ -11,6 +16,11 @@ void YamlFile::fail(const YAML::Node& at, const std::string& key, const std::str
 }
 
 YAML::Node YamlFile::load() const {
+  // A directory opens as a stream and then fails inside the parser with a library message
+  // ("basic_filebuf::underflow"): refuse anything but a regular file first.
+  struct stat st {};
+  if (stat(file_.c_str(), &st) != 0) throw ScenarioError(file_ + ": no such file");
+  if (!S_ISREG(st.st_mode)) throw ScenarioError(file_ + ": not a regular file (a directory?)");
   if (!std::ifstream(file_)) throw ScenarioError(file_ + ": cannot read the file");
   try {
     return YAML::LoadFile(file_);
@@ -25,7 +35,8 @@ void walk(const YamlFile& c, const YAML::Node& map, const std::string& where, co
   if (!map.IsMap()) c.fail(map, where, "expected a mapping");
   std::set<std::string> seen;
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) c.fail(kv.first, where, "a key must be a plain word");
+    const std::string key = kv.first.Scalar();
     const auto it = h.find(key);
     if (it == h.end()) c.fail(kv.first, where.empty() ? key : where + "." + key, "unknown key");
     if (!seen.insert(key).second) c.fail(kv.first, key, "given twice");
@@ -42,10 +53,40 @@ double number(const YamlFile& c, const YAML::Node& n, const std::string& key, do
     c.fail(n, key,
            "'" + (n.IsScalar() ? n.Scalar() : std::string("<not a scalar>")) + "' is not a number");
   if (v < lo || v > hi)
-    c.fail(
-        n, key,
-        std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    c.fail(n, key, plain(v) + " is outside [" + plain(lo) + ", " + plain(hi) + "]");
   return v;
+}
+
+double whole_number(const YamlFile& c, const YAML::Node& n, const std::string& key, double lo,
+                    double hi) {
+  const double v = number(c, n, key, lo, hi);
+  if (v != std::floor(v)) c.fail(n, key, plain(v) + " is not a whole number");
+  return v;
+}
+
+void check_file_name(const YamlFile& c, const YAML::Node& at, const std::string& key,
+                     const std::string& name) {
+  bool ok = !name.empty() && name.size() <= 100 && name[0] != '.';
+  for (char ch : name)
+    ok =
+        ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.');
+  if (!ok)
+    c.fail(at, key,
+           "names become file names: 1 to 100 letters, digits, '_', '-' or '.', not starting "
+           "with '.'");
+}
+
+std::string plain(double v) {
+  char buf[40];
+  if (v == std::floor(v) && std::fabs(v) < 1e16) {  // whole numbers as such: 100, not 1e+02
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  for (int digits = 1; digits <= 17; ++digits) {  // the shortest text that reads back as v
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
 }
 
 std::string text(const YamlFile& c, const YAML::Node& n, const std::string& key,

@@ -32,8 +32,18 @@ using Handlers = std::map<std::string, std::function<void(const YAML::Node&)>>;
 void walk(const YamlFile& c, const YAML::Node& map, const std::string& where, const Handlers& h,
           const std::set<std::string>& required = {});
 double number(const YamlFile& c, const YAML::Node& n, const std::string& key, double lo, double hi);
+// A number that must also be whole (counts, seeds, versions): "1.5" is refused.
+double whole_number(const YamlFile& c, const YAML::Node& n, const std::string& key, double lo,
+                    double hi);
+// A number as a reader writes it: "1e+308", "0.5", "250", never printf's "%f" padding.
+std::string plain(double v);
 std::string text(const YamlFile& c, const YAML::Node& n, const std::string& key,
                  const std::set<std::string>& allowed = {});
 bool boolean(const YamlFile& c, const YAML::Node& n, const std::string& key);
+// A value that becomes a file or folder name (scenario, campaign, class and variant names):
+// letters, digits, '_', '-' and '.', not starting with '.', at most 100 characters. Anything else
+// ('/', "..", a newline) could place results outside out/.
+void check_file_name(const YamlFile& c, const YAML::Node& at, const std::string& key,
+                     const std::string& name);
 
 }  // namespace rp::ground

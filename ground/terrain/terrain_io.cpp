@@ -24,9 +24,9 @@ constexpr const char* kFormat = "roverpil-heights-v1";
 // The sidecar of a TIFF: same stem + ".json", else terrain.json beside it; "" if neither exists.
 std::string find_sidecar(const std::string& tiff_path) {
   fs::path own = fs::path(tiff_path).replace_extension(".json");
-  if (fs::exists(own)) return own.string();
+  if (fs::is_regular_file(own)) return own.string();
   fs::path shared = fs::path(tiff_path).parent_path() / "terrain.json";
-  if (fs::exists(shared)) return shared.string();
+  if (fs::is_regular_file(shared)) return shared.string();
   return "";
 }
 
@@ -63,7 +63,13 @@ void check_sidecar_shape(const json& j, const std::string& path, const cv::Mat& 
 
 cv::Mat read_float_tiff(const std::string& path) {
   if (!fs::exists(path)) fail(path, "does not exist");
-  cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (!fs::is_regular_file(path)) fail(path, "is not a regular file");
+  cv::Mat img;
+  try {  // OpenCV throws for headers it refuses (e.g. 100000 x 100000 pixels)
+    img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    fail(path, "cannot be read as an image (OpenCV: " + e.err + ")");
+  }
   if (img.empty()) fail(path, "cannot be read as an image");
   if (img.channels() != 1)
     fail(path, "has " + std::to_string(img.channels()) + " channels, expected 1");

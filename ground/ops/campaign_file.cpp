@@ -1,0 +1,117 @@
+#include "ground/ops/campaign_file.hpp"
+
+#include <set>
+
+#include "ground/ops/strict_yaml.hpp"
+
+namespace rp::ground {
+
+namespace {
+
+Range range(const YamlFile& f, const YAML::Node& n, const std::string& key, double lo, double hi) {
+  if (!n.IsSequence() || n.size() != 2) f.fail(n, key, "expected [low, high]");
+  const Range r{number(f, n[0], key, lo, hi), number(f, n[1], key, lo, hi)};
+  if (r.lo > r.hi) f.fail(n, key, "low above high");
+  return r;
+}
+
+void check_name(const YamlFile& f, const YAML::Node& at, const std::string& key,
+                const std::string& name) {
+  check_file_name(f, at, key, name);  // they become file names
+}
+
+// A mapping of named entries (`terrain_classes`, `variants`), each read by `read`.
+template <class T, class F>
+std::vector<T> named(const YamlFile& f, const YAML::Node& n, const std::string& key, F&& read) {
+  if (!n.IsMap() || n.size() == 0) f.fail(n, key, "expected a mapping of named entries");
+  std::vector<T> out;
+  std::set<std::string> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) f.fail(kv.first, key, "a name must be a plain word");
+    const std::string name = kv.first.Scalar(), at = key + "." + name;
+    check_name(f, kv.first, at, name);
+    if (!seen.insert(name).second) f.fail(kv.first, at, "given twice");
+    out.push_back(read(name, at, kv.second));
+  }
+  return out;
+}
+
+TerrainClass terrain_class(const YamlFile& f, const std::string& name, const std::string& at,
+                           const YAML::Node& n) {
+  TerrainClass c;
+  c.name = name;
+  walk(f, n, at,
+       {{"cfa", [&](const YAML::Node& v) { c.cfa = range(f, v, at + ".cfa", 0, 0.3); }},
+        {"slope_deg",
+         [&](const YAML::Node& v) { c.slope_deg = range(f, v, at + ".slope_deg", 0, 30); }}},
+       {"cfa", "slope_deg"});
+  return c;
+}
+
+Variant variant(const YamlFile& f, const std::string& name, const std::string& at,
+                const YAML::Node& n) {
+  Variant v;
+  v.name = name;
+  walk(f, n, at,
+       {{"heuristic",
+         [&](const YAML::Node& x) {
+           v.heuristic = text(f, x, at + ".heuristic", {"none", "gradient"});
+         }},
+        {"tree",
+         [&](const YAML::Node& x) {
+           v.tree = text(f, x, at + ".tree", {"baseline", "broad", "deep"});
+         }},
+        {"min_evaluations",
+         [&](const YAML::Node& x) {
+           v.min_evaluations =
+               static_cast<int>(whole_number(f, x, at + ".min_evaluations", 0, 1e6));
+         }},
+        {"first_feasible",
+         [&](const YAML::Node& x) { v.first_feasible = boolean(f, x, at + ".first_feasible"); }}});
+  return v;
+}
+
+}  // namespace
+
+Campaign load_campaign(const std::string& file) {
+  const YamlFile f(file);
+  const YAML::Node root = f.load();
+  Campaign c;
+  walk(f, root, "",
+       {{"version",
+         [&](const YAML::Node& v) {
+           if (whole_number(f, v, "version", 1, 1e9) != 1)
+             f.fail(v, "version", "this build reads version 1");
+         }},
+        {"name", [&](const YAML::Node& v) { c.name = text(f, v, "name"); }},
+        {"flight",
+         [&](const YAML::Node& v) {
+           c.flight = text(f, v, "flight", {"native", "emulated"});
+         }},
+        {"trials",
+         [&](const YAML::Node& v) {
+           c.trials = static_cast<int>(whole_number(f, v, "trials", 1, 10000));
+         }},
+        {"goal_m", [&](const YAML::Node& v) { c.goal_m = number(f, v, "goal_m", 2, 90); }},
+        {"time_limit_s",
+         [&](const YAML::Node& v) { c.time_limit_s = number(f, v, "time_limit_s", 1, 1e7); }},
+        {"seed",
+         [&](const YAML::Node& v) {
+           c.seed = static_cast<std::uint64_t>(whole_number(f, v, "seed", 0, 1e15));
+         }},
+        {"terrain_classes",
+         [&](const YAML::Node& v) {
+           c.classes = named<TerrainClass>(f, v, "terrain_classes",
+                                           [&](auto&&... a) { return terrain_class(f, a...); });
+         }},
+        {"variants",
+         [&](const YAML::Node& v) {
+           c.variants =
+               named<Variant>(f, v, "variants", [&](auto&&... a) { return variant(f, a...); });
+         }}},
+       {"version", "terrain_classes", "variants"});
+  check_name(f, root, "name", c.name);  // it names the output folder
+  return c;
+}
+
+}  // namespace rp::ground
