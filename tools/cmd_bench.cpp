@@ -16,7 +16,18 @@
 
 namespace {
 
+constexpr const char* kUsage =
+    "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...] | emulator [CYCLE_RECORD]\n"
+    "  flight: the flight planner benchmarks (Google Benchmark; --help of its own after 'flight')\n"
+    "  emulator: the emulator with the rad750 model, --timing off and qemu-ppc on the\n"
+    "            compute-heavy corpus and, given a recorded cycle, one planning cycle\n"
+    "Options:\n  -h,--help  Print this help message and exit\n";
+
 int cmd_bench(int argc, char** argv) {
+  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::fputs(kUsage, stdout);
+    return rp::tools::kOk;
+  }
   if (argc >= 2 && std::strcmp(argv[1], "emulator") == 0) {
     if (argc > 3) {
       std::fprintf(stderr, "usage: roverpil bench emulator [CYCLE_RECORD]\n");
@@ -27,9 +38,7 @@ int cmd_bench(int argc, char** argv) {
         rp::emu::default_qemu_path());
   }
   if (argc < 2 || std::strcmp(argv[1], "flight") != 0) {
-    std::fprintf(
-        stderr,
-        "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...] | emulator [CYCLE_RECORD]\n");
+    std::fputs(kUsage, stderr);
     return rp::tools::kBadInput;
   }
   const std::string exe = rp::tools::build_dir() + "/tests/benchmark/flight_bench";

@@ -11,23 +11,13 @@
 #include "ground/sim/drive.hpp"
 #include "ground/terrain/terrain.hpp"
 #include "ground/terrain/terrain_io.hpp"
-#include "tools/args.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 
 namespace {
 
 namespace rg = rp::ground;
-using rp::tools::Args;
 using rp::tools::UsageError;
-
-const char* kUsage =
-    "usage: roverpil drive --terrain SPEC|FILE --sequence FILE.yaml --out DIR [--seed N]\n"
-    "                      [--start X,Y,HEADING_DEG] [--res M] [--no-slip]\n"
-    "  SPEC as in docs/terrain.md (a FILE is a float32 heights TIFF with its sidecar);\n"
-    "  the sequence is a YAML list of '- turn: DEG', '- arc: {curvature: 1/M, length: M}',\n"
-    "  '- straight: M' (docs/ground-sim.md). Writes DIR/trajectory.csv, DIR/path.png and\n"
-    "  DIR/safety.json. Exit 0: sequence completed safely; 1: safety violation; 2: bad input;\n"
-    "  3: infrastructure failure.\n";
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kTerrainMargin_m = 6.0;  // around the nominal path: rover, slip and the PNG
@@ -40,33 +30,46 @@ struct Options {
   bool no_slip = false;
 };
 
-std::uint64_t parse_seed(const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19)
-    throw UsageError{"--seed: '" + text + "' is not a whole number >= 0"};
-  return std::stoull(text);
-}
-
-Options parse(int argc, char** argv) {
-  Args a(argc, argv, {"terrain", "sequence", "out", "seed", "start", "res"}, {"no-slip"});
-  if (!a.positional().empty()) throw UsageError{"unexpected argument '" + a.positional()[0] + "'"};
-  for (const char* k : {"terrain", "sequence", "out"})
-    if (!a.has(k)) throw UsageError{std::string("--") + k + " is required"};
-  Options o;
-  o.terrain = a.get("terrain", ""), o.sequence = a.get("sequence", ""), o.out = a.get("out", "");
-  if (a.has("seed")) o.seed = parse_seed(a.get("seed", ""));
-  if (a.has("start")) {
-    const std::string s = a.get("start", "");
-    const auto c = s.rfind(',');
-    if (c == std::string::npos) throw UsageError{"--start: expected X,Y,HEADING_DEG"};
-    Args::parse_pair("--start", s.substr(0, c), &o.start.x_m, &o.start.y_m);
-    o.start.heading_rad = Args::parse_number("--start", s.substr(c + 1)) * kDeg;
-    if (!std::isfinite(o.start.x_m + o.start.y_m + o.start.heading_rad))
-      throw UsageError{"--start: values must be finite"};
+// Returns -1 to run, else the exit code (help printed, or a mistake reported).
+int parse(int argc, char** argv, Options& o) {
+  rp::tools::Cli cli("drive",
+                     "An operator's blind drive: executes a fixed command sequence on the true "
+                     "terrain (CVODE motion, KINSOL settling) with the safety referee watching. "
+                     "The sequence is a YAML list of '- turn: DEG', '- arc: {curvature: 1/M, "
+                     "length: M}', '- straight: M' (docs/ground-sim.md). Writes "
+                     "DIR/trajectory.csv, DIR/path.png and DIR/safety.json. Exit 0 sequence "
+                     "completed safely, 1 safety violation, 2 bad input, 3 infrastructure.");
+  auto& app = cli.app();
+  app.add_option("--terrain", o.terrain, "terrain SPEC (docs/terrain.md) or a float32 heights TIFF")
+      ->required()
+      ->type_name("SPEC|FILE");
+  app.add_option("--sequence", o.sequence, "the command sequence")->required()->type_name("FILE");
+  app.add_option("--out", o.out, "output folder")->required()->type_name("DIR");
+  double seed = 1, x = 0, y = 0, heading = 0;
+  cli.number("--seed", seed, 0, 9007199254740992.0, "slip and noise seed", true);
+  std::string start;
+  app.add_option("--start", start, "start pose: x [m], y [m], heading [deg]")
+      ->type_name("X,Y,HEADING_DEG");
+  cli.number("--res", o.res_m, 0.001, 0.05, "generated terrain resolution [m]");
+  app.add_flag("--no-slip", o.no_slip, "drive without slip");
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
+  o.seed = static_cast<std::uint64_t>(seed);
+  if (!start.empty()) {
+    const auto c = start.rfind(',');
+    const auto b = c == std::string::npos ? c : start.rfind(',', c - 1);
+    if (b == std::string::npos || !rp::tools::parse_finite(start.substr(0, b), x) ||
+        !rp::tools::parse_finite(start.substr(b + 1, c - b - 1), y) ||
+        !rp::tools::parse_finite(start.substr(c + 1), heading) || std::fabs(x) > 1e5 ||
+        std::fabs(y) > 1e5 || std::fabs(heading) > 360) {
+      std::fprintf(stderr,
+                   "roverpil drive: --start: '%s' is not X,Y,HEADING_DEG (x and y in [-100000, "
+                   "100000] m, heading in [-360, 360] deg)\n",
+                   start.c_str());
+      return rp::tools::kBadInput;
+    }
+    o.start = {x, y, heading * kDeg};
   }
-  o.no_slip = a.flag("no-slip");
-  o.res_m = a.number("res", o.res_m);
-  if (!(o.res_m > 0 && o.res_m <= 0.05)) throw UsageError{"--res: must be in (0, 0.05] m"};
-  return o;
+  return -1;
 }
 
 // A file is loaded as a DEM; anything else is a SPEC generated over the sequence's nominal path.
@@ -122,14 +125,12 @@ int run(const Options& o) {
 }  // namespace
 
 static int cmd_drive(int argc, char** argv) {
-  if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    std::fputs(kUsage, stdout);
-    return rp::tools::kOk;
-  }
+  Options o;
+  if (const int rc = parse(argc, argv, o); rc >= 0) return rc;
   try {
-    return run(parse(argc, argv));
+    return run(o);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "roverpil drive: %s\n%s", e.what.c_str(), kUsage);
+    std::fprintf(stderr, "roverpil drive: %s\n", e.what.c_str());
   } catch (const rg::SequenceError& e) {
     std::fprintf(stderr, "roverpil drive: %s\n", e.what());
   } catch (const rg::TerrainSpecError& e) {

@@ -69,6 +69,15 @@ class DdsPort final : public rp::flight::FlightPort {
   std::uint32_t last_ = 0;
 };
 
+std::vector<std::uint8_t> read_params(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw rp::tools::UsageError{"--params " + path + ": cannot be opened"};
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                        std::istreambuf_iterator<char>());
+  if (f.bad()) throw rp::tools::UsageError{"--params " + path + ": cannot be read"};
+  return bytes;
+}
+
 int cmd_flight(int argc, char** argv) {
   double domain = 0, ace_s = 0.015, overhead_s = 0.5;
   std::string path, partition = rp::link::kDefaultPartition;
@@ -85,11 +94,7 @@ int cmd_flight(int argc, char** argv) {
   cli.number("--overhead-seconds", overhead_s, 0, 600, "modelled non-ACE planning time [s]");
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw rp::tools::UsageError{"--params " + path + ": cannot be opened"};
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
-                                          std::istreambuf_iterator<char>());
-    if (f.bad()) throw rp::tools::UsageError{"--params " + path + ": cannot be read"};
+    const std::vector<std::uint8_t> bytes = read_params(path);  // closed before the run
     rp::flight::CycleRecord record;
     std::string error;
     if (!rp::flight::decode_record(bytes.data(), bytes.size(), record, error))

@@ -27,7 +27,8 @@ constexpr const char* kUsage =
     "SPEC)\n"
     "                        [--size WxH] [--origin X,Y] [--res R] --out DIR\n"
     "  writes DIR/heights.tif (float32 metres), DIR/terrain.json (axes, origin, resolution),\n"
-    "  DIR/hillshade.png and DIR/stats.json; see docs/terrain.md\n";
+    "  DIR/hillshade.png and DIR/stats.json; see docs/terrain.md\n"
+    "  -h,--help  print this help and exit\n";
 
 // Diameters at which stats.json compares the measured CFA with F_k(D) [m].
 const double kStatDiameters[] = {0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0};

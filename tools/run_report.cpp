@@ -49,4 +49,16 @@ bool print_outcome_line(const std::string& dir, FILE* out) {
   return true;
 }
 
+void print_emulator_line(const std::string& dir, FILE* out) {
+  std::ifstream sf(dir + "/summary.json"), pf(dir + "/performance.json");
+  const auto j = nlohmann::json::parse(sf, nullptr, false);
+  const auto p = nlohmann::json::parse(pf, nullptr, false);
+  if (j.is_discarded() || p.is_discarded() || !j.contains("emulator")) return;
+  std::fprintf(out,
+               "emulator: %.0f M instructions, %.1f MIPS, real-time factor %.2f (emulated s per "
+               "host s)\n",
+               j["emulator"].value("instructions", 0.0) * 1e-6, p.value("emulator_mips", 0.0),
+               p.value("realtime_factor", 0.0));
+}
+
 }  // namespace rp::tools

@@ -12,5 +12,8 @@ namespace rp::tools {
 std::string outcome_line(const nlohmann::json& summary);
 // Reads DIR/summary.json and prints its outcome line; false when there is none to read.
 bool print_outcome_line(const std::string& dir, FILE* out);
+// The emulator's line of an emulated run (instructions, MIPS, real-time factor), from
+// summary.json and performance.json; nothing for a native run.
+void print_emulator_line(const std::string& dir, FILE* out);
 
 }  // namespace rp::tools

@@ -139,6 +139,12 @@ bool Writer::wait_for_readers(int count, double timeout_s) {
   }
 }
 
+int Writer::matched_readers() {
+  dds_publication_matched_status_t st;
+  check_rc(dds_get_publication_matched_status(writer_, &st), "publication matched status");
+  return static_cast<int>(st.current_count);
+}
+
 void Writer::write_sample(const void* sample, const char* what) {
   check_rc(dds_write(writer_, sample), std::string("write ") + what);
 }

@@ -57,6 +57,7 @@ class Writer {
   Writer(Participant& p, Topic topic);
   // Blocks until `count` readers matched or the host-time deadline passes (false then).
   bool wait_for_readers(int count, double timeout_s);
+  int matched_readers();  // readers matched now
   void write(const msg::SensorFrame& m);
   void write(const msg::DriveCommand& m);
   void write(const msg::CycleReport& m);

@@ -81,3 +81,15 @@ add_test(NAME integration.flight_nav_rejects_corrupted_frame
 set_tests_properties(integration.flight_nav_rejects_corrupted_frame PROPERTIES
   WILL_FAIL OFF
   PASS_REGULAR_EXPRESSION "flight-nav: SensorFrame: CRC mismatch \\(corrupted frame\\).*the flight rejected cycle 2's frame")
+
+# Issue 13: the link's process hygiene on live runs (loopback-bound sockets, no inherited
+# descriptors, the flight dies with its ground in both modes, a PIL flight without a ground is
+# exit 3), and every malformed input of the issue with its exit code and message.
+add_test(NAME integration.link_hygiene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_hygiene.sh $<TARGET_FILE:roverpil-cli>
+                 ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml ${CMAKE_CURRENT_BINARY_DIR}/link_hygiene)
+set_tests_properties(integration.link_hygiene PROPERTIES TIMEOUT 300)
+add_test(NAME integration.bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:roverpil-cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+set_tests_properties(integration.bad_input PROPERTIES TIMEOUT 300)

@@ -77,6 +77,28 @@ TEST(Link, ReaderTimesOutWhenNobodyWrites) {
   EXPECT_FALSE(r.take(c, 0.2));
 }
 
+// A stale flight left on a domain (its ground was killed) publishes a command the next run on
+// that domain must never take: runs name their own partitions, and endpoints in different
+// partitions do not match even in the same domain.
+TEST(Link, OtherRunsPartitionIsNotHeard) {
+  const std::uint32_t domain = test_domain(60);
+  Participant stale(domain, run_partition()), ours(domain, run_partition());
+  ASSERT_NE(stale.partition(), ours.partition());
+  Reader ours_reader(ours, Topic::kDriveCommand);
+  Writer stale_writer(stale, Topic::kDriveCommand);
+  Participant same_as_stale(domain, stale.partition());
+  Reader stale_reader(same_as_stale, Topic::kDriveCommand);
+  ASSERT_TRUE(stale_writer.wait_for_readers(1, 20.0));  // stale_reader matched: discovery is done
+  msg::DriveCommand c;
+  c.cycle = 1;
+  stale_writer.write(c);
+  msg::DriveCommand got;
+  ASSERT_TRUE(stale_reader.take(got, 20.0));  // delivered within its own partition
+  EXPECT_EQ(got.cycle, 1u);
+  EXPECT_EQ(stale_writer.matched_readers(), 1);  // ours_reader, created first, never matched
+  EXPECT_FALSE(ours_reader.take(got, 0.5));      // so nothing crosses
+}
+
 TEST(Link, BadDomainIdIsAnError) {
   EXPECT_THROW(Participant(999), LinkError);
 }

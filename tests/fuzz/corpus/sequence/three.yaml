@@ -1,0 +1,3 @@
+- turn: 30
+- arc: {curvature: 0.2, length: 1.5}
+- straight: 2

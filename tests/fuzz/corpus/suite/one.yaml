@@ -1,0 +1,5 @@
+version: 1
+name: s
+flight: native
+scenarios:
+  - ok.yaml
