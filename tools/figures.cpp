@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "ground/ops/figure_axes.hpp"
+
 namespace rp::tools {
 
 namespace {
@@ -13,7 +15,9 @@ namespace {
 constexpr int kScale = 4;  // output pixels per heightmap cell
 
 // Colour-maps a row-major float grid (rows = +y) with NaN shown grey; +y points up in the image.
-cv::Mat colour_grid(const float* v, int n, int scale, int colormap) {
+// lo/hi (optional) receive the finite range the colours span.
+cv::Mat colour_grid(const float* v, int n, int scale, int colormap, float* lo_out = nullptr,
+                    float* hi_out = nullptr) {
   cv::Mat f(n, n, CV_32F);
   float lo = INFINITY, hi = -INFINITY;
   for (int i = 0; i < n * n; ++i) {
@@ -23,6 +27,8 @@ cv::Mat colour_grid(const float* v, int n, int scale, int colormap) {
     }
   }
   if (!(hi > lo)) hi = lo + 1.0f;
+  if (lo_out) *lo_out = lo;
+  if (hi_out) *hi_out = hi;
   cv::Mat u8(n, n, CV_8U);
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix) {
@@ -55,15 +61,50 @@ std::string save(const std::string& dir, const char* name, const cv::Mat& img) {
   return "";
 }
 
-// The costmap resampled onto the heightmap's extent, so both figures share one frame.
+// The costmap resampled onto the heightmap's extent, so both figures share one frame. Cells not
+// yet imaged are NaN (drawn grey): their finite planning cost would otherwise look like the
+// cheapest ground.
 std::vector<float> costmap_on_heightmap(const flight::Planner& p) {
   const flight::Heightmap& hm = p.heightmap();
+  const flight::Costmap& cm = p.costmap();
   const int n = hm.size();
   std::vector<float> out(static_cast<std::size_t>(n) * n);
   for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix)
-      out[ix + iy * n] = p.costmap().cost_at(hm.cell_x(ix), hm.cell_y(iy));
+    for (int ix = 0; ix < n; ++ix) {
+      const double x = hm.cell_x(ix), y = hm.cell_y(iy);
+      const int cx = cm.index_x(x), cy = cm.index_y(y);
+      const bool known = cm.inside(cx, cy) && cm.at(cx, cy).state != flight::CellState::kUnknown;
+      out[ix + iy * n] = known ? cm.cost_at(x, y) : NAN;
+    }
   return out;
+}
+
+// The colour scale of a cv::applyColorMap map, sampled for a colour bar.
+std::vector<cv::Scalar> colormap_stops(int colormap) {
+  cv::Mat ramp(1, 256, CV_8U), rgb;
+  for (int i = 0; i < 256; ++i) ramp.at<std::uint8_t>(0, i) = static_cast<std::uint8_t>(i);
+  cv::applyColorMap(ramp, rgb, colormap);
+  std::vector<cv::Scalar> stops;
+  for (int i = 0; i < 256; i += 15) {
+    const cv::Vec3b c = rgb.at<cv::Vec3b>(0, i);
+    stops.emplace_back(c[0], c[1], c[2]);
+  }
+  return stops;
+}
+
+// A grid figure framed with axes in metres (the heightmap's extent), a title and a colour bar.
+cv::Mat framed_grid(const flight::Planner& p, const cv::Mat& img, float lo, float hi, int colormap,
+                    const std::string& title, const std::string& unit,
+                    std::vector<ground::LegendEntry> swatches) {
+  const flight::Heightmap& hm = p.heightmap();
+  const double x0 = hm.min_x(), y0 = hm.min_y(), side = hm.size() * hm.cell_m();
+  ground::ColourBar bar;
+  bar.label = unit;
+  bar.lo = lo;
+  bar.hi = hi;
+  bar.stops = colormap_stops(colormap);
+  bar.swatches = std::move(swatches);
+  return ground::framed(img, title, {x0, x0 + side, "x [m]"}, {y0, y0 + side, "y [m]"}, {}, &bar);
 }
 
 void draw_path(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start,
@@ -125,13 +166,30 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
   auto out = [&](const char* name, const cv::Mat& img) {
     if (err.empty()) err = save(dir, name, img);
   };
-  out("heightmap.png", colour_grid(hm.data(), n, kScale, cv::COLORMAP_VIRIDIS));
-  out("gradient_map.png", colour_grid(layer.gsq().data(), n, kScale, cv::COLORMAP_INFERNO));
+  const ground::LegendEntry unmapped{"no data", cv::Scalar(90, 90, 90)};
+  float lo = 0, hi = 1;
+  cv::Mat img = colour_grid(hm.data(), n, kScale, cv::COLORMAP_VIRIDIS, &lo, &hi);
+  out("heightmap.png",
+      framed_grid(p, img, lo, hi, cv::COLORMAP_VIRIDIS, "heightmap: mean height per 0.1 m cell",
+                  "height [m]", {unmapped}));
+  img = colour_grid(layer.gsq().data(), n, kScale, cv::COLORMAP_INFERNO, &lo, &hi);
+  out("gradient_map.png", framed_grid(p, img, lo, hi, cv::COLORMAP_INFERNO,
+                                      "squared height gradient (Sobel)", "|grad z|^2", {unmapped}));
   out("rover_kernel.png", colour_grid(kernel.data(), kw, 8, cv::COLORMAP_BONE));
-  out("gradient_costmap.png", colour_grid(gc.data(), n, kScale, cv::COLORMAP_INFERNO));
-  cv::Mat cost = colour_grid(costmap_on_heightmap(p).data(), n, kScale, cv::COLORMAP_TURBO);
+  img = colour_grid(gc.data(), n, kScale, cv::COLORMAP_INFERNO, &lo, &hi);
+  out("gradient_costmap.png",
+      framed_grid(p, img, lo, hi, cv::COLORMAP_INFERNO, "gradient-convolution cost layer",
+                  "cost [s/m]", {unmapped}));
+  cv::Mat cost =
+      colour_grid(costmap_on_heightmap(p).data(), n, kScale, cv::COLORMAP_TURBO, &lo, &hi);
   draw_paths(cost, p, start, result, top_paths);
-  out("costmap_paths.png", cost);
+  out("costmap_paths.png",
+      framed_grid(p, cost, lo, hi, cv::COLORMAP_TURBO,
+                  "costmap with the top ranked paths (cyan) and the selected one (white)",
+                  "cost [s/m]",
+                  {{"not imaged (unknown)", cv::Scalar(90, 90, 90)},
+                   {"lethal", cv::Scalar(0, 0, 0)},
+                   {"rover", cv::Scalar(0, 0, 255), ground::LegendEntry::Mark::kCircle}}));
   return err;
 }
 

@@ -1,12 +1,5 @@
 #include "ground/ops/run.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/syscall.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,9 +9,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "ground/dynamics/motion.hpp"
+#include "ground/ops/flight_process.hpp"
+#include "ground/ops/run_figures.hpp"
+#include "ground/ops/run_files.hpp"
+#include "ground/ops/run_record.hpp"
+#include "ground/ops/run_summary.hpp"
 #include "ground/rover/settle.hpp"
 #include "ground/sensors/pose_estimate.hpp"
 #include "ground/sensors/stereo.hpp"
@@ -38,115 +35,11 @@ void set_planner(msg::Goal& g, const PlannerConfig& p) {
   g.first_feasible = p.first_feasible;
 }
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr int kOverthinkAce = 275;  // the paper's overthink threshold (FACTS §1)
-
-struct Pose {
-  double x = 0, y = 0, h = 0;
-};
-
-struct TrajectoryRow {
-  double t, x, y, h;
-  double roll_deg, pitch_deg, clearance_m, slip;
-  bool settled;
-};
-
-struct CycleRow {
-  std::uint32_t cycle, step;  // step: the sequence step (1-based) the cycle served
-  double t_capture, t_ready, t_issue, planning, budget, stopped;
-  bool counted;  // false for the first cycle of a segment: the rover was standing anyway
-  msg::CycleReport report;
-  msg::DriveCommand command;
-  Pose at_capture;  // the truth
-  Pose estimate;    // what the frame told the flight
-};
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
-// Writes `text` to path via a temporary file, so a half-written file never carries the name.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-class FlightProcess {
- public:
-  // Starts argv[0] with argv. The child keeps only stdin/out/err and `inherit_fd` (as fd 3): the
-  // ground's DDS sockets and open files are not its business. It dies with the ground
-  // (PR_SET_PDEATHSIG), so a killed ground never leaves a flight answering on its domain.
-  FlightProcess(const std::vector<std::string>& argv, int inherit_fd) {
-    std::vector<char*> args;  // built before fork: only async-signal-safe calls after it
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const pid_t ground = getpid();
-    pid_ = fork();
-    if (pid_ < 0) throw std::runtime_error("cannot start the flight process");
-    if (pid_ == 0) {
-      if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != ground) _exit(127);
-      int first_closed = 3;
-      if (inherit_fd >= 0) {
-        // dup2 onto another number clears close-on-exec; onto itself it does not.
-        if (inherit_fd != 3 ? dup2(inherit_fd, 3) != 3 : fcntl(3, F_SETFD, 0) != 0) _exit(127);
-        first_closed = 4;
-      }
-      if (syscall(SYS_close_range, first_closed, ~0u, 0) != 0)
-        for (int fd = first_closed; fd < 4096; ++fd) close(fd);  // kernels before 5.9
-      execv(args[0], args.data());
-      _exit(127);
-    }
-  }
-  bool alive() {
-    if (pid_ <= 0) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
-      return false;
-    }
-    return true;
-  }
-  // Waits up to timeout for a clean exit, then kills.
-  void stop(double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (alive() && std::chrono::steady_clock::now() < end) usleep(20000);
-    if (alive()) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-    }
-  }
-  ~FlightProcess() { stop(0.0); }
-
- private:
-  pid_t pid_ = -1;
-};
-
-struct Run {
-  Run(const Scenario& s, const HeightGrid& t, const RunOptions& o) : sc(s), terrain(t), opt(o) {}
-  const Scenario& sc;
-  const HeightGrid& terrain;
+// The loop's state: the record it fills, and the models and link state that produce it.
+struct Run : RunRecord {
+  Run(const Scenario& s, const HeightGrid& t, const RunOptions& o) : RunRecord(s, t), opt(o) {}
   const RunOptions& opt;
-  std::vector<TrajectoryRow> trajectory;
-  std::vector<CycleRow> cycles;
-  Pose pose;
-  double t = 0, path_length = 0, stopped_total = 0;
-  // Straight lines from the start through the true pose at the end of each AutoNav segment.
-  double straight_reached = 0;
-  Pose leg_from;
-  std::string outcome = "reached_goal";
-  std::string detail;
-  bool complete = true;
+  Pose leg_from;  // where the current AutoNav segment started
   std::chrono::steady_clock::time_point last_progress{};
   // Host time enters only the progress line (never a result): the whole run's real-time factor.
   const std::chrono::steady_clock::time_point host_start = std::chrono::steady_clock::now();
@@ -159,19 +52,12 @@ struct Run {
   const std::vector<StereoCamera>* panorama = nullptr;
   PoseEstimator* estimator = nullptr;  // visual odometry: the pose the flight is told
   double last_z = 0;                   // settled body height at the last sample
-  double max_estimate_error = 0;
   std::ofstream* frame_log = nullptr;  // RunOptions::record_frames
   // The sequence state: zones and settings in force, as the flight receives them with each frame.
   msg::Goal sequence_state;
   TimingConfig timing;  // the scenario's, as `set` steps changed it
   std::vector<std::pair<std::string, std::vector<cv::Point2f>>> keep_out;  // (step, polygon)
   std::vector<cv::Point2f> keep_in;
-  const SequenceStep* last_goal = nullptr;  // the last autonav_to started
-  // For path.png: every costmap cell the flight reported, as it last reported it, keyed by its
-  // world index, and every zone that was in force.
-  std::map<std::pair<long, long>, std::uint8_t> costmap_cells;
-  double costmap_cell_m = 1.0;
-  PathOverlay overlay;
 };
 
 // Keeps the latest known code of each reported cell (an unknown report does not erase one).
@@ -185,14 +71,6 @@ void remember_costmap(Run& r, const msg::CostmapSnapshot& c) {
       const long wy = std::lround(c.y0_m / c.cell_m) + static_cast<long>(iy);
       r.costmap_cells[{wx, wy}] = code;
     }
-}
-
-// Known cells from green (free) to red (costly), lethal dark red, keep-out magenta.
-cv::Scalar cell_colour(std::uint8_t code) {
-  if (code == msg::kCellKeepOut) return {255, 0, 255};
-  if (code == msg::kCellLethal) return {0, 0, 128};
-  const double f = std::min(1.0, (code - 1) * msg::kCellCostStep / 20.0);  // 20 s/m: full red
-  return {0, 255 * (1 - f), 255 * f};
 }
 
 // The first operator-zone rule the body origin at (x, y) breaks, or "".
@@ -415,175 +293,6 @@ void apply(Run& r, const SequenceStep& s, int index) {
   }
 }
 
-// Planning time per cycle (bars) against the budget (line), emulated or modelled seconds.
-cv::Mat planning_chart(const Run& r) {
-  const int w = 900, h = 360, left = 50, bottom = 30;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  double top = 1.0;
-  for (const auto& c : r.cycles) top = std::max({top, c.planning, c.budget});
-  const int n = std::max<int>(1, static_cast<int>(r.cycles.size()));
-  const double bw = double(w - left - 10) / n;
-  auto y = [&](double v) {
-    return static_cast<int>(h - bottom - (h - bottom - 35) * std::max(0.0, v) / top);
-  };
-  for (int i = 0; i < static_cast<int>(r.cycles.size()); ++i) {
-    const auto& c = r.cycles[i];
-    const int x0 = left + static_cast<int>(i * bw), x1 = left + static_cast<int>((i + 1) * bw) - 1;
-    const cv::Scalar colour =
-        c.stopped > 0 && c.counted ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 140, 40);
-    cv::rectangle(img, cv::Point(x0, y(c.planning)), cv::Point(std::max(x0, x1 - 1), h - bottom),
-                  colour, cv::FILLED);
-    cv::line(img, cv::Point(x0, y(c.budget)), cv::Point(x1, y(c.budget)), cv::Scalar(0, 0, 0), 2);
-  }
-  cv::line(img, cv::Point(left, h - bottom), cv::Point(w - 10, h - bottom), cv::Scalar(0, 0, 0), 1);
-  cv::putText(img,
-              "planning time per cycle (bars; red = rover stopped) vs budget (black), max " +
-                  std::to_string(static_cast<int>(std::ceil(top))) + " s",
-              cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  return img;
-}
-
-void write_pngs(Run& r) {
-  for (const auto& [at, code] : r.costmap_cells)
-    r.overlay.cells.push_back({at.first * r.costmap_cell_m, at.second * r.costmap_cell_m,
-                               r.costmap_cell_m, cell_colour(code)});
-  DriveResult dr;  // the whole traverse (the dynamics restart at every stop)
-  for (const auto& t : r.trajectory) {
-    TrajectorySample s;
-    s.t_s = t.t;
-    s.pose = {t.x, t.y, t.h};
-    dr.rows.push_back({s, {}});
-  }
-  dr.safety = r.referee->summary();
-  if (!dr.rows.empty())
-    save_png(path_image(r.terrain, RoverGeometry{}, dr, &r.overlay),
-             r.opt.out_dir + "/path.png.partial.png");
-  save_png(planning_chart(r), r.opt.out_dir + "/planning_time.png.partial.png");
-  if (!dr.rows.empty())
-    std::filesystem::rename(r.opt.out_dir + "/path.png.partial.png", r.opt.out_dir + "/path.png");
-  std::filesystem::rename(r.opt.out_dir + "/planning_time.png.partial.png",
-                          r.opt.out_dir + "/planning_time.png");
-}
-
-std::string cycles_csv(const Run& r) {
-  std::ostringstream o;
-  o.precision(17);
-  o << "cycle,t_capture_s,t_ready_s,t_issue_s,planning_time_s,budget_s,slack_s,stopped_s,counted,"
-       "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,"
-       "curvature_1pm,"
-       "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s,step,estimate_x_m,"
-       "estimate_y_m,estimate_heading_deg\n";
-  static const char* kKinds[] = {"none", "turn", "arc"};
-  static const char* kOutcomes[] = {"path_found", "no_feasible_path", "goal_reached"};
-  for (const auto& c : r.cycles) {
-    o << c.cycle << ',' << c.t_capture << ',' << c.t_ready << ',' << c.t_issue << ',' << c.planning
-      << ',' << c.budget << ',' << (c.budget - c.planning) << ',' << c.stopped << ','
-      << (c.counted ? 1 : 0) << ',' << c.report.ace_evaluations << ',' << c.report.paths_ranked
-      << ',' << c.report.paths_evaluated << ',' << c.report.paths_feasible << ','
-      << kOutcomes[c.command.outcome] << ',' << kKinds[c.command.kind] << ','
-      << c.command.turn_rad / kDeg << ',' << c.command.curvature << ',' << c.command.length_m << ','
-      << c.at_capture.x << ',' << c.at_capture.y << ',' << c.at_capture.h / kDeg;
-    for (double p : c.report.phase_s) o << ',' << p;
-    o << ',' << c.step << ',' << c.estimate.x << ',' << c.estimate.y << ',' << c.estimate.h / kDeg
-      << '\n';
-  }
-  return o.str();
-}
-
-std::string trajectory_csv(const Run& r) {
-  std::ostringstream o;
-  o.precision(17);
-  o << "t_s,x_m,y_m,heading_deg,roll_deg,pitch_up_deg,clearance_m,slip,settled\n";
-  for (const auto& p : r.trajectory)
-    o << p.t << ',' << p.x << ',' << p.y << ',' << p.h / kDeg << ',' << p.roll_deg << ','
-      << p.pitch_deg << ',' << p.clearance_m << ',' << p.slip << ',' << (p.settled ? 1 : 0) << '\n';
-  return o.str();
-}
-
-nlohmann::ordered_json summary(const Run& r, double straight_line, bool expectations_met,
-                               const std::vector<std::string>& failed) {
-  std::vector<double> planning, ace;
-  int over_ace = 0, over_time = 0, counted = 0;
-  double budget_min = INFINITY;
-  std::vector<double> budgets, phase_mean(4, 0.0);
-  for (const auto& c : r.cycles) {
-    planning.push_back(c.planning);
-    ace.push_back(c.report.ace_evaluations);
-    over_ace += c.report.ace_evaluations > kOverthinkAce;
-    for (int p = 0; p < 4; ++p) phase_mean[p] += c.report.phase_s[p] / r.cycles.size();
-    if (!c.counted) continue;
-    ++counted;
-    over_time += c.stopped > 0.0;
-    budgets.push_back(c.budget);
-    budget_min = std::min(budget_min, c.budget);
-  }
-  nlohmann::ordered_json j;
-  const bool success = r.outcome == "reached_goal";
-  j["outcome"] = r.outcome;
-  j["detail"] = r.detail;
-  j["success"] = success;
-  j["complete"] = r.complete;
-  j["scenario"] = r.sc.name;
-  j["flight_mode"] = r.sc.flight;
-  j["seed"] = r.sc.seed;
-  j["path_length_m"] = r.path_length;
-  j["straight_line_m"] = straight_line;
-  // The paper's path inefficiency (driven length over the straight line, minus one), with the
-  // straight line drawn to where the rover truly reached each waypoint's goal circle rather than
-  // to its centre: a rover that stops inside the tolerance short of the goal would otherwise
-  // score below zero. Only a completed traverse has one.
-  j["straight_line_reached_m"] = r.straight_reached;
-  if (success && r.straight_reached > 0)
-    j["path_inefficiency"] = r.path_length / r.straight_reached - 1.0;
-  else
-    j["path_inefficiency"] = nullptr;
-  j["cycles"] = r.cycles.size();
-  double ace_sum = 0;
-  for (double a : ace) ace_sum += a;
-  j["ace_evaluations_mean"] = ace.empty() ? 0.0 : ace_sum / ace.size();
-  j["ace_evaluations_max"] = ace.empty() ? 0.0 : *std::max_element(ace.begin(), ace.end());
-  j["overthink_rate_ace"] = r.cycles.empty() ? 0.0 : double(over_ace) / r.cycles.size();
-  j["overthink_rate_time"] = counted ? double(over_time) / counted : 0.0;
-  j["stopped_time_s"] = r.stopped_total;
-  j["elapsed_s"] = r.t;
-  const Pose2& est = r.estimator->estimate().pose;
-  j["pose_estimate"] = {{"model", r.sc.pose_estimate},
-                        {"final_error_m", std::hypot(est.x_m - r.pose.x, est.y_m - r.pose.y)},
-                        {"max_error_m", r.max_estimate_error},
-                        {"distance_m", r.estimator->estimate().distance_m}};
-  // Where the rover truly ended against the last waypoint: the flight judged "reached" from its
-  // own estimate.
-  j["goal_error_m"] = r.last_goal ? nlohmann::ordered_json(std::hypot(r.last_goal->x_m - r.pose.x,
-                                                                      r.last_goal->y_m - r.pose.y))
-                                  : nlohmann::ordered_json(nullptr);
-  j["planning_time_s"] = {
-      {"p50", percentile(planning, 0.5)},
-      {"p95", percentile(planning, 0.95)},
-      {"max", planning.empty() ? 0.0 : *std::max_element(planning.begin(), planning.end())},
-      {"clock", r.sc.flight == "native" ? "ace_count_model" : "emulated"}};
-  j["phase_time_s"] = {{"map", phase_mean[0]},
-                       {"terrain_analysis", phase_mean[1]},
-                       {"ranking", phase_mean[2]},
-                       {"ace", phase_mean[3]}};
-  j["budget_s"] = {{"p50", percentile(budgets, 0.5)}, {"min", budgets.empty() ? 0.0 : budget_min}};
-  const SafetySummary& safety = r.referee->summary();
-  nlohmann::ordered_json violations = nlohmann::json::array();
-  for (const auto& v : safety.violations)
-    violations.push_back(
-        {{"t_s", v.t_s}, {"x_m", v.x_m}, {"y_m", v.y_m}, {"limit", v.limit}, {"why", v.why}});
-  j["safety"] = {{"min_clearance_m", safety.min_clearance_m},
-                 {"max_tilt_deg", safety.max_tilt_deg},
-                 {"max_wheel_drop_m", safety.max_wheel_drop_m},
-                 {"max_rocker_deg", safety.max_rocker_deg},
-                 {"max_bogie_deg", safety.max_bogie_deg},
-                 {"samples", safety.samples},
-                 {"violations", violations}};
-  j["expectations_met"] = expectations_met;
-  j["expectations_failed"] = failed;
-  return j;
-}
-
 }  // namespace
 
 int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions& opt) {
@@ -674,6 +383,8 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   std::vector<std::string> failed;
   if (!sc.expect.outcome.empty() && sc.expect.outcome != r.outcome)
     failed.push_back("outcome " + r.outcome + " != " + sc.expect.outcome);
+  r.final_estimate = estimator.estimate();
+  r.safety = referee.summary();
   auto j = summary(r, straight, true, {});
   const double p95 = j["planning_time_s"]["p95"], over = j["overthink_rate_time"];
   if (sc.expect.max_planning_p95_s >= 0 && p95 > sc.expect.max_planning_p95_s)
@@ -684,7 +395,7 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   j["expectations_failed"] = failed;
   write_atomically(opt.out_dir + "/cycles.csv", cycles_csv(r));
   write_atomically(opt.out_dir + "/trajectory.csv", trajectory_csv(r));
-  write_pngs(r);
+  write_run_figures(r, opt.out_dir);
   write_atomically(opt.out_dir + "/summary.json", j.dump(2) + "\n");
   if (!r.complete)
     code = 3;

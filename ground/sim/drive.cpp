@@ -145,13 +145,18 @@ void draw_overlay(cv::Mat& img, const PathOverlay& o, const ToPixel& px) {
 }
 
 cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const DriveResult& r,
-                   const PathOverlay* overlay) {
+                   const PathOverlay* overlay, PathFrame* frame) {
   double x0 = r.rows.front().sample.pose.x_m, x1 = x0;
   double y0 = r.rows.front().sample.pose.y_m, y1 = y0;
   for (const DriveRow& row : r.rows) {
     x0 = std::min(x0, row.sample.pose.x_m), x1 = std::max(x1, row.sample.pose.x_m);
     y0 = std::min(y0, row.sample.pose.y_m), y1 = std::max(y1, row.sample.pose.y_m);
   }
+  if (overlay)  // the goals belong in the picture even where the rover never got near them
+    for (const auto& w : overlay->waypoints) {
+      x0 = std::min(x0, w.x_m - w.tolerance_m), x1 = std::max(x1, w.x_m + w.tolerance_m);
+      y0 = std::min(y0, w.y_m - w.tolerance_m), y1 = std::max(y1, w.y_m + w.tolerance_m);
+    }
   const double margin = 4.0, res = g.res_m();
   auto col = [&](double x) { return static_cast<int>(std::lround((x - g.x0_m()) / res)); };
   auto row = [&](double y) {
@@ -162,6 +167,9 @@ cv::Mat path_image(const HeightGrid& g, const RoverGeometry& geometry, const Dri
   const int r0 = std::clamp(row(y1 + margin), 0, g.ny() - 1),
             r1 = std::clamp(row(y0 - margin), 0, g.ny() - 1);
   const cv::Rect crop(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
+  if (frame)
+    *frame = {g.x0_m() + (c0 - 0.5) * res, g.x0_m() + (c1 + 0.5) * res,
+              g.y0_m() + (g.ny() - 1 - r1 - 0.5) * res, g.y0_m() + (g.ny() - 1 - r0 + 0.5) * res};
   cv::Mat shade = hillshade(g)(crop).clone(), img;
   cv::cvtColor(shade, img, cv::COLOR_GRAY2BGR);
   const int scale = std::max(1, 800 / std::max(img.cols, img.rows));

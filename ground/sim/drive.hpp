@@ -54,8 +54,15 @@ struct PathOverlay {
   std::vector<Waypoint> waypoints;  // AutoNav goals: their tolerance circles
 };
 
+// Where the image lies in the world: the outer edges of its first and last pixels [m], so that a
+// caller can draw axes around it. The frame holds the path and every waypoint's circle (as far
+// as the terrain reaches).
+struct PathFrame {
+  double x_min_m = 0, x_max_m = 0, y_min_m = 0, y_max_m = 0;
+};
 cv::Mat path_image(const HeightGrid& terrain, const RoverGeometry& geometry,
-                   const DriveResult& result, const PathOverlay* overlay = nullptr);
+                   const DriveResult& result, const PathOverlay* overlay = nullptr,
+                   PathFrame* frame = nullptr);
 
 // Executes `steps` from config.start on `terrain`; the referee checks every sample.
 DriveResult run_drive(const HeightGrid& terrain, const std::vector<SequenceCommand>& steps,
