@@ -31,7 +31,7 @@ if(RP_CLANGXX AND RP_CLANG)
                      ${CMAKE_CURRENT_BINARY_DIR}/fuzz_ci/${h}
                      ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh ${CMAKE_BINARY_DIR}/fuzz
                      ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
-    set_tests_properties(fuzz.${h} PROPERTIES TIMEOUT 120)
+    set_tests_properties(fuzz.${h} PROPERTIES TIMEOUT 120 RESOURCE_LOCK libfuzzer)
   endforeach()
 else()
   message(WARNING "clang not found: the fuzz harnesses (tests/fuzz) are not built; ./roverpil setup installs it")
