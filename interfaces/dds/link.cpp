@@ -93,11 +93,16 @@ Participant::Participant(std::uint32_t domain_id, const std::string& partition)
   if (domain_id > 230)
     throw LinkError("DDS: domain id " + std::to_string(domain_id) + " outside [0, 230]");
   const std::string xml = loopback_config();
-  domain_ = check(dds_create_domain(domain_id, xml.c_str()),
-                  "create domain " + std::to_string(domain_id));
+  // Cyclone creates a domain once per process: a second participant on the same id (a test, a
+  // watcher beside a run) joins the existing one, which the first participant owns.
+  domain_ = dds_create_domain(domain_id, xml.c_str());
+  if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET)
+    domain_ = 0;
+  else
+    check(domain_, "create domain " + std::to_string(domain_id));
   participant_ = dds_create_participant(domain_id, nullptr, nullptr);
   if (participant_ < 0) {
-    dds_delete(domain_);
+    if (domain_ > 0) dds_delete(domain_);
     fail("create participant in domain " + std::to_string(domain_id), participant_);
   }
   // Partition is a publisher/subscriber policy: every endpoint of this participant gets it.
@@ -109,14 +114,14 @@ Participant::Participant(std::uint32_t domain_id, const std::string& partition)
   if (publisher_ < 0 || subscriber_ < 0) {
     const dds_return_t rc = publisher_ < 0 ? publisher_ : subscriber_;
     dds_delete(participant_);
-    dds_delete(domain_);
+    if (domain_ > 0) dds_delete(domain_);
     fail("create publisher/subscriber in partition " + partition_, rc);
   }
 }
 
 Participant::~Participant() {
   dds_delete(participant_);  // deletes its publisher, subscriber and endpoints too
-  dds_delete(domain_);
+  if (domain_ > 0) dds_delete(domain_);
 }
 
 Writer::Writer(Participant& p, Topic topic) : topic_(topic) {

@@ -64,7 +64,7 @@ set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
                  --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regression
-                 --junit ${CMAKE_CURRENT_BINARY_DIR}/regression/junit.xml)
+                 --junit ${CMAKE_CURRENT_BINARY_DIR}/regression_junit.xml)
 set_tests_properties(regression.suite PROPERTIES TIMEOUT 600)
 
 # The processor-in-the-loop run under the RAD750 emulator: goal, determinism, same decisions as native.

@@ -24,7 +24,7 @@ set +e
 err=$("$cli" run "$scenario" --out "$work/dom" --quiet --domain 150 2>&1 >/dev/null); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "--domain 150 exited $rc"
-echo "$err" | grep -q "outside 1..100" || fail "--domain message: $err"
+echo "$err" | grep -q "outside \[1, 100\]" || fail "--domain message: $err"
 printf 'version: 1\nterrain: flat\nsequence:\n  - autonav_to: {x: 5, y: 0, tolerence: 1}\n' > "$work/bad.yaml"
 set +e
 err=$("$cli" run "$work/bad.yaml" --out "$work/bad" --quiet 2>&1 >/dev/null); rc=$?
