@@ -77,8 +77,9 @@ int parse(int argc, char** argv, EmuArgs& a) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(rest[0], ec)) {
     std::fprintf(stderr, "roverpil emu: PROGRAM %s: %s\n", rest[0].c_str(),
-                 std::filesystem::exists(rest[0], ec) ? "not a regular file (a directory?)"
-                                                      : "no such file");
+                 std::filesystem::exists(rest[0], ec)
+                     ? "cannot open (not a regular file: a directory?)"
+                     : "cannot open (no such file)");
     return rp::tools::kBadInput;
   }
   a.options.timing = timing == "rad750";

@@ -41,7 +41,7 @@ expect 2 "unknown option|not expected" "$cli" run "$demo" --bogus
 
 # Files: a directory given as the scenario or the program.
 expect 2 "^roverpil run: $src/scenarios: not a regular file" "$cli" run "$src/scenarios" --out "$work/d" --quiet
-expect 2 "^roverpil emu: PROGRAM $src/scenarios: not a regular file" "$cli" emu "$src/scenarios"
+expect 2 "^roverpil emu: PROGRAM $src/scenarios: cannot open \(not a regular file" "$cli" emu "$src/scenarios"
 
 # DEMs: missing, too big for OpenCV, NaN, corrupt -> plan, terrain, drive and scenarios.
 python3 - "$work" <<'PY'
