@@ -30,9 +30,12 @@ namespace {
 using rp::tools::UsageError;
 
 using rp::ground::Campaign;
+using rp::ground::in_paper_class;
 using rp::ground::Range;
+using rp::ground::terrain_weight;
 using rp::ground::TerrainClass;
 using rp::ground::Variant;
+using rp::ground::wilson95;
 
 // SplitMix64: a fixed, portable sequence (std:: distributions differ between libraries).
 struct Draw {
@@ -54,17 +57,6 @@ struct Trial {
   double cfa = 0, slope_deg = 0, weight = 1;
 };
 
-bool in_paper_class(const TerrainClass& tc, double cfa, double slope) {
-  if (tc.paper_class.empty()) return true;
-  const bool benign = cfa <= 0.07 && slope <= 15.0;  // FACTS §1
-  return tc.paper_class == "benign" ? benign : !benign;
-}
-
-double terrain_weight(const TerrainClass& tc, double cfa, double slope) {
-  return std::exp(-std::max(0.0, cfa - 0.07) / tc.cfa_scale) *
-         std::exp(-std::max(0.0, slope - 15.0) / tc.slope_scale_deg);
-}
-
 // One scenario file per (class, trial, variant); the terrain depends on (class, trial) only, so
 // the variants meet the same ground.
 std::vector<Trial> make_trials(const Campaign& c) {
@@ -77,7 +69,9 @@ std::vector<Trial> make_trials(const Campaign& c) {
       const std::uint64_t seed = c.seed * 100003u + ++terrain_index;
       double cfa = 0, slope = 0;
       do {
-        cfa = draw.uniform(tc.cfa), slope = draw.uniform(tc.slope_deg);
+        // Rounded as the terrain spec writes them, so that class and weight are the run's.
+        cfa = std::round(draw.uniform(tc.cfa) * 1e4) / 1e4;
+        slope = std::round(draw.uniform(tc.slope_deg) * 1e2) / 1e2;
       } while (!in_paper_class(tc, cfa, slope));
       std::snprintf(spec, sizeof spec, "random:cfa=%.4f,slope=%.2f,aspect=%.1f,seed=%llu,clear=3",
                     cfa, slope, draw.uniform({0, 360}),
@@ -139,17 +133,6 @@ void add(Tally& t, const nlohmann::json& s, double weight) {
   t.cycles += s["cycles"].get<int>();
   t.plain.add(1.0, s);
   t.weighted.add(weight, s);
-}
-
-// The Wilson score interval at 95 % for a share p of n trials: it stays inside [0, 1] and does
-// not collapse to ± 0 at p = 0 or 1. For weighted trials n is Kish's effective sample size,
-// (sum w)^2 / sum w^2.
-std::pair<double, double> wilson95(double p, double n) {
-  if (n <= 0) return {0.0, 1.0};
-  const double z = 1.959963984540054, z2n = z * z / n;
-  const double centre = (p + 0.5 * z2n) / (1 + z2n);
-  const double half = z * std::sqrt(p * (1 - p) / n + 0.25 * z2n / n) / (1 + z2n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 nlohmann::ordered_json metrics(const Sums& s, double effective_n) {

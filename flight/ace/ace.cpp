@@ -1,5 +1,6 @@
 #include "flight/ace/ace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -204,87 +205,36 @@ WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker, double max_b
 
 // ---- Map queries -----------------------------------------------------------------------------
 
-namespace {
-
-void init_bins(DropBins& b, double half_x, double half_y, double cell_m) {
-  b.step = greater(0.5 * cell_m, greater(2.0 * half_x, 2.0 * half_y) / DropBins::kMax);
-  b.nu = lesser(DropBins::kMax, static_cast<int>(std::ceil(2.0 * half_x / b.step)));
-  b.nv = lesser(DropBins::kMax, static_cast<int>(std::ceil(2.0 * half_y / b.step)));
-  b.u0 = -0.5 * b.nu * b.step, b.v0 = -0.5 * b.nv * b.step;
-  const float inf = std::numeric_limits<float>::infinity();
-  for (int k = 0; k < b.nu * b.nv; ++k) b.lo[k] = inf, b.hi[k] = -inf;
-}
-
-int bin_of(double x, double x0, double step, int n) {
-  return lesser(n - 1, greater(0, static_cast<int>(std::floor((x - x0) / step))));
-}
-
-// A cell spanning [u ± gu] x [v ± gv] enters every bin it overlaps.
-void bin_cell(DropBins& b, double u, double v, double gu, double gv, float w) {
-  const int i0 = bin_of(u - gu, b.u0, b.step, b.nu), i1 = bin_of(u + gu, b.u0, b.step, b.nu);
-  const int j0 = bin_of(v - gv, b.v0, b.step, b.nv), j1 = bin_of(v + gv, b.v0, b.step, b.nv);
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      b.lo[i + j * b.nu] = lesser(b.lo[i + j * b.nu], w);
-      b.hi[i + j * b.nu] = greater(b.hi[i + j * b.nu], w);
-    }
-}
-
-}  // namespace
-
-double footprint_drop(const DropBins& b, double travel_u, double travel_v, double foot_u,
-                      double foot_v) {
-  // Footprint centres sampled at most a bin apart; each window is grown by half the spacing so
-  // that it holds the footprint of every centre between samples.
-  const int nu = 1 + static_cast<int>(std::ceil(2.0 * travel_u / b.step));
-  const int nv = 1 + static_cast<int>(std::ceil(2.0 * travel_v / b.step));
-  const double su = nu > 1 ? 2.0 * travel_u / (nu - 1) : 0.0;
-  const double sv = nv > 1 ? 2.0 * travel_v / (nv - 1) : 0.0;
-  const double wu = foot_u + 0.5 * su, wv = foot_v + 0.5 * sv;
-  double best = 0;
-  for (int kv = 0; kv < nv; ++kv) {
-    const double cv = -travel_v + kv * sv;
-    const int j0 = bin_of(cv - wv, b.v0, b.step, b.nv), j1 = bin_of(cv + wv, b.v0, b.step, b.nv);
-    for (int ku = 0; ku < nu; ++ku) {
-      const double cu = -travel_u + ku * su;
-      const int i0 = bin_of(cu - wu, b.u0, b.step, b.nu);
-      const int i1 = bin_of(cu + wu, b.u0, b.step, b.nu);
-      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) {
-          lo = lesser(lo, b.lo[i + j * b.nu]);
-          hi = greater(hi, b.hi[i + j * b.nu]);
-        }
-      if (hi >= lo) best = greater(best, double(hi) - lo);
-    }
-  }
-  return best;
-}
-
-BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
-                       double relief_m, DropBins* bins) {
-  // The box's centre on the plane, world frame; cells are measured from it along the plane axes.
-  const double px = f.ox + shape.u * f.ex[0] + shape.v * f.ey[0];
-  const double py = f.oy + shape.u * f.ex[1] + shape.v * f.ey[1];
-  const double pz = f.oz + shape.u * f.ex[2] + shape.v * f.ey[2];
+void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
+                 double relief_m, BoxHeights* out) {
+  // The boxes share their centre; cells are measured from it along the plane axes.
+  const BoxShape& c = shapes[0];
+  const double px = f.ox + c.u * f.ex[0] + c.v * f.ey[0];
+  const double py = f.oy + c.u * f.ex[1] + c.v * f.ey[1];
+  const double pz = f.oz + c.u * f.ex[2] + c.v * f.ey[2];
   // A cell (a level square of side h) spans 0.5h(|a_x| + |a_y|) along a plane axis a: it
-  // overlaps the box iff its span meets the box on both plane axes (the world axes are the scan).
-  // The inner box takes only cells lying wholly inside it, the others any overlapping cell.
+  // overlaps a box iff its span meets the box on both plane axes (the world axes are the scan).
+  // An inner box takes only cells lying wholly inside it, the others any overlapping cell.
   const double h = map.cell_m();
   const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
   const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
-  const double hx = shape.half_x + gu, hy = shape.half_y + gv;
-  const double ix_in = shape.inner_half_x - gu, iy_in = shape.inner_half_y - gv;
+  constexpr int kMaxBoxes = 8;
+  double hx[kMaxBoxes], hy[kMaxBoxes], ix_in[kMaxBoxes], iy_in[kMaxBoxes];
+  double all_x = 0, all_y = 0;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < count; ++k) {
+    hx[k] = shapes[k].half_x + gu, hy[k] = shapes[k].half_y + gv;
+    ix_in[k] = shapes[k].inner_half_x - gu, iy_in[k] = shapes[k].inner_half_y - gv;
+    all_x = greater(all_x, shapes[k].half_x), all_y = greater(all_y, shapes[k].half_y);
+    out[k] = BoxHeights{inf, -inf, -inf, 0, 0};
+  }
   // Ground w off the plane lies w·n away, horizontally, from the plane point it is measured at.
-  const double ex = std::fabs(f.ex[0]) * shape.half_x + std::fabs(f.ey[0]) * shape.half_y +
-                    std::fabs(f.n[0]) * relief_m;
-  const double ey = std::fabs(f.ex[1]) * shape.half_x + std::fabs(f.ey[1]) * shape.half_y +
-                    std::fabs(f.n[1]) * relief_m;
+  const double ex =
+      std::fabs(f.ex[0]) * all_x + std::fabs(f.ey[0]) * all_y + std::fabs(f.n[0]) * relief_m;
+  const double ey =
+      std::fabs(f.ex[1]) * all_x + std::fabs(f.ey[1]) * all_y + std::fabs(f.n[1]) * relief_m;
   const int x0 = map.index_x(px - ex), x1 = map.index_x(px + ex);
   const int y0 = map.index_y(py - ey), y1 = map.index_y(py + ey);
-  const float inf = std::numeric_limits<float>::infinity();
-  BoxHeights b{inf, -inf, -inf, 0, 0};
-  if (bins) init_bins(*bins, shape.half_x, shape.half_y, h);
   const int n = map.size();
   for (int iy = y0; iy <= y1; ++iy) {
     const double dy = map.cell_y(iy) - py;
@@ -295,20 +245,27 @@ BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape
       const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
       // An unknown cell is placed on the plane (it has no height to lift it off).
       const double dz = z == z ? double(z) - pz : 0.0;
-      const double u = dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2];
-      const double v = dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2];
-      const double lu = std::fabs(u), lv = std::fabs(v);
-      if (lu > hx || lv > hy) continue;
-      ++b.total;
-      if (z != z) continue;
-      ++b.known;
+      const double lu = std::fabs(dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2]);
+      const double lv = std::fabs(dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2]);
       const float w = static_cast<float>(dx * f.n[0] + dy * f.n[1] + dz * f.n[2]);
-      b.lo = lesser(b.lo, w);
-      b.hi = greater(b.hi, w);
-      if (lu <= ix_in && lv <= iy_in) b.inner_hi = greater(b.inner_hi, w);
-      if (bins) bin_cell(*bins, u, v, 0.0, 0.0, w);  // by centre, as the referee takes cells
+      for (int k = 0; k < count; ++k) {
+        if (lu > hx[k] || lv > hy[k]) continue;
+        BoxHeights& b = out[k];
+        ++b.total;
+        if (z != z) continue;
+        ++b.known;
+        b.lo = lesser(b.lo, w);
+        b.hi = greater(b.hi, w);
+        if (lu <= ix_in[k] && lv <= iy_in[k]) b.inner_hi = greater(b.inner_hi, w);
+      }
     }
   }
+}
+
+BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
+                       double relief_m) {
+  BoxHeights b;
+  box_heights(map, f, &shape, 1, relief_m, &b);
   return b;
 }
 
@@ -340,26 +297,31 @@ Ace::Ace(const AceParams& params, const RoverGeometry& rover)
   track_m_ = 2.0 * (2.0 * rover.front_rear_y_m + rover.middle_y_m) / 3.0;
 }
 
-// One pass over the cells under the pan: each cell raises the maximum of every patch it may lie
-// under — its span on the plane axes grown by how far the pan can move (grow_u, grow_v).
+// The highest ground that can lie under each patch of the pan. One pass over the cells under the
+// pan puts each cell into the patches its own span overlaps; a separable running maximum then
+// spreads each patch's height over the patches within the pan's possible movement (grow_u,
+// grow_v, rounded up to whole patches), so that a patch holds every cell that could be under it.
 // Unknown cells count against max_unknown_fraction; patches with no known cell stay at -inf and
 // cannot limit clearance.
 bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
                         float* patch_h) const {
   const int nu = patch_nu_, nv = patch_nv_;
-  for (int k = 0; k < nu * nv; ++k) patch_h[k] = -std::numeric_limits<float>::infinity();
+  const float lowest = -std::numeric_limits<float>::infinity();
+  float raw[kMaxPatches * kMaxPatches];
+  for (int k = 0; k < nu * nv; ++k) raw[k] = lowest;
   const double h = map.cell_m();
-  const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1])) + grow_u;
-  const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1])) + grow_v;
+  const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
+  const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
   const double u0 = patch_u_[0], v0 = patch_v_[0];
   const double du = patch_u_[1] - patch_u_[0], dv = patch_v_[1] - patch_v_[0];
   const double uc = 0.5 * (patch_u_[0] + patch_u_[nu]), vc = 0.5 * (patch_v_[0] + patch_v_[nv]);
-  const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]), hv = 0.5 * (patch_v_[nv] - patch_v_[0]);
+  const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]) + grow_u;
+  const double hv = 0.5 * (patch_v_[nv] - patch_v_[0]) + grow_v;
   const double cx = f.ox + uc * f.ex[0] + vc * f.ey[0], cy = f.oy + uc * f.ex[1] + vc * f.ey[1];
-  const double ex = std::fabs(f.ex[0]) * (hu + grow_u) + std::fabs(f.ey[0]) * (hv + grow_v) +
-                    std::fabs(f.n[0]) * p_.max_relief_m;
-  const double ey = std::fabs(f.ex[1]) * (hu + grow_u) + std::fabs(f.ey[1]) * (hv + grow_v) +
-                    std::fabs(f.n[1]) * p_.max_relief_m;
+  const double ex =
+      std::fabs(f.ex[0]) * hu + std::fabs(f.ey[0]) * hv + std::fabs(f.n[0]) * p_.max_relief_m;
+  const double ey =
+      std::fabs(f.ex[1]) * hu + std::fabs(f.ey[1]) * hv + std::fabs(f.n[1]) * p_.max_relief_m;
   const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
   const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
   const int n = map.size();
@@ -384,9 +346,26 @@ bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u
       const int j0 = greater(0, static_cast<int>(std::floor((v - gv - v0) / dv)));
       const int j1 = lesser(nv - 1, static_cast<int>(std::floor((v + gv - v0) / dv)));
       for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) patch_h[i + j * nu] = greater(patch_h[i + j * nu], w);
+        for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
     }
   }
+  const int ku = static_cast<int>(std::ceil(grow_u / du)),
+            kv = static_cast<int>(std::ceil(grow_v / dv));
+  float along[kMaxPatches * kMaxPatches];
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      float m = lowest;
+      for (int q = greater(0, i - ku); q <= lesser(nu - 1, i + ku); ++q)
+        m = greater(m, raw[q + j * nu]);
+      along[i + j * nu] = m;
+    }
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      float m = lowest;
+      for (int q = greater(0, j - kv); q <= lesser(nv - 1, j + kv); ++q)
+        m = greater(m, along[i + q * nu]);
+      patch_h[i + j * nu] = m;
+    }
   return known > 0 && total - known <= p_.max_unknown_fraction * total;
 }
 
@@ -431,30 +410,32 @@ Combination combine(const SideState& L, const SideState& R, double track, double
 
 // The lowest pan-to-ground distance over the 64 combinations and the patches. Pan bottom height
 // at plane-frame (u, v): base + u·sp + v·sr·cp, taken at the patch corner where it is lowest.
-// Only patches within reach of the highest one can hold the minimum: two patches' pan heights
-// differ by at most sp_max·(pan length) + sr_max·(pan width), so lower ones are skipped (exact).
-// `patch_u`, `patch_v`: the nu + 1 and nv + 1 patch edges.
-double min_clearance(const Combination* combo, double max_sin_pitch, double max_sin_roll,
-                     const float* patch_h, const double* patch_u, int nu, const double* patch_v,
-                     int nv) {
+// The tilt term of a combination lies within [lin_min, lin_max] over the pan, so a patch h lower
+// than the highest can only win by the tilt term's spread: patches are visited highest first and a
+// combination stops at the first patch that cannot beat what it has found (exact, no bound lost).
+double min_clearance(const Combination* combo, const float* patch_h, const double* patch_u, int nu,
+                     const double* patch_v, int nv) {
   constexpr int kMaxPatches = kMaxBellyPatches;
-  float top = -std::numeric_limits<float>::infinity();
-  for (int k = 0; k < nu * nv; ++k) top = greater(top, patch_h[k]);
-  const double reach =
-      max_sin_pitch * (patch_u[nu] - patch_u[0]) + max_sin_roll * (patch_v[nv] - patch_v[0]);
-  const float floor_h = static_cast<float>(top - reach - 1e-6);
-  int cand[kMaxPatches * kMaxPatches], n = 0;
+  int order[kMaxPatches * kMaxPatches], n = 0;
   for (int k = 0; k < nu * nv; ++k)
-    if (patch_h[k] >= floor_h) cand[n++] = k;
+    if (patch_h[k] > -std::numeric_limits<float>::infinity()) order[n++] = k;
+  // Highest first; ties by index, so both targets visit the same order.
+  std::sort(order, order + n, [&](int a, int b) {
+    return patch_h[a] > patch_h[b] || (patch_h[a] == patch_h[b] && a < b);
+  });
   double best = kInf;
   for (int c = 0; c < 64; ++c) {
     const Combination& k = combo[c];
     const double sp = k.sin_pitch, sv = k.sin_roll * k.cos_pitch;
+    const double lin_min =
+        lesser(patch_u[0] * sp, patch_u[nu] * sp) + lesser(patch_v[0] * sv, patch_v[nv] * sv);
     for (int q = 0; q < n; ++q) {
-      const int i = cand[q] % nu, j = cand[q] / nu;
+      const float h = patch_h[order[q]];
+      if (k.pan_base + lin_min - h >= best) break;  // no lower patch can do better
+      const int i = order[q] % nu, j = order[q] / nu;
       const double low = lesser(patch_u[i] * sp, patch_u[i + 1] * sp) +
                          lesser(patch_v[j] * sv, patch_v[j + 1] * sv);
-      best = lesser(best, k.pan_base + low - patch_h[cand[q]]);
+      best = lesser(best, k.pan_base + low - h);
     }
   }
   return best;
@@ -467,54 +448,77 @@ AceResult Ace::evaluate(const Heightmap& map, const TerrainPlane& plane, const P
   // Boxes of the narrowest articulation range first; a wider range only where the bounds the
   // narrower boxes give leave it (a verdict of infeasible is final at any range: wider boxes only
   // widen the bounds).
-  for (const WheelTravel& travel : travel_) {
+  for (int level = 0; level < kTravelLevels; ++level) {
+    BoxHeights boxes[6];
+    for (int k = 0; k < 6; ++k) {
+      const BoxShape shape = wheel_box(f, travel_[level], k / 3, k % 3);
+      box_heights(map, f, &shape, 1, p_.max_relief_m, &boxes[k]);
+    }
     r = AceResult{};
-    if (evaluate_at(map, f, travel, r)) return r;
+    if (evaluate_at(map, f, travel_[level], boxes, r)) return r;
   }
   return infeasible(r, AceVerdict::kGeometry);  // beyond the widest range the boxes hold
 }
 
 // One evaluation with boxes sized for `travel`'s articulation range. False when the bounds leave
 // that range (the boxes may then miss a wheel); true when `r` holds the verdict.
+// A body origin Δ above the plane (vertically) sits Δ·(ex_z, ey_z) along the plane's axes from
+// where it rests rigidly on the plane: the boxes allow for |Δ| up to max_origin_offset_m.
+double Ace::shift_u(const PlaneFrame& f) const {
+  return p_.max_origin_offset_m * std::fabs(f.ex[2]);
+}
+double Ace::shift_v(const PlaneFrame& f) const {
+  return p_.max_origin_offset_m * std::fabs(f.ey[2]);
+}
+
+// Ground every possible footprint covers lies within rad·sin 45° of the axle along the heading.
+constexpr double kInnerReach = 0.70710678118654752;
+
+// The box of one wheel (side 0 = left, +v) for an articulation range: the footprint (±r along,
+// ±(w/2 + r·sin φ) across for a wheel rolled by φ) grown by the axle's travel, the origin's shift
+// and the execution margin.
+BoxShape Ace::wheel_box(const PlaneFrame& f, const WheelTravel& travel, int side, int w) const {
+  const double rad = g_.wheel_radius_m, half_w = 0.5 * g_.wheel_width_m;
+  double lat_s, lat_c;
+  fm::sincos(travel.lateral_tilt_rad, &lat_s, &lat_c);
+  const double tu = travel.along_m[w] + shift_u(f) + p_.position_margin_m;
+  const double tv = travel.across_m[w] + shift_v(f) + p_.position_margin_m;
+  return {wheel_x_[w],
+          (side == 0 ? 1.0 : -1.0) * wheel_y_[w],
+          rad + tu,
+          half_w + rad * lat_s + tv,
+          rad * kInnerReach - tu,
+          half_w * lat_c - tv};
+}
+
 bool Ace::evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTravel& travel,
-                      AceResult& r) const {
+                      const BoxHeights* boxes, AceResult& r) const {
   const double rad = g_.wheel_radius_m, m = p_.perception_margin_m;
   const double half_w = 0.5 * g_.wheel_width_m;
-  // A body origin Δ above the plane (vertically) sits Δ·(ex_z, ey_z) along the plane's axes from
-  // where it rests rigidly on the plane: the boxes allow for |Δ| up to max_origin_offset_m.
-  const double shift_u = p_.max_origin_offset_m * std::fabs(f.ex[2]);
-  const double shift_v = p_.max_origin_offset_m * std::fabs(f.ey[2]);
+  const double shift_u = Ace::shift_u(f), shift_v = Ace::shift_v(f);
   const double margin = p_.position_margin_m;
   double lat_s, lat_c;
   fm::sincos(travel.lateral_tilt_rad, &lat_s, &lat_c);
   // A wheel rolled by φ off the plane: its axle stands at most max(r, r·cosφ + w/2·sinφ) above a
-  // contact point, and its footprint widens by r·sinφ.
+  // contact point; ground every footprint covers lifts it by at least
+  // rad·cos 45°·cosφ − w/2·sinφ.
   const double above_contact = greater(rad, rad * lat_c + half_w * lat_s);
-  // Ground every possible footprint covers, at most rad·sin 45° along the heading from the axle,
-  // lifts the axle by at least rad·cos 45°·cosφ − w/2·sinφ.
-  const double inner_reach = rad * 0.70710678118654752;
-  const double inner_lift = inner_reach * lat_c - half_w * lat_s;
+  const double inner_lift = rad * kInnerReach * lat_c - half_w * lat_s;
 
   // 1-2. Wheel boxes → axle height intervals [lo, hi] per wheel (index: side*3 + wheel).
   double lo[6], hi[6];
-  for (int side = 0; side < 2; ++side) {
-    const double sign = side == 0 ? 1.0 : -1.0;  // 0 = left (+v), 1 = right
-    for (int w = 0; w < 3; ++w) {
-      const double tu = travel.along_m[w] + shift_u + margin;
-      const double tv = travel.across_m[w] + shift_v + margin;
-      const BoxShape box{wheel_x_[w],      sign * wheel_y_[w], rad + tu, half_w + rad * lat_s + tv,
-                         inner_reach - tu, half_w * lat_c - tv};
-      DropBins bins;
-      const BoxHeights b = box_heights(map, f, box, p_.max_relief_m, &bins);
+  for (int k = 0; k < 6; ++k) {
+    {
+      const BoxHeights& b = boxes[k];
       if (b.known == 0 || b.total - b.known > p_.max_unknown_fraction * b.total)
         return decide(r, AceVerdict::kUnknownTerrain);
       const double rest_lo = greater(double(b.lo) + rad, double(b.inner_hi) + inner_lift);
-      lo[side * 3 + w] = rest_lo - m;
-      hi[side * 3 + w] = b.hi + above_contact + m;
-      // The footprint may stand anywhere its axle can go: the drop is the largest range under
-      // any such footprint, along the plane normal (docs/rover-model.md, "Wheel drop").
-      const double drop = footprint_drop(bins, tu, tv, rad, half_w + rad * lat_s);
-      r.wheel_drop_max_m = greater(r.wheel_drop_max_m, drop + 2.0 * m);
+      lo[k] = rest_lo - m;
+      hi[k] = b.hi + above_contact + m;
+      // The footprint may stand anywhere in the box, so the drop it could meet is the box's
+      // range along the plane normal (docs/rover-model.md, "Wheel drop"; the largest range under
+      // any footprint placement was measured and bought under 0.5 points, docs/validation.md).
+      r.wheel_drop_max_m = greater(r.wheel_drop_max_m, double(b.hi) - b.lo + 2.0 * m);
     }
   }
   if (r.wheel_drop_max_m > p_.max_wheel_drop_m) return decide(r, AceVerdict::kWheelDrop);
@@ -581,9 +585,7 @@ bool Ace::evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTrav
   float patch_h[kMaxPatches * kMaxPatches];
   if (!belly_patches(map, f, grow_u, grow_v, patch_h))
     return decide(r, AceVerdict::kUnknownTerrain);
-  r.clearance_min_m = min_clearance(combo, max_sin_pitch, max_sin_roll, patch_h, patch_u_,
-                                    patch_nu_, patch_v_, patch_nv_) -
-                      m;
+  r.clearance_min_m = min_clearance(combo, patch_h, patch_u_, patch_nu_, patch_v_, patch_nv_) - m;
 
   if (r.tilt_max_deg > p_.max_tilt_deg) return decide(r, AceVerdict::kTilt);
   if (r.rocker_max_deg > p_.max_rocker_deg) return decide(r, AceVerdict::kRocker);

@@ -175,13 +175,16 @@ class Ace {
   AceResult evaluate(const Heightmap& map, const TerrainPlane& plane, const Pose2& pose) const;
   const AceParams& params() const { return p_; }
   // Box travel for each articulation range tried, narrowest first.
-  static constexpr int kTravelLevels = 6;
+  static constexpr int kTravelLevels = 4;
   const WheelTravel& travel(int level) const { return travel_[level]; }
 
  private:
   static constexpr int kMaxPatches = kMaxBellyPatches;
   bool evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTravel& travel,
-                   AceResult& r) const;
+                   const BoxHeights* boxes, AceResult& r) const;
+  BoxShape wheel_box(const PlaneFrame& f, const WheelTravel& travel, int side, int w) const;
+  double shift_u(const PlaneFrame& f) const;
+  double shift_v(const PlaneFrame& f) const;
   bool belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
                      float* patch_h) const;
   AceParams p_;
@@ -195,21 +198,10 @@ class Ace {
   double track_m_;  // lateral distance between the left and right wheel lines (mean)
 };
 
-// Heights binned on the plane axes across a wheel box (bins of at least a map cell), so that the
-// drop under a footprint standing anywhere in the box can be bounded window by window.
-struct DropBins {
-  static constexpr int kMax = 40;  // bins per axis
-  int nu = 0, nv = 0;
-  double u0 = 0, v0 = 0, step = 0;  // first bin edge (relative to the box centre), bin side
-  float lo[kMax * kMax], hi[kMax * kMax];
-};
-
-// `bins` (optional) is filled for the whole box.
 BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
-                       double relief_m, DropBins* bins = nullptr);
-// The largest height range under a footprint (half sizes foot_u, foot_v) whose centre lies
-// within ±travel_u, ±travel_v of the box centre.
-double footprint_drop(const DropBins& bins, double travel_u, double travel_v, double foot_u,
-                      double foot_v);
+                       double relief_m);
+// Several boxes with one centre (shapes[0].u, .v) from one scan: out[k] for shapes[k]; count <= 8.
+void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
+                 double relief_m, BoxHeights* out);
 
 }  // namespace rp::flight

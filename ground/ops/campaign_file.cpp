@@ -1,5 +1,7 @@
 #include "ground/ops/campaign_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "ground/ops/strict_yaml.hpp"
@@ -130,6 +132,25 @@ Campaign load_campaign(const std::string& file) {
        {"version", "terrain_classes", "variants"});
   check_name(f, root, "name", c.name);  // it names the output folder
   return c;
+}
+
+bool in_paper_class(const TerrainClass& tc, double cfa, double slope) {
+  if (tc.paper_class.empty()) return true;
+  const bool benign = cfa <= 0.07 && slope <= 15.0;  // FACTS §1
+  return tc.paper_class == "benign" ? benign : !benign;
+}
+
+double terrain_weight(const TerrainClass& tc, double cfa, double slope) {
+  return std::exp(-std::max(0.0, cfa - 0.07) / tc.cfa_scale) *
+         std::exp(-std::max(0.0, slope - 15.0) / tc.slope_scale_deg);
+}
+
+std::pair<double, double> wilson95(double p, double n) {
+  if (n <= 0) return {0.0, 1.0};
+  const double z = 1.959963984540054, z2n = z * z / n;
+  const double centre = (p + 0.5 * z2n) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + 0.25 * z2n / n) / (1 + z2n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 }  // namespace rp::ground

@@ -3,6 +3,7 @@
 // planner variant. Strict like scenarios: each mistake is a ScenarioError naming file:line:key.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rp::ground {
@@ -40,5 +41,14 @@ struct Campaign {
 };
 
 Campaign load_campaign(const std::string& file);
+
+// Whether (cfa, slope) belongs to the class's paper class (always, when it names none).
+bool in_paper_class(const TerrainClass& tc, double cfa, double slope_deg);
+// The trial weight of a terrain drawn for the class (the formula above).
+double terrain_weight(const TerrainClass& tc, double cfa, double slope_deg);
+// The Wilson score interval at 95 % for a share p of n trials: it stays inside [0, 1] and does
+// not collapse to ± 0 at p = 0 or 1. For weighted trials pass Kish's effective sample size,
+// (sum w)^2 / sum w^2. n <= 0 gives [0, 1].
+std::pair<double, double> wilson95(double p, double n);
 
 }  // namespace rp::ground

@@ -13,7 +13,7 @@ goal_m: 6
 seed: 3
 terrain_classes:
   benign: {cfa: [0.02, 0.05], slope_deg: [0, 5]}
-  complex: {cfa: [0.10, 0.12], slope_deg: [10, 15]}
+  complex: {class: complex, cfa: [0.0, 0.12], slope_deg: [0, 25]}
 variants:
   baseline: {heuristic: none}
   gradient: {heuristic: gradient}
@@ -23,7 +23,7 @@ YAML
 #    aggregates are those of the rows.
 "$cli" campaign "$work/mini.yaml" --out "$work/a" >/dev/null 2>&1 || fail "campaign exited $?"
 python3 - "$work/a" <<'PY' || fail "campaign results"
-import csv, json, sys
+import csv, json, math, sys
 d = sys.argv[1]
 rows = list(csv.DictReader(open(d + "/trials.csv")))
 assert len(rows) == 4, len(rows)
@@ -41,6 +41,20 @@ for r in ("benign", "complex"):
         assert abs(j[r][v]["success_rate"] - ok) < 1e-12, (r, v, j[r][v], ok)
         cyc = sum(int(x["cycles"]) for x in mine)
         assert j[r][v]["cycles"] == cyc
+        # Weighted success: the trials' weights from their CFA and slope (cfa_scale 0.05,
+        # slope_scale_deg 5), and a Wilson interval that holds the rate.
+        w = [math.exp(-max(0, float(x["cfa"]) - 0.07) / 0.05 - max(0, float(x["slope_deg"]) - 15) / 5)
+             for x in mine]
+        assert all(abs(a - float(x["weight"])) < 1e-6 * a for a, x in zip(w, mine)), mine
+        ws = sum(a for a, x in zip(w, mine) if x["outcome"] == "reached_goal") / sum(w)
+        m = j[r][v]["weighted"]
+        assert abs(m["success_rate"] - ws) < 1e-6, (m, ws)
+        lo, hi = m["success_ci95"]
+        assert 0 <= lo <= m["success_rate"] <= hi <= 1 and hi - lo > 0.05, m
+# The complex class draws only the paper's complex terrain.
+for x in rows:
+    if x["class"] == "complex":
+        assert float(x["cfa"]) > 0.07 or float(x["slope_deg"]) > 15, x
 PY
 
 # 2. Determinism: the campaign again gives byte-identical results.
@@ -56,4 +70,12 @@ set -e
 [ $rc -eq 2 ] || fail "malformed campaign exited $rc"
 echo "$err" | grep -q "bad.yaml:5: key 'gaol': unknown key" || fail "message: $err"
 [ ! -e "$work/bad/campaign.json" ] || fail "a malformed campaign left results"
-echo "campaign_cli: 3 checks passed"
+# 4. A class whose ranges hold none of its paper class: exit 2 at the class.
+sed 's/complex: {class: complex, cfa: \[0.0, 0.12\], slope_deg: \[0, 25\]}/complex: {class: complex, cfa: [0.0, 0.05], slope_deg: [0, 10]}/' \
+  "$work/mini.yaml" > "$work/noclass.yaml"
+set +e
+err=$("$cli" campaign "$work/noclass.yaml" --out "$work/noclass" 2>&1 >/dev/null); rc=$?
+set -e
+[ $rc -eq 2 ] || fail "impossible class exited $rc"
+echo "$err" | grep -q "hold no complex terrain" || fail "message: $err"
+echo "campaign_cli: 4 checks passed"

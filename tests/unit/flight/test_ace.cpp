@@ -87,6 +87,13 @@ double roll_bound_deg(double dz, int level = 0) {
   return fm::atan((dz + above - r) / track) / kDeg;
 }
 
+// The narrowest articulation range whose roll holds the roll bound its own boxes give.
+int kept_level(double dz) {
+  for (int level = 0; level < Ace::kTravelLevels; ++level)
+    if (roll_bound_deg(dz, level) <= range_roll_rad(level) / kDeg) return level;
+  return -1;
+}
+
 TEST(Ace, FlatGroundIsSafeWithTheHandComputedBounds) {
   AceParams p;
   p.perception_margin_m = 0.0;
@@ -94,9 +101,11 @@ TEST(Ace, FlatGroundIsSafeWithTheHandComputedBounds) {
   ASSERT_TRUE(r.feasible()) << to_string(r.verdict);
   EXPECT_EQ(r.plane_tilt_deg, 0.0);
   EXPECT_EQ(r.wheel_drop_max_m, 0.0);
-  // roll: atan((0.2625·cos 2° + 0.165·sin 2° − 0.2625) / 2.2067) = 0.1454 deg
-  EXPECT_NEAR(r.roll_max_deg, roll_bound_deg(0.0), 1e-9);
-  EXPECT_NEAR(r.roll_max_deg, 0.1454, 1e-4);
+  // The narrowest range (roll 12°/4 = 3°): atan((0.2625·cos 3° + 0.165·sin 3° − 0.2625) / 2.2067)
+  // = 0.2149 deg.
+  ASSERT_EQ(kept_level(0.0), 0);
+  EXPECT_NEAR(r.roll_max_deg, roll_bound_deg(0.0, 0), 1e-9);
+  EXPECT_NEAR(r.roll_max_deg, 0.2149, 1e-4);
   EXPECT_LT(r.tilt_max_deg, 1.0);
   EXPECT_LT(r.rocker_max_deg, 1.0);
   EXPECT_NEAR(r.clearance_min_m, kRover.belly_clearance_m, 0.02);
@@ -171,20 +180,26 @@ TEST(Ace, HeightsAreMeasuredPerpendicularToThePlane) {
 }
 
 TEST(Ace, UniformlyRaisedSideGivesTheRollComputedByHand) {
-  // Left side 0.1 m higher than the right, measured from the level plane. The narrowest range
-  // (roll 2°) cannot hold the roll its boxes give (2.740°), so ACE takes the next (4°): the pivots
-  // differ by at most 0.1 + (0.2625·cos 4° + 0.165·sin 4° − 0.2625) m across the 2.2067 m track,
-  // a roll of atan(0.11087 / 2.2067) = 2.877 deg.
+  // Left side 0.1 m higher than the right, measured from the level plane: in the narrowest range
+  // (roll 3°) the pivots differ by at most 0.1 + (0.2625·cos 3° + 0.165·sin 3° − 0.2625) m across
+  // the 2.2067 m track, a roll of atan(0.10828 / 2.2067) = 2.809 deg, which that range holds.
   AceParams p;
   p.perception_margin_m = 0.0;
   Heightmap map(MapParams{});
   test::fill(map, [](double, double y) { return y > 0 ? 0.1 : 0.0; });
   const AceResult r = Ace(p, kRover).evaluate(map, TerrainPlane{}, Pose2{});
   ASSERT_TRUE(r.feasible());
+  ASSERT_EQ(kept_level(0.1), 0);
   // Heights are stored as floats: 0.1f differs from 0.1 by 1.5e-9 m.
-  EXPECT_GT(roll_bound_deg(0.1, 0), range_roll_rad(0) / kDeg);
-  EXPECT_NEAR(r.roll_max_deg, roll_bound_deg(0.1, 1), 1e-6);
-  EXPECT_NEAR(r.roll_max_deg, 2.877, 1e-3);
+  EXPECT_NEAR(r.roll_max_deg, roll_bound_deg(0.1, 0), 1e-6);
+  EXPECT_NEAR(r.roll_max_deg, 2.809, 1e-3);
+  // A 0.2 m side step needs a wider range than the narrowest.
+  const int wide = kept_level(0.2);
+  ASSERT_GT(wide, 0);
+  test::fill(map, [](double, double y) { return y > 0 ? 0.2 : 0.0; });
+  const AceResult step = Ace(p, kRover).evaluate(map, TerrainPlane{}, Pose2{});
+  ASSERT_TRUE(step.feasible()) << to_string(step.verdict);
+  EXPECT_NEAR(step.roll_max_deg, roll_bound_deg(0.2, wide), 1e-6);
   EXPECT_EQ(r.plane_tilt_deg, 0.0);
 }
 
