@@ -62,6 +62,8 @@ EmuArgs parse(int argc, char** argv) {
       a.pil_domain = std::stoi(value("--pil-domain"));
     else if (f == "--pil-watchdog")
       a.pil_watchdog_s = std::stod(value("--pil-watchdog"));
+    else if (f == "--guest-path")
+      a.options.process.guest_path = value("--guest-path");
     else if (f == "--env")
       a.options.process.env.push_back(value("--env"));
     else if (f == "--timing") {

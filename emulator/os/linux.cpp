@@ -141,6 +141,7 @@ LinuxProcess::LinuxProcess(GuestMemory& mem, std::function<uint64_t()> now_ns)
 
 void LinuxProcess::start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage& image) {
   exe_path_ = image.program_path;
+  guest_path_ = image.guest_path;
   brk_start_ = brk_ = align_up(prog.image_end, kPage);
   // The stack: RLIMIT_STACK below the top, as the kernel would let it grow.
   mem_.map(kStackTop - kStackLimit, kStackLimit);
@@ -153,7 +154,7 @@ void LinuxProcess::start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage
     return top;
   };
   std::vector<uint32_t> argv, envp;
-  argv.push_back(push_string(image.program_path));
+  argv.push_back(push_string(guest_path_.empty() ? image.program_path : guest_path_));
   for (const auto& a : image.args) argv.push_back(push_string(a));
   for (const auto& e : image.env) envp.push_back(push_string(e));
   const uint32_t platform = push_string("ppc750");
@@ -585,7 +586,9 @@ int64_t LinuxProcess::sys_uname(uint32_t buf) {
 int64_t LinuxProcess::sys_readlink(uint32_t path, uint32_t buf, uint32_t size) {
   if (guest_string(path) != "/proc/self/exe") return -ENOENT;
   char resolved[4096];
-  const std::string exe = realpath(exe_path_.c_str(), resolved) ? resolved : exe_path_;
+  const std::string exe = !guest_path_.empty()                            ? guest_path_
+                          : realpath(exe_path_.c_str(), resolved) ? std::string(resolved)
+                                                                  : exe_path_;
   const uint32_t n = std::min<uint32_t>(size, static_cast<uint32_t>(exe.size()));
   mem_.copy_in(buf, exe.data(), n);
   return n;

@@ -14,9 +14,14 @@
 namespace rp::emu {
 
 struct ProcessImage {
-  std::string program_path;       // argv[0] as given and the path readlink(/proc/self/exe) sees
+  std::string program_path;       // the host file loaded
   std::vector<std::string> args;  // argv[1..]
   std::vector<std::string> env;   // NAME=VALUE, in order
+  // What the guest sees as its own name: argv[0], AT_EXECFN and readlink("/proc/self/exe").
+  // Empty: program_path as given for argv[0] and its absolute host path for /proc/self/exe (as
+  // qemu-ppc does). Set it to make a run independent of where the program lies: its length
+  // moves the initial stack, and glibc's start-up copies the /proc/self/exe answer.
+  std::string guest_path;
 };
 
 // A file descriptor served by the host program instead of a host file: the PIL bridge's frame
@@ -89,6 +94,7 @@ class LinuxProcess {
   GuestMemory& mem_;
   std::function<uint64_t()> now_ns_;
   std::string exe_path_;
+  std::string guest_path_;
   uint32_t brk_start_ = 0, brk_ = 0;
   std::map<uint32_t, uint32_t> free_maps_;  // mmap area: start -> length of free ranges
   std::set<int32_t> open_fds_;

@@ -178,3 +178,9 @@ if(TARGET flight-cycle OR EXISTS ${RP_PPC_DIR}/flight/app/flight-cycle)
                      ${RP_PPC_DIR}/flight/app/flight-cycle ${QEMU_PPC})
   endif()
 endif()
+
+# ---- the cycle-count pin (docs/timing-model.md, "Pinned cycle counts") --------------------------
+# Recorded before the emulator's speed work; every later change must keep these counts exactly.
+add_test(NAME timing.pinned_cycle_counts
+         COMMAND ${RP_HERE}/pin_cycles.sh check ${RP_CLI} ${RP_HERE}/cycle_pins.list
+                 ${RP_HERE}/cycle_pins.txt ${RP_GUEST_DIR} ${RP_HERE}/pinned)
