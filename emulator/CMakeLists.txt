@@ -17,6 +17,7 @@ add_library(rp_emulator STATIC
   isa/sem_system.cpp
   os/elf_loader.cpp
   os/linux.cpp
+  os/linux_fs.cpp
   timing/latency_table.cpp
   timing/profile.cpp
   timing/model.cpp

@@ -64,7 +64,13 @@ EmuArgs parse(int argc, char** argv) {
       a.pil_watchdog_s = std::stod(value("--pil-watchdog"));
     else if (f == "--guest-path")
       a.options.process.guest_path = value("--guest-path");
-    else if (f == "--env")
+    else if (f == "--file") {
+      const std::string m = value("--file");
+      const size_t eq = m.find('=');
+      if (eq == 0 || eq == std::string::npos || eq + 1 == m.size())
+        throw UsageError{"--file needs GUEST_PATH=HOST_PATH, got '" + m + "'"};
+      a.options.process.files.emplace_back(m.substr(0, eq), m.substr(eq + 1));
+    } else if (f == "--env")
       a.options.process.env.push_back(value("--env"));
     else if (f == "--timing") {
       const std::string t = value("--timing");

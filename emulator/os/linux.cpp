@@ -73,6 +73,8 @@ enum Nr : uint32_t {
   kPrlimit64 = 325,
   kGetrandom = 359,
   kStatx = 383,
+  kMremap = 163,
+  kSysinfo = 116,
   kRseq = 387,
   kClockGettime64 = 403,
   kClockNanosleep64 = 407,
@@ -110,16 +112,30 @@ constexpr uint32_t kHwcap750 = 0x8C000001u;  // FACTS.md section 7: 32-bit, FPU,
 constexpr uint32_t kPpcDirectory = 040000, kPpcNofollow = 0100000, kPpcLargefile = 0200000,
                    kPpcDirect = 0400000;
 
+constexpr uint32_t kSameOpenFlags = O_ACCMODE | O_CREAT | O_EXCL | O_NOCTTY | O_TRUNC | O_APPEND |
+                                    O_NONBLOCK | O_DSYNC | O_CLOEXEC | O_NOATIME | O_PATH |
+                                    __O_TMPFILE;
+
+}  // namespace
+
 uint32_t host_open_flags(uint32_t f) {
-  const uint32_t same = O_ACCMODE | O_CREAT | O_EXCL | O_NOCTTY | O_TRUNC | O_APPEND | O_NONBLOCK |
-                        O_DSYNC | O_CLOEXEC | O_NOATIME | O_PATH;
-  uint32_t h = f & same;
+  uint32_t h = f & kSameOpenFlags;
   if (f & kPpcDirectory) h |= O_DIRECTORY;
   if (f & kPpcNofollow) h |= O_NOFOLLOW;
   if (f & kPpcDirect) h |= O_DIRECT;
   (void)kPpcLargefile;  // always large on the host
   return h;
 }
+
+uint32_t guest_open_flags(uint32_t h) {
+  uint32_t f = (h & kSameOpenFlags) | kPpcLargefile;
+  if (h & O_DIRECTORY) f |= kPpcDirectory;
+  if (h & O_NOFOLLOW) f |= kPpcNofollow;
+  if (h & O_DIRECT) f |= kPpcDirect;
+  return f;
+}
+
+namespace {
 
 int64_t neg_errno() {
   return -static_cast<int64_t>(errno);
@@ -142,6 +158,8 @@ LinuxProcess::LinuxProcess(GuestMemory& mem, std::function<uint64_t()> now_ns)
 void LinuxProcess::start(Cpu& cpu, const LoadedProgram& prog, const ProcessImage& image) {
   exe_path_ = image.program_path;
   guest_path_ = image.guest_path;
+  files_ = image.files;
+  init_descriptors();
   brk_start_ = brk_ = align_up(prog.image_end, kPage);
   // The stack: RLIMIT_STACK below the top, as the kernel would let it grow.
   mem_.map(kStackTop - kStackLimit, kStackLimit);
@@ -244,8 +262,9 @@ int64_t LinuxProcess::dispatch(Cpu& cpu, uint32_t nr, const uint32_t* a) {
     case kClose:
       return sys_close(s32(a[0]));
     case kLseek: {
-      if (!guest_owns(s32(a[0]))) return -EBADF;
-      const off_t r = lseek(s32(a[0]), s32(a[1]), s32(a[2]));
+      const int h = host_fd(s32(a[0]));
+      if (h < 0) return -EBADF;
+      const off_t r = lseek(h, s32(a[1]), s32(a[2]));
       return r < 0 ? neg_errno() : r;
     }
     case kLlseek:
@@ -321,8 +340,16 @@ int64_t LinuxProcess::dispatch(Cpu& cpu, uint32_t nr, const uint32_t* a) {
     case kSetRobustList:
     case kRseq:
       return -ENOSYS;  // glibc copes (FACTS.md section 7); deliberate, not counted
-    default:
-      return unimplemented(nr);
+    case kMremap:
+    case kSysinfo:
+      // glibc falls back without them (realloc copies; qsort and sysconf assume no memory
+      // limit), and answering them would change what the pinned programs execute. Deliberate,
+      // not counted (docs/emulator.md).
+      return -ENOSYS;
+    default: {
+      int64_t r = 0;
+      return dispatch_fs(nr, a, &r) ? r : unimplemented(nr);
+    }
   }
   (void)cpu;
 }
@@ -390,8 +417,9 @@ int64_t LinuxProcess::sys_mmap(uint32_t addr, uint32_t len, uint32_t, uint32_t f
   mem_.map(where, len);
   mem_.fill(where, 0, len);
   if (!(flags & kMapAnonymous)) {
-    if (!guest_owns(fd)) return -EBADF;
-    const ssize_t n = pread(fd, mem_.host(where), len, static_cast<off_t>(offset));
+    const int h = host_fd(fd);
+    if (h < 0) return -EBADF;
+    const ssize_t n = pread(h, mem_.host(where), len, static_cast<off_t>(offset));
     if (n < 0) return neg_errno();
   }
   return where;
@@ -433,15 +461,17 @@ int64_t LinuxProcess::device_read(GuestDevice* d, uint32_t buf, uint32_t count) 
 
 int64_t LinuxProcess::sys_read(int32_t fd, uint32_t buf, uint32_t count) {
   if (GuestDevice* d = device(fd)) return device_read(d, buf, count);
-  if (!guest_owns(fd)) return -EBADF;
-  const ssize_t n = read(fd, mem_.host(buf), count);
+  const int h = host_fd(fd);
+  if (h < 0) return -EBADF;
+  const ssize_t n = read(h, mem_.host(buf), count);
   return n < 0 ? neg_errno() : n;
 }
 
 int64_t LinuxProcess::sys_write(int32_t fd, uint32_t buf, uint32_t count) {
   if (GuestDevice* d = device(fd)) return d->write(mem_.host(buf), count, now_ns_() + sleep_ns_);
-  if (!guest_owns(fd)) return -EBADF;
-  const ssize_t n = write(fd, mem_.host(buf), count);
+  const int h = host_fd(fd);
+  if (h < 0) return -EBADF;
+  const ssize_t n = write(h, mem_.host(buf), count);
   return n < 0 ? neg_errno() : n;
 }
 
@@ -452,44 +482,31 @@ int64_t LinuxProcess::sys_iov(int32_t fd, uint32_t iov, uint32_t count, bool is_
     for (uint32_t i = 0; i < count; ++i) {
       const uint32_t base = mem_.read32(iov + 8 * i), len = mem_.read32(iov + 8 * i + 4);
       if (len == 0) continue;
-      const int64_t n = is_write ? d->write(mem_.host(base), len, now_ns_() + sleep_ns_) : device_read(d, base, len);
+      const int64_t n = is_write ? d->write(mem_.host(base), len, now_ns_() + sleep_ns_)
+                                 : device_read(d, base, len);
       if (n < 0) return total ? total : n;
       total += n;
       if (static_cast<uint32_t>(n) < len) break;
     }
     return total;
   }
-  if (!guest_owns(fd)) return -EBADF;
+  const int h = host_fd(fd);
+  if (h < 0) return -EBADF;
   std::vector<iovec> host(count);
   for (uint32_t i = 0; i < count; ++i) {
     host[i].iov_base = mem_.host(mem_.read32(iov + 8 * i));
     host[i].iov_len = mem_.read32(iov + 8 * i + 4);
   }
-  const ssize_t n = is_write ? writev(fd, host.data(), static_cast<int>(count))
-                             : readv(fd, host.data(), static_cast<int>(count));
+  const ssize_t n = is_write ? writev(h, host.data(), static_cast<int>(count))
+                             : readv(h, host.data(), static_cast<int>(count));
   return n < 0 ? neg_errno() : n;
-}
-
-int64_t LinuxProcess::sys_openat(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mode) {
-  if (dirfd != AT_FDCWD && !guest_owns(dirfd)) return -EBADF;
-  const int fd =
-      openat(dirfd, guest_string(path).c_str(), static_cast<int>(host_open_flags(flags)), mode);
-  if (fd < 0) return neg_errno();
-  open_fds_.insert(fd);
-  return fd;
-}
-
-int64_t LinuxProcess::sys_close(int32_t fd) {
-  if (!guest_owns(fd)) return -EBADF;
-  open_fds_.erase(fd);
-  return close(fd) < 0 ? neg_errno() : 0;
 }
 
 int64_t LinuxProcess::sys_llseek(int32_t fd, uint32_t hi, uint32_t lo, uint32_t result,
                                  uint32_t whence) {
-  if (!guest_owns(fd)) return -EBADF;
-  const off_t r =
-      lseek(fd, static_cast<off_t>((uint64_t{hi} << 32) | lo), static_cast<int>(whence));
+  const int h = host_fd(fd);
+  if (h < 0) return -EBADF;
+  const off_t r = lseek(h, static_cast<off_t>((uint64_t{hi} << 32) | lo), static_cast<int>(whence));
   if (r < 0) return neg_errno();
   mem_.write64(result, static_cast<uint64_t>(r));
   return 0;
@@ -498,9 +515,10 @@ int64_t LinuxProcess::sys_llseek(int32_t fd, uint32_t hi, uint32_t lo, uint32_t 
 // struct statx is the same on every architecture apart from byte order: copy it field by field.
 int64_t LinuxProcess::sys_statx(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mask,
                                 uint32_t buf) {
-  if (dirfd != AT_FDCWD && !guest_owns(dirfd)) return -EBADF;
+  const HostPath hp = resolve(static_cast<int32_t>(dirfd), path);
+  if (hp.dir == -1) return -EBADF;
   struct statx st;
-  if (statx(dirfd, guest_string(path).c_str(), static_cast<int>(flags), mask, &st) < 0) {
+  if (statx(hp.dir, hp.path.c_str(), static_cast<int>(flags), mask, &st) < 0) {
     return neg_errno();
   }
   mem_.fill(buf, 0, 256);
@@ -566,16 +584,6 @@ int64_t LinuxProcess::sys_nanosleep(uint32_t req, bool time64) {
   return 0;
 }
 
-// The host's working directory: the program is given host files by relative path too.
-int64_t LinuxProcess::sys_getcwd(uint32_t buf, uint32_t size) {
-  char cwd[4096];
-  if (!getcwd(cwd, sizeof cwd)) return neg_errno();
-  const uint32_t n = static_cast<uint32_t>(std::strlen(cwd)) + 1;
-  if (n > size) return -ERANGE;
-  mem_.copy_in(buf, cwd, n);
-  return n;
-}
-
 int64_t LinuxProcess::sys_uname(uint32_t buf) {
   const char* fields[6] = {"Linux", "rad750", "6.1.0", "#1 roverpil", "ppc", "(none)"};
   mem_.fill(buf, 0, 6 * 65);
@@ -586,7 +594,7 @@ int64_t LinuxProcess::sys_uname(uint32_t buf) {
 int64_t LinuxProcess::sys_readlink(uint32_t path, uint32_t buf, uint32_t size) {
   if (guest_string(path) != "/proc/self/exe") return -ENOENT;
   char resolved[4096];
-  const std::string exe = !guest_path_.empty()                            ? guest_path_
+  const std::string exe = !guest_path_.empty()                    ? guest_path_
                           : realpath(exe_path_.c_str(), resolved) ? std::string(resolved)
                                                                   : exe_path_;
   const uint32_t n = std::min<uint32_t>(size, static_cast<uint32_t>(exe.size()));

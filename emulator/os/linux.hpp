@@ -22,6 +22,9 @@ struct ProcessImage {
   // qemu-ppc does). Set it to make a run independent of where the program lies: its length
   // moves the initial stack, and glibc's start-up copies the /proc/self/exe answer.
   std::string guest_path;
+  // --file GUEST=HOST: opening exactly GUEST opens HOST, so that a program can be given a fixed
+  // path for a file whose host location varies (the flight's parameter file in a run folder).
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 // A file descriptor served by the host program instead of a host file: the PIL bridge's frame
@@ -35,6 +38,11 @@ class GuestDevice {
   // Returns bytes written or -errno.
   virtual int64_t write(const uint8_t* src, uint32_t n, uint64_t now_ns) = 0;
 };
+
+// PowerPC open(2) flags to the host's and back (O_DIRECTORY, O_NOFOLLOW, O_DIRECT, O_LARGEFILE
+// differ).
+uint32_t host_open_flags(uint32_t ppc_flags);
+uint32_t guest_open_flags(uint32_t host_flags);
 
 class LinuxProcess {
  public:
@@ -67,6 +75,28 @@ class LinuxProcess {
   int64_t sys_iov(int32_t fd, uint32_t iov, uint32_t count, bool is_write);
   int64_t sys_openat(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mode);
   int64_t sys_close(int32_t fd);
+  // linux_fs.cpp: descriptors, working directory and path calls.
+  struct HostPath {
+    int dir;  // host directory descriptor (or AT_FDCWD); -1: the guest's dirfd is not open
+    std::string path;
+  };
+  void init_descriptors();
+  int host_fd(int32_t guest) const;  // -1 when the guest has no such descriptor
+  int32_t add_fd(int host, int32_t lowest);
+  void drop_fd(int32_t guest);
+  int host_dir(int32_t dirfd) const;
+  HostPath resolve(int32_t dirfd, uint32_t path) const;
+  bool dispatch_fs(uint32_t nr, const uint32_t* a, int64_t* r);
+  int64_t path_call(uint32_t nr, const uint32_t* a);
+  int64_t truncate_at(const HostPath& hp, uint64_t length);
+  int64_t sys_dup(int32_t fd, int32_t lowest, bool cloexec);
+  int64_t sys_dup2(int32_t fd, int32_t to, bool is_dup3, uint32_t flags);
+  int64_t sys_fcntl(int32_t fd, uint32_t cmd, uint32_t arg);
+  int64_t sys_pipe2(uint32_t fds, uint32_t flags);
+  int64_t sys_getdents64(int32_t fd, uint32_t buf, uint32_t count);
+  int64_t sys_chdir(int32_t dirfd, uint32_t path);
+  int64_t sys_getrusage(int32_t who, uint32_t buf);
+  int64_t sys_clock_getres(uint32_t clock, uint32_t ts, bool time64);
   int64_t sys_llseek(int32_t fd, uint32_t hi, uint32_t lo, uint32_t result, uint32_t whence);
   int64_t sys_statx(int32_t dirfd, uint32_t path, uint32_t flags, uint32_t mask, uint32_t buf);
   int64_t sys_clock_gettime(uint32_t clock, uint32_t ts, bool time64);
@@ -84,7 +114,6 @@ class LinuxProcess {
 
   std::string guest_string(uint32_t addr) const;
   uint64_t realtime_ns() const;
-  bool guest_owns(int32_t fd) const { return fd >= 0 && (fd <= 2 || open_fds_.count(fd)); }
   GuestDevice* device(int32_t fd) const {
     const auto it = devices_.find(fd);
     return it == devices_.end() ? nullptr : it->second;
@@ -97,7 +126,9 @@ class LinuxProcess {
   std::string guest_path_;
   uint32_t brk_start_ = 0, brk_ = 0;
   std::map<uint32_t, uint32_t> free_maps_;  // mmap area: start -> length of free ranges
-  std::set<int32_t> open_fds_;
+  std::map<int32_t, int> fds_;              // guest descriptor -> host descriptor
+  int cwd_fd_ = -100;                       // the guest's working directory (AT_FDCWD: the host's)
+  std::vector<std::pair<std::string, std::string>> files_;
   std::map<int32_t, GuestDevice*> devices_;
   uint64_t random_state_ = 0x853C49E6748FEA9Bull;  // deterministic getrandom/AT_RANDOM
   uint64_t sleep_ns_ = 0;
