@@ -1,5 +1,8 @@
 // `roverpil emu`: run a static PowerPC program under the RAD750 emulator (docs/emulator.md).
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -15,10 +18,31 @@ namespace {
 
 using rp::tools::UsageError;
 
+// Exit status of a run stopped by --max-instructions / --max-seconds (timeout(1)'s).
+constexpr int kLimitExit = 124;
+
+uint64_t parse_count(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
+  if (v.empty() || v[0] == '-' || *end || errno || n == 0)
+    throw UsageError{flag + " needs a positive whole number, got '" + v + "'"};
+  return n;
+}
+
+double parse_seconds(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end || !(s > 0) || s > 1e9)
+    throw UsageError{flag + " needs a positive number of seconds, got '" + v + "'"};
+  return s;
+}
+
 constexpr const char* kUsage =
     "usage: roverpil emu [--profile NAME] [--timing rad750|off] [--stats FILE] [--trace FILE]\n"
     "                    [--profile-functions FILE] [--profile-blocks FILE] [--env NAME=VALUE]...\n"
-    "                    [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
+    "                    [--guest-path PATH] [--file GUEST=HOST]... [--max-instructions N]\n"
+    "                    [--max-seconds S] [--pil-domain N [--pil-watchdog S]] PROGRAM [ARGS...]\n"
     "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr\n"
     "and exit status are passed through. The guest's environment holds only the --env entries.\n"
     "--pil-domain N serves the guest's fd 3 (frames) and fd 4 (commands) over DDS domain N with "
@@ -27,7 +51,12 @@ constexpr const char* kUsage =
     "docs/link.md).\n"
     "--profile-functions FILE writes instructions, cycles and calls per ELF symbol, most\n"
     "instructions first (tab-separated; docs/emulator.md); --profile-blocks FILE the same per\n"
-    "basic block, by address (loop trip counts).\n";
+    "basic block, by address (loop trip counts).\n"
+    "--guest-path PATH is the guest's argv[0] and /proc/self/exe (default: PROGRAM as given, and\n"
+    "its absolute path); --file GUEST=HOST opens HOST when the guest opens exactly GUEST. With\n"
+    "both, what the guest sees does not depend on where files lie (docs/emulator.md).\n"
+    "--max-instructions N / --max-seconds S (emulated) stop the run with exit code 124.\n"
+    "SIGINT/SIGTERM stop it with 130/143; --stats is then written, marked incomplete.\n";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
@@ -62,6 +91,10 @@ EmuArgs parse(int argc, char** argv) {
       a.pil_domain = std::stoi(value("--pil-domain"));
     else if (f == "--pil-watchdog")
       a.pil_watchdog_s = std::stod(value("--pil-watchdog"));
+    else if (f == "--max-instructions")
+      a.options.max_instructions = parse_count(f, value("--max-instructions"));
+    else if (f == "--max-seconds")
+      a.options.max_emulated_seconds = parse_seconds(f, value("--max-seconds"));
     else if (f == "--guest-path")
       a.options.process.guest_path = value("--guest-path");
     else if (f == "--file") {
@@ -156,9 +189,14 @@ static int cmd_emu(int argc, char** argv) {
     case rp::emu::StopReason::Exited:
     case rp::emu::StopReason::Signalled:
       return result.exit_status;
-    case rp::emu::StopReason::Fault:  // the guest's SIGSEGV: its status, as a shell reports it
+    case rp::emu::StopReason::Fault:    // the guest's SIGSEGV: its status, as a shell reports it
+    case rp::emu::StopReason::Illegal:  // the guest's SIGILL
+    case rp::emu::StopReason::Interrupted:
       std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());
       return result.exit_status;
+    case rp::emu::StopReason::Limit:
+      std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());
+      return kLimitExit;
     case rp::emu::StopReason::Unimplemented:
     case rp::emu::StopReason::Trap:
       std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());

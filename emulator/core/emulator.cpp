@@ -83,6 +83,8 @@ class Emulator::Impl final : public CpuEnvironment {
     const uint32_t host_csr = _mm_getcsr();
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
     FaultGuard guard(this);
+    StopSignalGuard stop_signals(options_.stop_on_signals);
+    check_at_ = 0;  // the first block boundary polls
     if (sigsetjmp(fault_jump_, 1) == 0) {
       if (trace_) {
         model_ ? run_loop<true, true>() : run_loop<false, true>();
@@ -119,7 +121,12 @@ class Emulator::Impl final : public CpuEnvironment {
     stop_with(StopReason::Trap, pc, memory_.read32(pc), "trap (tw/twi condition true: SIGTRAP)");
   }
   void unimplemented(uint32_t pc, uint32_t word) override {
-    stop_with(StopReason::Unimplemented, pc, word, "unimplemented instruction");
+    if (is_750_user_instruction(word)) {
+      stop_with(StopReason::Unimplemented, pc, word, "unimplemented instruction");
+    } else {
+      stop_with(StopReason::Illegal, pc, word, "illegal instruction");
+      message_ += " (SIGILL)";
+    }
   }
 
  private:
@@ -164,6 +171,72 @@ class Emulator::Impl final : public CpuEnvironment {
     struct sigaction old_segv_ {
     }, old_bus_{};
   };
+
+  // SIGINT/SIGTERM while running: remember the signal; the run loop stops at its next check.
+  // SA_RESETHAND: a second signal has the default action (the user insists).
+  class StopSignalGuard {
+   public:
+    explicit StopSignalGuard(bool enabled) : enabled_(enabled) {
+      if (!enabled_) return;
+      pending_ = 0;
+      struct sigaction sa {};
+      sa.sa_handler = [](int sig) { pending_ = sig; };
+      sa.sa_flags = SA_RESETHAND;  // no SA_RESTART: a blocked host read returns EINTR
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGINT, &sa, &old_int_);
+      sigaction(SIGTERM, &sa, &old_term_);
+    }
+    ~StopSignalGuard() {
+      if (!enabled_) return;
+      sigaction(SIGINT, &old_int_, nullptr);
+      sigaction(SIGTERM, &old_term_, nullptr);
+    }
+    StopSignalGuard(const StopSignalGuard&) = delete;
+    StopSignalGuard& operator=(const StopSignalGuard&) = delete;
+    static int pending() { return pending_; }
+
+   private:
+    bool enabled_;
+    static inline volatile sig_atomic_t pending_ = 0;
+    struct sigaction old_int_ {
+    }, old_term_{};
+  };
+
+  // Checked when instructions_ reaches check_at_: every kPollInstructions, or exactly at the
+  // instruction limit. True when the run must stop.
+  static constexpr uint64_t kPollInstructions = 4096;
+  bool poll_limits() {
+    if (const int sig = StopSignalGuard::pending()) {
+      stop_signal_ = sig;
+      return stop_now(StopReason::Interrupted,
+                      std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"));
+    }
+    const uint64_t max_i = options_.max_instructions;
+    if (max_i && instructions_ >= max_i) {
+      return stop_now(StopReason::Limit,
+                      "instruction limit reached: " + std::to_string(instructions_) +
+                          " instructions (--max-instructions " + std::to_string(max_i) + ")");
+    }
+    const double max_s = options_.max_emulated_seconds;
+    const double now_s = 1e-9 * static_cast<double>(now_ns() + process_.sleep_ns());
+    if (max_s > 0 && now_s >= max_s) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "emulated time limit reached: %.9f s (--max-seconds %g) after %" PRIu64
+                    " instructions",
+                    now_s, max_s, instructions_);
+      return stop_now(StopReason::Limit, buf);
+    }
+    check_at_ = instructions_ + kPollInstructions;
+    if (max_i) check_at_ = std::min(check_at_, max_i);
+    return false;
+  }
+  bool stop_now(StopReason reason, std::string message) {
+    reason_ = reason;
+    message_ = std::move(message);
+    cpu_.stop = true;
+    return true;
+  }
 
   void report_fault() {
     const DecodedOp* op = current_op_;
@@ -320,6 +393,7 @@ class Emulator::Impl final : public CpuEnvironment {
         if (stopped_in_block_) instructions_ -= 1;  // the faulting instruction did not retire
         return;
       }
+      if (__builtin_expect(instructions_ >= check_at_, 0) && poll_limits()) return;
       if (__builtin_expect(cpu_.code_flush, 0)) {
         flush_code();
         b = find_block(cpu_.next_pc);
@@ -362,7 +436,19 @@ class Emulator::Impl final : public CpuEnvironment {
     RunResult r;
     r.reason = reason_;
     r.message = message_;
-    r.exit_status = reason_ == StopReason::Fault ? 128 + SIGSEGV : process_.exit_status();
+    switch (reason_) {
+      case StopReason::Fault:
+        r.exit_status = 128 + SIGSEGV;
+        break;
+      case StopReason::Illegal:
+        r.exit_status = 128 + SIGILL;
+        break;
+      case StopReason::Interrupted:
+        r.exit_status = 128 + stop_signal_;
+        break;
+      default:
+        r.exit_status = process_.exit_status();
+    }
     RunStats& s = r.stats;
     s.instructions = instructions_;
     s.cycles = cycles_now();
@@ -415,6 +501,8 @@ class Emulator::Impl final : public CpuEnvironment {
   std::string message_;
   sigjmp_buf fault_jump_;
   uint32_t fault_addr_ = 0;
+  uint64_t check_at_ = 0;  // instructions_ at which the loop next polls limits and signals
+  int stop_signal_ = 0;
   const DecodedOp* volatile current_op_ = nullptr;
 };
 

@@ -22,12 +22,31 @@ struct EmulatorOptions {
   bool profile_functions = false;  // --profile-functions: RunResult::functions
   // Guest descriptors served by the host (the PIL bridge); the devices outlive the run.
   std::vector<std::pair<int32_t, GuestDevice*>> devices;
+  // Limits (0: none): the run stops at the first block boundary at or past either, with
+  // StopReason::Limit. Emulated seconds are the guest's clock (sleeps and frame waits included),
+  // checked every few thousand instructions.
+  uint64_t max_instructions = 0;
+  double max_emulated_seconds = 0;
+  // SIGINT/SIGTERM during run() end it at the next check with StopReason::Interrupted (a second
+  // signal kills the process as usual).
+  bool stop_on_signals = true;
 };
 
-// Exited: exit/exit_group. Signalled: the guest killed itself (abort). Unimplemented: an
-// instruction the 750 model lacks. Trap: tw/twi. Fault: an access to memory the guest does not
-// own (SIGSEGV on Linux; the exit status is 139 as a shell reports it).
-enum class StopReason { Exited, Signalled, Unimplemented, Trap, Fault };
+// Exited: exit/exit_group. Signalled: the guest killed itself (abort). Unimplemented: a valid
+// user-level 750 instruction the emulator lacks. Trap: tw/twi. Fault: an access to memory the
+// guest does not own (SIGSEGV on Linux; the exit status is 139 as a shell reports it). Illegal:
+// a word the 750 rejects in user mode (SIGILL, 132). Interrupted: SIGINT/SIGTERM reached the
+// emulator (128 + signal). Limit: --max-instructions or --max-seconds reached.
+enum class StopReason {
+  Exited,
+  Signalled,
+  Unimplemented,
+  Trap,
+  Fault,
+  Illegal,
+  Interrupted,
+  Limit
+};
 
 struct RunStats {
   uint64_t instructions = 0;

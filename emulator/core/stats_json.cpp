@@ -29,8 +29,14 @@ std::string stats_json(const RunResult& r) {
   j["timing"] = s.timing ? "rad750" : "off";
   j["profile"] = s.profile;
   j["clock_hz"] = s.clock_hz;
-  const char* reasons[] = {"exited", "signalled", "unimplemented_instruction", "trap",
-                           "segmentation_fault"};
+  const char* reasons[] = {"exited",
+                           "signalled",
+                           "unimplemented_instruction",
+                           "trap",
+                           "segmentation_fault",
+                           "illegal_instruction",
+                           "interrupted",
+                           "limit"};
   j["stop"] = reasons[static_cast<int>(r.reason)];
   j["exit_status"] = r.exit_status;
   if (!r.message.empty()) j["message"] = r.message;

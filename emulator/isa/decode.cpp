@@ -436,4 +436,13 @@ DecodedOp decode(uint32_t word, uint32_t pc) {
   return op;
 }
 
+bool is_750_user_instruction(uint32_t word) {
+  const InsnWord w{word};
+  if (w.opcd() != 31) return false;
+  constexpr uint32_t kEciwx = 310, kEcowx = 438, kMfspr = 339;
+  constexpr uint32_t kUmmcr0 = 936, kUpmc4 = 942;  // 750 user manual: user-level PM registers
+  const uint32_t xo = w.xo10();
+  return xo == kEciwx || xo == kEcowx || (xo == kMfspr && w.spr() >= kUmmcr0 && w.spr() <= kUpmc4);
+}
+
 }  // namespace rp::emu

@@ -19,4 +19,10 @@ bool ends_block(Insn id);
 
 DecodedOp decode(uint32_t word, uint32_t pc);
 
+// For a word the decoder calls unimplemented: true when it is nevertheless a user-level
+// instruction of the 750 (eciwx, ecowx, mfspr of the user performance-monitor SPRs), so that the
+// run stops as "unimplemented"; false for a word a 750 in user mode rejects (illegal or
+// privileged: SIGILL for the guest, as Linux delivers it).
+bool is_750_user_instruction(uint32_t word);
+
 }  // namespace rp::emu

@@ -52,6 +52,7 @@ rp_guest(clock_enosys ${RP_HERE}/programs/clock_enosys.c)  # emulated time: not 
 rp_guest(auxv_clock ${RP_HERE}/programs/auxv_clock.c)      # the 750 kernel's auxv, emulated time
 rp_guest(stdin_echo ${RP_HERE}/programs/stdin_echo.c)
 rp_guest(unimplemented ${RP_HERE}/programs/unimplemented.c)
+rp_guest(illegal ${RP_HERE}/programs/illegal.c)
 rp_guest(hot_function ${RP_HERE}/programs/hot_function.c)  # --profile-functions
 rp_guest(micro ${RP_HERE}/micro/micro.c)
 add_custom_target(differential_guests ALL DEPENDS ${RP_GUESTS})
@@ -86,8 +87,22 @@ add_test(NAME emu.segfault_is_reported
                  ${RP_CLI} emu ${RP_GUEST_DIR}/segfault)
 add_test(NAME emu.unimplemented_instruction_stops
          COMMAND ${RP_HERE}/expect_failure.sh 3
-                 "unimplemented instruction at 0x|word 0xfc20102c|fsqrt f1, f2|in square_root_the_hard_way"
+                 "unimplemented instruction at 0x|word 0x7c60226c|in read_external"
                  ${RP_CLI} emu ${RP_GUEST_DIR}/unimplemented)
+# A word the 750 rejects is the guest's SIGILL (132), as under qemu-ppc, with the word named.
+foreach(mode zero fsqrt mfmsr)
+  add_test(NAME differential.qemu.illegal_${mode}
+           COMMAND ${RP_HERE}/compare.sh ${RP_CLI} qemu ${QEMU_PPC} ${RP_GUEST_DIR}/illegal ${mode})
+endforeach()
+add_test(NAME emu.illegal_instruction_is_sigill
+         COMMAND ${RP_HERE}/expect_failure.sh 132
+                 "illegal instruction at 0x|word 0xfc20102c|fsqrt f1, f2|in execute|(SIGILL)"
+                 ${RP_CLI} emu ${RP_GUEST_DIR}/illegal fsqrt)
+add_test(NAME emu.limits_and_signals
+         COMMAND ${RP_HERE}/limits_signals.sh ${RP_CLI} ${RP_GUEST_DIR}/random_ops)
+add_test(NAME emu.rejects_bad_limits
+         COMMAND ${RP_HERE}/expect_failure.sh 2 "--max-instructions needs a positive whole number, got '12x'"
+                 ${RP_CLI} emu --max-instructions 12x ${RP_GUEST_DIR}/int_edge)
 
 # ---- what the process sees: auxv, PVR, time base, clocks ------------------------------------
 add_test(NAME emu.auxv_pvr_timebase_clocks

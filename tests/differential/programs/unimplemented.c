@@ -1,17 +1,18 @@
-// Executes fsqrt, which the 750 does not have (FACTS.md section 6): the emulator must stop with
-// the address, the word, its disassembly and the symbol, and exit code 3.
+// Executes eciwx, a user-level 750 instruction (external control) that the emulator does not
+// model: the run must stop as "unimplemented instruction" with the address, the word, its
+// disassembly and the symbol, and exit code 3. Words the 750 itself rejects are illegal.c's.
 #include <stdio.h>
 
-__attribute__((noinline)) static double square_root_the_hard_way(double x) {
-  register double in __asm__("fr2") = x;
-  register double out __asm__("fr1");
-  __asm__ volatile(".long 0xFC20102C" : "=f"(out) : "f"(in));  // fsqrt f1,f2
+__attribute__((noinline)) static unsigned read_external(unsigned addr) {
+  register unsigned a __asm__("r4") = addr;
+  register unsigned out __asm__("r3");
+  __asm__ volatile(".long 0x7C60226C" : "=r"(out) : "r"(a));  // eciwx r3, 0, r4
   return out;
 }
 
 int main(void) {
   printf("before\n");
   fflush(stdout);
-  printf("%g\n", square_root_the_hard_way(2.0));
+  printf("%u\n", read_external(0x1000));
   return 0;
 }
