@@ -34,7 +34,8 @@ target_link_libraries(rp_emulator PRIVATE ${CAPSTONE_LIBRARY} PUBLIC nlohmann_js
 target_compile_options(rp_emulator PRIVATE -ffp-contract=off -frounding-math -fno-strict-aliasing)
 target_compile_definitions(rp_emulator PRIVATE
   RP_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/timing/profiles"
-  RP_QEMU_PPC="${QEMU_PPC}")
+  RP_QEMU_PPC="${QEMU_PPC}"
+  RP_PINNED_DIR="${RP_REPO_ROOT}/tests/differential/pinned")
 # The hot loop is the product: optimise it even in a debug configuration of the rest.
 set_source_files_properties(core/emulator.cpp isa/sem_integer.cpp isa/sem_loadstore.cpp
   isa/sem_fp.cpp isa/sem_branch.cpp timing/model.cpp PROPERTIES COMPILE_OPTIONS "-O2")

@@ -200,3 +200,6 @@ endif()
 add_test(NAME timing.pinned_cycle_counts
          COMMAND ${RP_HERE}/pin_cycles.sh check ${RP_CLI} ${RP_HERE}/cycle_pins.list
                  ${RP_HERE}/cycle_pins.txt ${RP_GUEST_DIR} ${RP_HERE}/pinned)
+add_test(NAME emu.bench_help
+         COMMAND ${RP_HERE}/expect_output_contains.sh "MIPS per CPU second|--baseline CLI"
+                 ${RP_CLI} bench emulator --help)
