@@ -13,3 +13,11 @@ foreach(lib rp_tools_support rp_flight rp_flight_app rp_ground rp_link rp_emulat
   endif()
 endforeach()
 target_link_libraries(roverpil-cli PRIVATE nlohmann_json::nlohmann_json)
+
+# roverpil-emu: the `emu` command alone, linked with the emulator and the DDS link only, so that
+# starting it loads a handful of shared libraries instead of the CLI's ~150 (OpenCV, SUNDIALS
+# with MPI, ...): the ground starts one per emulated run (docs/emulator.md, "Start-up").
+add_executable(roverpil-emu main.cpp cmd_emu.cpp self_path.cpp)
+target_include_directories(roverpil-emu PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(roverpil-emu PRIVATE rp_emulator)
+target_link_options(roverpil-emu PRIVATE -Wl,--as-needed)

@@ -105,7 +105,11 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
       const std::string nav = build_dir() + "/ppc/flight/app/flight-nav";
       if (access(nav.c_str(), X_OK) != 0)
         throw std::runtime_error("the PowerPC flight " + nav + " is not built");
-      opt.flight_command = {exe,
+      // The guest sees fixed paths (its own, its parameter file) whatever --out and the build
+      // folder are: host paths in its argv would move its stack and change its timing
+      // (docs/emulator.md, "What the guest sees"). roverpil-emu starts in a few ms.
+      const std::string emu = build_dir() + "/tools/roverpil-emu";
+      opt.flight_command = {access(emu.c_str(), X_OK) == 0 ? emu : exe,
                             "emu",
                             "--profile",
                             sc.emulator_profile,
@@ -115,8 +119,12 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
                             std::to_string(sc.timing.watchdog_s),
                             "--stats",
                             opt.out_dir + "/emulator_stats.json",
+                            "--guest-path",
+                            "/flight/flight-nav",
+                            "--file",
+                            "/flight/flight_params.rpcy=" + params,
                             nav,
-                            params};
+                            "/flight/flight_params.rpcy"};
     } else {
       opt.flight_command = {exe,
                             "flight",

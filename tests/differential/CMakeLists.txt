@@ -203,3 +203,11 @@ add_test(NAME timing.pinned_cycle_counts
 add_test(NAME emu.bench_help
          COMMAND ${RP_HERE}/expect_output_contains.sh "MIPS per CPU second|--baseline CLI"
                  ${RP_CLI} bench emulator --help)
+
+# ---- results independent of where they are written (issue 12) -----------------------------------
+if(TARGET flight-cycle OR EXISTS ${RP_PPC_DIR}/flight/app/flight-nav)
+  add_test(NAME emu.results_independent_of_paths_and_load
+           COMMAND ${RP_HERE}/path_independence.sh ${RP_CLI} ${RP_HERE}/scenarios/short_emulated.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/path_independence)
+  set_tests_properties(emu.results_independent_of_paths_and_load PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
