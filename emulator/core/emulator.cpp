@@ -246,6 +246,7 @@ class Emulator::Impl final : public CpuEnvironment {
       const std::vector<DecodedOp>& ops = it->second->ops;
       if (op >= ops.data() && op < ops.data() + ops.size()) {
         instructions_ -= static_cast<uint64_t>(ops.data() + ops.size() - op);
+        if (model_ && op != &ops.back()) model_->restore(checkpoint_);
       }
     }
     const uint32_t pc = op ? op->pc : cpu_.pc;
@@ -354,12 +355,13 @@ class Emulator::Impl final : public CpuEnvironment {
     }
   }
 
-  // The hot loop. With timing, every instruction but the last executes first (its model input
-  // captured just before), then the model times the whole block, then the last instruction runs:
-  // a system call or time-base read at the end of a block sees the exact cycle count.
+  // The hot loop. With timing, the model times each instruction just before it executes (one
+  // pass: the second pass over the block and its captured inputs cost 5 % more host
+  // instructions), so a system call or time-base read at the end of a block sees the exact
+  // cycle count. A fault before the block's last instruction restores the model's checkpoint
+  // (report_fault), as if the block had not been timed.
   template <bool kTiming, bool kTrace, bool kProfile>
   void loop() {
-    uint32_t inputs[kMaxBlockOps];
     Block* b = find_block(cpu_.pc);
     for (;;) {
       const uint64_t entered = kProfile ? cycles_now() : 0;
@@ -367,18 +369,18 @@ class Emulator::Impl final : public CpuEnvironment {
       const size_t n = b->ops.size();
       cpu_.next_pc = b->end;
       instructions_ += n;
+      if (kTiming) {
+        model_->enter_block(*b);
+        checkpoint_ = model_->checkpoint();
+      }
       for (size_t i = 0; i + 1 < n; ++i) {
-        if (kTiming) inputs[i] = timing::TimingModel::capture(ops[i], cpu_);
+        if (kTiming) model_->issue_next(ops[i], cpu_);
         current_op_ = &ops[i];  // for the fault report: one store, no branch
         ops[i].exec(cpu_, ops[i]);
         if (kTrace) trace(ops[i]);
       }
       const DecodedOp& last = ops[n - 1];
-      if (kTiming) {
-        inputs[n - 1] = timing::TimingModel::capture(last, cpu_);
-        model_->enter_block(*b);
-        model_->run_block(ops, inputs, n, cpu_);
-      }
+      if (kTiming) model_->issue_next(last, cpu_);
       current_op_ = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);
@@ -501,6 +503,7 @@ class Emulator::Impl final : public CpuEnvironment {
   std::string message_;
   sigjmp_buf fault_jump_;
   uint32_t fault_addr_ = 0;
+  timing::TimingModel::Checkpoint checkpoint_{};  // the model at the current block's entry
   uint64_t check_at_ = 0;  // instructions_ at which the loop next polls limits and signals
   int stop_signal_ = 0;
   const DecodedOp* volatile current_op_ = nullptr;

@@ -1,9 +1,10 @@
 #pragma once
 // The RAD750 timing model (docs/timing-model.md). It never changes architected state. The run
-// loop captures what each instruction's timing needs (effective address, multiplier) just before
-// the instruction executes, lets the model time the whole block (run_block) before the block's
-// last instruction runs, and reports the branch outcome after it (branch); the model answers
-// "how many core cycles so far".
+// loop lets the model time each instruction just before it executes (issue_next: the model reads
+// what it needs, effective address or multiplier, from the registers as they are then), and
+// reports the branch outcome after the block's branch ran (branch); the model answers "how many
+// core cycles so far". A system call or time-base read at the end of a block therefore sees the
+// block's cycles.
 //
 // Model: in-order dispatch of 2 instructions per cycle plus a folded branch; an instruction issues
 // when its operands are ready (register scoreboard), its unit is free and a completion-queue entry
@@ -66,19 +67,33 @@ class TimingModel {
     }
   }
 
-  // Issues ops[0..count) in order (branches excluded: see branch()); inputs[i] is capture(ops[i]).
-  // The dispatch state lives in locals for the whole block, so no call to the semantics in
-  // between forces it through memory.
-  void run_block(const DecodedOp* ops, const uint32_t* inputs, size_t count, const Cpu& c) {
+  // One instruction, just before it executes (so its
+  // input is read from the registers as they are then). Branches are timed by branch().
+  __attribute__((always_inline)) void issue_next(const DecodedOp& op, const Cpu& c) {
+    if (op.timing & packed::kBranch) return;
     Dispatch d{cycle_, slot_, last_complete_, completed_in_cycle_, cq_pos_};
-    for (size_t i = 0; i < count; ++i) {
-      if (!(ops[i].timing & packed::kBranch)) issue(d, ops[i], inputs[i], c);
-    }
+    issue(d, op, capture(op, c), c);
     cycle_ = d.cycle;
     slot_ = d.slot;
     last_complete_ = d.last_complete;
     completed_in_cycle_ = d.completed_in_cycle;
     cq_pos_ = d.cq_pos;
+  }
+
+  // What a run that ends inside a block reports: a fault in one of its instructions before the
+  // last leaves the block untimed (as when the whole block was timed after its semantics), so
+  // the run loop takes a checkpoint at block entry and restores it on such a fault.
+  struct Checkpoint {
+    uint64_t cycle, last_complete, dcache_misses, l2_misses;
+  };
+  Checkpoint checkpoint() const {
+    return {cycle_, last_complete_, stats_.dcache_misses, stats_.l2_misses};
+  }
+  void restore(const Checkpoint& k) {
+    cycle_ = k.cycle;
+    last_complete_ = k.last_complete;
+    stats_.dcache_misses = k.dcache_misses;
+    stats_.l2_misses = k.l2_misses;
   }
 
   // A branch ending the block, after its semantics ran: taken or not.
