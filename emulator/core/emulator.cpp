@@ -109,6 +109,8 @@ class Emulator::Impl final : public CpuEnvironment {
     process_.system_call(cpu_);
     if (model_) model_->system_call();
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
+    // A signal that interrupted a blocking host call stops the run now, not 4096 instructions on.
+    if (StopSignalGuard::pending()) check_at_ = 0;
     if (process_.exited()) {
       cpu_.stop = true;
       reason_ = process_.fatal_signal() ? StopReason::Signalled : StopReason::Exited;
@@ -172,16 +174,17 @@ class Emulator::Impl final : public CpuEnvironment {
     }, old_bus_{};
   };
 
-  // SIGINT/SIGTERM while running: remember the signal; the run loop stops at its next check.
-  // SA_RESETHAND: a second signal has the default action (the user insists).
+  // SIGINT/SIGTERM while running: remember the signal; the run loop stops at its next check
+  // (within 4096 instructions). A second one while the first is pending has the default action
+  // at once (the user insists, or the guest is stuck in a host call).
   class StopSignalGuard {
    public:
     explicit StopSignalGuard(bool enabled) : enabled_(enabled) {
       if (!enabled_) return;
       pending_ = 0;
       struct sigaction sa {};
-      sa.sa_handler = [](int sig) { pending_ = sig; };
-      sa.sa_flags = SA_RESETHAND;  // no SA_RESTART: a blocked host read returns EINTR
+      sa.sa_handler = &StopSignalGuard::on_signal;
+      sa.sa_flags = 0;  // no SA_RESTART: a blocked host read returns EINTR
       sigemptyset(&sa.sa_mask);
       sigaction(SIGINT, &sa, &old_int_);
       sigaction(SIGTERM, &sa, &old_term_);
@@ -196,6 +199,13 @@ class Emulator::Impl final : public CpuEnvironment {
     static int pending() { return pending_; }
 
    private:
+    static void on_signal(int sig) {
+      if (pending_) {
+        signal(sig, SIG_DFL);
+        raise(sig);
+      }
+      pending_ = sig;
+    }
     bool enabled_;
     static inline volatile sig_atomic_t pending_ = 0;
     struct sigaction old_int_ {

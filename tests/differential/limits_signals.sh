@@ -31,7 +31,14 @@ grep -q "emulated time limit reached: 0.002[0-9]* s (--max-seconds 0.002)" "$tmp
 for sig in INT TERM; do
   "$cli" emu --stats "$tmp/$sig.json" "$prog" >/dev/null 2>"$tmp/$sig.err" &
   pid=$!
-  sleep 0.5
+  # Signal once the emulator is surely in its run loop: after 0.6 s of its own CPU time (start-up
+  # takes well under that; before it, a background job's SIGINT is ignored and SIGTERM kills).
+  tck=$(getconf CLK_TCK)
+  for _ in $(seq 600); do
+    read -ra st <"/proc/$pid/stat" 2>/dev/null || break
+    [ $(( (st[13] + st[14]) * 10 / tck )) -ge 6 ] && break
+    sleep 0.05
+  done
   kill -s "$sig" "$pid"
   wait "$pid"
   rc=$?
