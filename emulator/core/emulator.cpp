@@ -256,7 +256,7 @@ class Emulator::Impl final : public CpuEnvironment {
       const std::vector<DecodedOp>& ops = it->second->ops;
       if (op >= ops.data() && op < ops.data() + ops.size()) {
         instructions_ -= static_cast<uint64_t>(ops.data() + ops.size() - op);
-        if (model_ && op != &ops.back()) model_->restore(checkpoint_);
+        if (model_ && op != &ops.back()) model_->restore(checkpoint_);  // untimed block
       }
     }
     const uint32_t pc = op ? op->pc : cpu_.pc;
@@ -367,35 +367,41 @@ class Emulator::Impl final : public CpuEnvironment {
 
   // The hot loop. With timing, the model times each instruction just before it executes (one
   // pass: the second pass over the block and its captured inputs cost 5 % more host
-  // instructions), so a system call or time-base read at the end of a block sees the exact
-  // cycle count. A fault before the block's last instruction restores the model's checkpoint
-  // (report_fault), as if the block had not been timed.
+  // instructions), with the dispatch state in locals that are handed back before the block's
+  // last instruction runs: a system call or time-base read there sees the exact cycle count. A
+  // fault before the last instruction leaves the block untimed, as when the model timed whole
+  // blocks after their semantics (report_fault restores the data-miss counts).
   template <bool kTiming, bool kTrace, bool kProfile>
   void loop() {
+    timing::TimingModel* const model = model_.get();
     Block* b = find_block(cpu_.pc);
     for (;;) {
       const uint64_t entered = kProfile ? cycles_now() : 0;
       const DecodedOp* ops = b->ops.data();
-      const size_t n = b->ops.size();
+      const DecodedOp& last = b->ops.back();
       cpu_.next_pc = b->end;
-      instructions_ += n;
+      instructions_ += b->ops.size();
+      timing::TimingModel::Dispatch d{};
       if (kTiming) {
-        model_->enter_block(*b);
-        checkpoint_ = model_->checkpoint();
+        model->enter_block(*b);
+        checkpoint_ = model->checkpoint();
+        d = model->dispatch_state();
       }
-      for (size_t i = 0; i + 1 < n; ++i) {
-        if (kTiming) model_->issue_next(ops[i], cpu_);
-        current_op_ = &ops[i];  // for the fault report: one store, no branch
-        ops[i].exec(cpu_, ops[i]);
-        if (kTrace) trace(ops[i]);
+      for (const DecodedOp* op = ops; op != &last; ++op) {
+        if (kTiming) model->issue_next(d, *op, cpu_);
+        current_op_ = op;  // for the fault report: one store, no branch
+        op->exec(cpu_, *op);
+        if (kTrace) trace(*op);
       }
-      const DecodedOp& last = ops[n - 1];
-      if (kTiming) model_->issue_next(last, cpu_);
+      if (kTiming) {
+        model->issue_next(d, last, cpu_);
+        model->set_dispatch_state(d);
+      }
       current_op_ = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
-        model_->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
+        model->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
       }
       if (kProfile) {
         ++b->executions;

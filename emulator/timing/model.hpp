@@ -67,12 +67,20 @@ class TimingModel {
     }
   }
 
-  // One instruction, just before it executes (so its
-  // input is read from the registers as they are then). Branches are timed by branch().
-  __attribute__((always_inline)) void issue_next(const DecodedOp& op, const Cpu& c) {
-    if (op.timing & packed::kBranch) return;
-    Dispatch d{cycle_, slot_, last_complete_, completed_in_cycle_, cq_pos_};
-    issue(d, op, capture(op, c), c);
+  // The dispatch state, held by the run loop in locals while it times a block (so the model's
+  // members are not stored and reloaded around every call to the semantics) and handed back
+  // before the block's last instruction executes.
+  struct Dispatch {
+    uint64_t cycle;  // the cycle the most recent instruction dispatched in
+    uint32_t slot;   // instructions dispatched in that cycle
+    uint64_t last_complete;
+    uint32_t completed_in_cycle;
+    int cq_pos;
+  };
+  Dispatch dispatch_state() const {
+    return {cycle_, slot_, last_complete_, completed_in_cycle_, cq_pos_};
+  }
+  void set_dispatch_state(const Dispatch& d) {
     cycle_ = d.cycle;
     slot_ = d.slot;
     last_complete_ = d.last_complete;
@@ -80,18 +88,20 @@ class TimingModel {
     cq_pos_ = d.cq_pos;
   }
 
-  // What a run that ends inside a block reports: a fault in one of its instructions before the
-  // last leaves the block untimed (as when the whole block was timed after its semantics), so
-  // the run loop takes a checkpoint at block entry and restores it on such a fault.
-  struct Checkpoint {
-    uint64_t cycle, last_complete, dcache_misses, l2_misses;
-  };
-  Checkpoint checkpoint() const {
-    return {cycle_, last_complete_, stats_.dcache_misses, stats_.l2_misses};
+  // One instruction, just before it executes (so its input is read from the registers as they
+  // are then). Branches are timed by branch().
+  __attribute__((always_inline)) void issue_next(Dispatch& d, const DecodedOp& op, const Cpu& c) {
+    if (!(op.timing & packed::kBranch)) issue(d, op, c);
   }
+
+  // What a run that ends inside a block reports: a fault before the block's last instruction
+  // leaves the block untimed (its dispatch state was never handed back), but data misses are
+  // counted as they happen, so the run loop keeps their counts at block entry and restores them.
+  struct Checkpoint {
+    uint64_t dcache_misses, l2_misses;
+  };
+  Checkpoint checkpoint() const { return {stats_.dcache_misses, stats_.l2_misses}; }
   void restore(const Checkpoint& k) {
-    cycle_ = k.cycle;
-    last_complete_ = k.last_complete;
     stats_.dcache_misses = k.dcache_misses;
     stats_.l2_misses = k.l2_misses;
   }
@@ -115,14 +125,6 @@ class TimingModel {
   static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
   static constexpr int kCompleteWidth = 2;
 
-  struct Dispatch {
-    uint64_t cycle;  // the cycle the most recent instruction dispatched in
-    uint32_t slot;   // instructions dispatched in that cycle
-    uint64_t last_complete;
-    uint32_t completed_in_cycle;
-    int cq_pos;
-  };
-
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
     const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
     // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
@@ -130,8 +132,9 @@ class TimingModel {
     return base + (op.w.opcd() == 31 ? c.gpr[op.w.rb()] : op.imm);
   }
 
-  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, uint32_t input,
-                                            const Cpu& c) {
+  // The instruction's input (capture) is read only by the ops that need one, inside the branch
+  // that uses it: the registers are those just before the instruction executes either way.
+  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, const Cpu& c) {
     using namespace packed;
     const uint32_t tw = op.timing;
     const uint64_t operands =
@@ -156,11 +159,11 @@ class TimingModel {
     uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
     if (tw & (kLoad | kStore | kSlow)) {
       if (tw & kLoad) {
-        latency += data_access(input, false, start);
+        latency += data_access(effective_address(op, c), false, start);
       } else if (tw & kStore) {
-        data_access(input, true, start);
+        data_access(effective_address(op, c), true, start);
       } else {
-        adjust(op, input, c, rows_[static_cast<int>(op.id)], start, latency, repeat);
+        adjust(op, capture(op, c), c, rows_[static_cast<int>(op.id)], start, latency, repeat);
       }
     }
     unit_free_[unit] = start + repeat;
