@@ -1,5 +1,8 @@
 // `roverpil emu`: run a static PowerPC program under the RAD750 emulator (docs/emulator.md).
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -17,6 +20,9 @@ namespace {
 
 using rp::tools::UsageError;
 
+// Exit status of a run stopped by --max-instructions / --max-seconds (timeout(1)'s).
+constexpr int kLimitExit = 124;
+
 constexpr const char* kDescription =
     "Runs a static powerpc-linux-gnu PROGRAM on the emulated RAD750; its stdin, stdout, stderr "
     "and exit status are passed through. The guest's environment holds only the --env entries. "
@@ -25,7 +31,12 @@ constexpr const char* kDescription =
     "docs/link.md); a ground that never sends a frame within --pil-watchdog is exit 3. "
     "--profile-functions FILE writes instructions, cycles and calls per ELF symbol, most "
     "instructions first (tab-separated; docs/emulator.md); --profile-blocks FILE the same per "
-    "basic block, by address (loop trip counts).";
+    "basic block, by address (loop trip counts). --guest-path PATH is the guest's argv[0] and "
+    "/proc/self/exe (default: PROGRAM as given, and its absolute path); --file GUEST=HOST opens "
+    "HOST when the guest opens exactly GUEST: with both, what the guest sees does not depend on "
+    "where files lie (docs/emulator.md). --max-instructions N / --max-seconds S (emulated) stop "
+    "the run with exit code 124. SIGINT/SIGTERM stop it with 130/143; --stats is then written, "
+    "marked incomplete.";
 
 struct EmuArgs {
   rp::emu::EmulatorOptions options;
@@ -64,9 +75,33 @@ int parse(int argc, char** argv, EmuArgs& a) {
       ->capture_default_str();
   cli.number("--pil-watchdog", a.pil_watchdog_s, 1, 3600,
              "host seconds to wait for a frame before giving up [s]");
+  double max_instructions = 0, max_seconds = 0;
+  cli.number("--max-instructions", max_instructions, 1, 9007199254740992.0,
+             "stop after this many guest instructions (exit 124)", true)
+      ->default_str("none");
+  cli.number("--max-seconds", max_seconds, 1e-9, 1e9,
+             "stop after this many emulated seconds (exit 124) [s]")
+      ->default_str("none");
+  app.add_option("--guest-path", a.options.process.guest_path,
+                 "the guest's argv[0] and /proc/self/exe")
+      ->type_name("PATH");
+  std::vector<std::string> files;
+  app.add_option("--file", files, "the guest opening exactly GUEST gets HOST")
+      ->type_name("GUEST=HOST")
+      ->take_all();
   app.prefix_command();  // PROGRAM and everything after it belong to the guest
   app.footer("PROGRAM [ARGS...] follow the options.");
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
+  a.options.max_instructions = static_cast<std::uint64_t>(max_instructions);
+  a.options.max_emulated_seconds = max_seconds;
+  for (const std::string& m : files) {
+    const std::size_t eq = m.find('=');
+    if (eq == 0 || eq == std::string::npos || eq + 1 == m.size()) {
+      std::fprintf(stderr, "roverpil emu: --file needs GUEST=HOST, got '%s'\n", m.c_str());
+      return rp::tools::kBadInput;
+    }
+    a.options.process.files.emplace_back(m.substr(0, eq), m.substr(eq + 1));
+  }
   std::vector<std::string> rest = app.remaining();
   if (!rest.empty() && rest[0] == "--") rest.erase(rest.begin());
   if (rest.empty()) {
@@ -152,9 +187,14 @@ static int cmd_emu(int argc, char** argv) {
     case rp::emu::StopReason::Exited:
     case rp::emu::StopReason::Signalled:
       return result.exit_status;
-    case rp::emu::StopReason::Fault:  // the guest's SIGSEGV: its status, as a shell reports it
+    case rp::emu::StopReason::Fault:    // the guest's SIGSEGV: its status, as a shell reports it
+    case rp::emu::StopReason::Illegal:  // the guest's SIGILL
+    case rp::emu::StopReason::Interrupted:
       std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());
       return result.exit_status;
+    case rp::emu::StopReason::Limit:
+      std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());
+      return kLimitExit;
     case rp::emu::StopReason::Unimplemented:
     case rp::emu::StopReason::Trap:
       std::fprintf(stderr, "roverpil emu: %s\n", result.message.c_str());

@@ -83,6 +83,8 @@ class Emulator::Impl final : public CpuEnvironment {
     const uint32_t host_csr = _mm_getcsr();
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
     FaultGuard guard(this);
+    StopSignalGuard stop_signals(options_.stop_on_signals);
+    check_at_ = 0;  // the first block boundary polls
     if (sigsetjmp(fault_jump_, 1) == 0) {
       if (trace_) {
         model_ ? run_loop<true, true>() : run_loop<false, true>();
@@ -107,6 +109,8 @@ class Emulator::Impl final : public CpuEnvironment {
     process_.system_call(cpu_);
     if (model_) model_->system_call();
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
+    // A signal that interrupted a blocking host call stops the run now, not 4096 instructions on.
+    if (StopSignalGuard::pending()) check_at_ = 0;
     if (process_.exited()) {
       cpu_.stop = true;
       reason_ = process_.fatal_signal() ? StopReason::Signalled : StopReason::Exited;
@@ -119,7 +123,12 @@ class Emulator::Impl final : public CpuEnvironment {
     stop_with(StopReason::Trap, pc, memory_.read32(pc), "trap (tw/twi condition true: SIGTRAP)");
   }
   void unimplemented(uint32_t pc, uint32_t word) override {
-    stop_with(StopReason::Unimplemented, pc, word, "unimplemented instruction");
+    if (is_750_user_instruction(word)) {
+      stop_with(StopReason::Unimplemented, pc, word, "unimplemented instruction");
+    } else {
+      stop_with(StopReason::Illegal, pc, word, "illegal instruction");
+      message_ += " (SIGILL)";
+    }
   }
 
  private:
@@ -165,6 +174,80 @@ class Emulator::Impl final : public CpuEnvironment {
     }, old_bus_{};
   };
 
+  // SIGINT/SIGTERM while running: remember the signal; the run loop stops at its next check
+  // (within 4096 instructions). A second one while the first is pending has the default action
+  // at once (the user insists, or the guest is stuck in a host call).
+  class StopSignalGuard {
+   public:
+    explicit StopSignalGuard(bool enabled) : enabled_(enabled) {
+      if (!enabled_) return;
+      pending_ = 0;
+      struct sigaction sa {};
+      sa.sa_handler = &StopSignalGuard::on_signal;
+      sa.sa_flags = 0;  // no SA_RESTART: a blocked host read returns EINTR
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGINT, &sa, &old_int_);
+      sigaction(SIGTERM, &sa, &old_term_);
+    }
+    ~StopSignalGuard() {
+      if (!enabled_) return;
+      sigaction(SIGINT, &old_int_, nullptr);
+      sigaction(SIGTERM, &old_term_, nullptr);
+    }
+    StopSignalGuard(const StopSignalGuard&) = delete;
+    StopSignalGuard& operator=(const StopSignalGuard&) = delete;
+    static int pending() { return pending_; }
+
+   private:
+    static void on_signal(int sig) {
+      if (pending_) {
+        signal(sig, SIG_DFL);
+        raise(sig);
+      }
+      pending_ = sig;
+    }
+    bool enabled_;
+    static inline volatile sig_atomic_t pending_ = 0;
+    struct sigaction old_int_ {
+    }, old_term_{};
+  };
+
+  // Checked when instructions_ reaches check_at_: every kPollInstructions, or exactly at the
+  // instruction limit. True when the run must stop.
+  static constexpr uint64_t kPollInstructions = 4096;
+  bool poll_limits() {
+    if (const int sig = StopSignalGuard::pending()) {
+      stop_signal_ = sig;
+      return stop_now(StopReason::Interrupted,
+                      std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"));
+    }
+    const uint64_t max_i = options_.max_instructions;
+    if (max_i && instructions_ >= max_i) {
+      return stop_now(StopReason::Limit,
+                      "instruction limit reached: " + std::to_string(instructions_) +
+                          " instructions (--max-instructions " + std::to_string(max_i) + ")");
+    }
+    const double max_s = options_.max_emulated_seconds;
+    const double now_s = 1e-9 * static_cast<double>(now_ns() + process_.sleep_ns());
+    if (max_s > 0 && now_s >= max_s) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "emulated time limit reached: %.9f s (--max-seconds %g) after %" PRIu64
+                    " instructions",
+                    now_s, max_s, instructions_);
+      return stop_now(StopReason::Limit, buf);
+    }
+    check_at_ = instructions_ + kPollInstructions;
+    if (max_i) check_at_ = std::min(check_at_, max_i);
+    return false;
+  }
+  bool stop_now(StopReason reason, std::string message) {
+    reason_ = reason;
+    message_ = std::move(message);
+    cpu_.stop = true;
+    return true;
+  }
+
   void report_fault() {
     const DecodedOp* op = current_op_;
     // Instructions after the faulting one in its block did not retire (nor did it).
@@ -173,6 +256,7 @@ class Emulator::Impl final : public CpuEnvironment {
       const std::vector<DecodedOp>& ops = it->second->ops;
       if (op >= ops.data() && op < ops.data() + ops.size()) {
         instructions_ -= static_cast<uint64_t>(ops.data() + ops.size() - op);
+        if (model_ && op != &ops.back()) model_->restore(checkpoint_);  // untimed block
       }
     }
     const uint32_t pc = op ? op->pc : cpu_.pc;
@@ -281,36 +365,43 @@ class Emulator::Impl final : public CpuEnvironment {
     }
   }
 
-  // The hot loop. With timing, every instruction but the last executes first (its model input
-  // captured just before), then the model times the whole block, then the last instruction runs:
-  // a system call or time-base read at the end of a block sees the exact cycle count.
+  // The hot loop. With timing, the model times each instruction just before it executes (one
+  // pass: the second pass over the block and its captured inputs cost 5 % more host
+  // instructions), with the dispatch state in locals that are handed back before the block's
+  // last instruction runs: a system call or time-base read there sees the exact cycle count. A
+  // fault before the last instruction leaves the block untimed, as when the model timed whole
+  // blocks after their semantics (report_fault restores the data-miss counts).
   template <bool kTiming, bool kTrace, bool kProfile>
   void loop() {
-    uint32_t inputs[kMaxBlockOps];
+    timing::TimingModel* const model = model_.get();
     Block* b = find_block(cpu_.pc);
     for (;;) {
       const uint64_t entered = kProfile ? cycles_now() : 0;
       const DecodedOp* ops = b->ops.data();
-      const size_t n = b->ops.size();
+      const DecodedOp& last = b->ops.back();
       cpu_.next_pc = b->end;
-      instructions_ += n;
-      for (size_t i = 0; i + 1 < n; ++i) {
-        if (kTiming) inputs[i] = timing::TimingModel::capture(ops[i], cpu_);
-        current_op_ = &ops[i];  // for the fault report: one store, no branch
-        ops[i].exec(cpu_, ops[i]);
-        if (kTrace) trace(ops[i]);
-      }
-      const DecodedOp& last = ops[n - 1];
+      instructions_ += b->ops.size();
+      timing::TimingModel::Dispatch d{};
       if (kTiming) {
-        inputs[n - 1] = timing::TimingModel::capture(last, cpu_);
-        model_->enter_block(*b);
-        model_->run_block(ops, inputs, n, cpu_);
+        model->enter_block(*b);
+        checkpoint_ = model->checkpoint();
+        d = model->dispatch_state();
+      }
+      for (const DecodedOp* op = ops; op != &last; ++op) {
+        if (kTiming) model->issue_next(d, *op, cpu_);
+        current_op_ = op;  // for the fault report: one store, no branch
+        op->exec(cpu_, *op);
+        if (kTrace) trace(*op);
+      }
+      if (kTiming) {
+        model->issue_next(d, last, cpu_);
+        model->set_dispatch_state(d);
       }
       current_op_ = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
-        model_->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
+        model->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
       }
       if (kProfile) {
         ++b->executions;
@@ -320,6 +411,7 @@ class Emulator::Impl final : public CpuEnvironment {
         if (stopped_in_block_) instructions_ -= 1;  // the faulting instruction did not retire
         return;
       }
+      if (__builtin_expect(instructions_ >= check_at_, 0) && poll_limits()) return;
       if (__builtin_expect(cpu_.code_flush, 0)) {
         flush_code();
         b = find_block(cpu_.next_pc);
@@ -362,7 +454,19 @@ class Emulator::Impl final : public CpuEnvironment {
     RunResult r;
     r.reason = reason_;
     r.message = message_;
-    r.exit_status = reason_ == StopReason::Fault ? 128 + SIGSEGV : process_.exit_status();
+    switch (reason_) {
+      case StopReason::Fault:
+        r.exit_status = 128 + SIGSEGV;
+        break;
+      case StopReason::Illegal:
+        r.exit_status = 128 + SIGILL;
+        break;
+      case StopReason::Interrupted:
+        r.exit_status = 128 + stop_signal_;
+        break;
+      default:
+        r.exit_status = process_.exit_status();
+    }
     RunStats& s = r.stats;
     s.instructions = instructions_;
     s.cycles = cycles_now();
@@ -415,6 +519,9 @@ class Emulator::Impl final : public CpuEnvironment {
   std::string message_;
   sigjmp_buf fault_jump_;
   uint32_t fault_addr_ = 0;
+  timing::TimingModel::Checkpoint checkpoint_{};  // the model at the current block's entry
+  uint64_t check_at_ = 0;  // instructions_ at which the loop next polls limits and signals
+  int stop_signal_ = 0;
   const DecodedOp* volatile current_op_ = nullptr;
 };
 

@@ -1,9 +1,10 @@
 #pragma once
 // The RAD750 timing model (docs/timing-model.md). It never changes architected state. The run
-// loop captures what each instruction's timing needs (effective address, multiplier) just before
-// the instruction executes, lets the model time the whole block (run_block) before the block's
-// last instruction runs, and reports the branch outcome after it (branch); the model answers
-// "how many core cycles so far".
+// loop lets the model time each instruction just before it executes (issue_next: the model reads
+// what it needs, effective address or multiplier, from the registers as they are then), and
+// reports the branch outcome after the block's branch ran (branch); the model answers "how many
+// core cycles so far". A system call or time-base read at the end of a block therefore sees the
+// block's cycles.
 //
 // Model: in-order dispatch of 2 instructions per cycle plus a folded branch; an instruction issues
 // when its operands are ready (register scoreboard), its unit is free and a completion-queue entry
@@ -66,19 +67,43 @@ class TimingModel {
     }
   }
 
-  // Issues ops[0..count) in order (branches excluded: see branch()); inputs[i] is capture(ops[i]).
-  // The dispatch state lives in locals for the whole block, so no call to the semantics in
-  // between forces it through memory.
-  void run_block(const DecodedOp* ops, const uint32_t* inputs, size_t count, const Cpu& c) {
-    Dispatch d{cycle_, slot_, last_complete_, completed_in_cycle_, cq_pos_};
-    for (size_t i = 0; i < count; ++i) {
-      if (!(ops[i].timing & packed::kBranch)) issue(d, ops[i], inputs[i], c);
-    }
+  // The dispatch state, held by the run loop in locals while it times a block (so the model's
+  // members are not stored and reloaded around every call to the semantics) and handed back
+  // before the block's last instruction executes.
+  struct Dispatch {
+    uint64_t cycle;  // the cycle the most recent instruction dispatched in
+    uint32_t slot;   // instructions dispatched in that cycle
+    uint64_t last_complete;
+    uint32_t completed_in_cycle;
+    int cq_pos;
+  };
+  Dispatch dispatch_state() const {
+    return {cycle_, slot_, last_complete_, completed_in_cycle_, cq_pos_};
+  }
+  void set_dispatch_state(const Dispatch& d) {
     cycle_ = d.cycle;
     slot_ = d.slot;
     last_complete_ = d.last_complete;
     completed_in_cycle_ = d.completed_in_cycle;
     cq_pos_ = d.cq_pos;
+  }
+
+  // One instruction, just before it executes (so its input is read from the registers as they
+  // are then). Branches are timed by branch().
+  __attribute__((always_inline)) void issue_next(Dispatch& d, const DecodedOp& op, const Cpu& c) {
+    if (!(op.timing & packed::kBranch)) issue(d, op, c);
+  }
+
+  // What a run that ends inside a block reports: a fault before the block's last instruction
+  // leaves the block untimed (its dispatch state was never handed back), but data misses are
+  // counted as they happen, so the run loop keeps their counts at block entry and restores them.
+  struct Checkpoint {
+    uint64_t dcache_misses, l2_misses;
+  };
+  Checkpoint checkpoint() const { return {stats_.dcache_misses, stats_.l2_misses}; }
+  void restore(const Checkpoint& k) {
+    stats_.dcache_misses = k.dcache_misses;
+    stats_.l2_misses = k.l2_misses;
   }
 
   // A branch ending the block, after its semantics ran: taken or not.
@@ -100,14 +125,6 @@ class TimingModel {
   static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
   static constexpr int kCompleteWidth = 2;
 
-  struct Dispatch {
-    uint64_t cycle;  // the cycle the most recent instruction dispatched in
-    uint32_t slot;   // instructions dispatched in that cycle
-    uint64_t last_complete;
-    uint32_t completed_in_cycle;
-    int cq_pos;
-  };
-
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
     const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
     // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
@@ -115,8 +132,9 @@ class TimingModel {
     return base + (op.w.opcd() == 31 ? c.gpr[op.w.rb()] : op.imm);
   }
 
-  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, uint32_t input,
-                                            const Cpu& c) {
+  // The instruction's input (capture) is read only by the ops that need one, inside the branch
+  // that uses it: the registers are those just before the instruction executes either way.
+  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, const Cpu& c) {
     using namespace packed;
     const uint32_t tw = op.timing;
     const uint64_t operands =
@@ -141,11 +159,11 @@ class TimingModel {
     uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
     if (tw & (kLoad | kStore | kSlow)) {
       if (tw & kLoad) {
-        latency += data_access(input, false, start);
+        latency += data_access(effective_address(op, c), false, start);
       } else if (tw & kStore) {
-        data_access(input, true, start);
+        data_access(effective_address(op, c), true, start);
       } else {
-        adjust(op, input, c, rows_[static_cast<int>(op.id)], start, latency, repeat);
+        adjust(op, capture(op, c), c, rows_[static_cast<int>(op.id)], start, latency, repeat);
       }
     }
     unit_free_[unit] = start + repeat;

@@ -76,18 +76,6 @@ void check_file_name(const YamlFile& c, const YAML::Node& at, const std::string&
            "with '.'");
 }
 
-std::string plain(double v) {
-  char buf[40];
-  if (v == std::floor(v) && std::fabs(v) < 1e16) {  // whole numbers as such: 100, not 1e+02
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return buf;
-  }
-  for (int digits = 1; digits <= 17; ++digits) {  // the shortest text that reads back as v
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
 
 std::string text(const YamlFile& c, const YAML::Node& n, const std::string& key,
                  const std::set<std::string>& allowed) {

@@ -27,7 +27,7 @@ find_library(CAPSTONE_LIBRARY capstone REQUIRED)
 add_library(fz_codec STATIC ${ROOT}/interfaces/codec/messages.cpp)
 target_include_directories(fz_codec PUBLIC ${ROOT})
 
-file(GLOB FZ_FLIGHT_SOURCES ${ROOT}/flight/core/*.cpp ${ROOT}/flight/map/*.cpp
+file(GLOB FZ_FLIGHT_SOURCES CONFIGURE_DEPENDS ${ROOT}/flight/core/*.cpp ${ROOT}/flight/map/*.cpp
   ${ROOT}/flight/terrain/*.cpp ${ROOT}/flight/paths/*.cpp ${ROOT}/flight/ranking/*.cpp
   ${ROOT}/flight/ace/*.cpp ${ROOT}/flight/planner/*.cpp ${ROOT}/flight/math/*.cpp)
 add_library(fz_flight STATIC ${FZ_FLIGHT_SOURCES} ${ROOT}/flight/app/cycle_record.cpp)
@@ -37,7 +37,7 @@ target_compile_definitions(fz_flight PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MAX_STATI
 
 # The ground minus the run loop (the only part that needs DDS): readers, DEM loader and what
 # they reach (a sequence step describes its maneuver with the motion model's geometry).
-file(GLOB FZ_GROUND_SOURCES ${ROOT}/ground/terrain/*.cpp ${ROOT}/ground/rover/*.cpp
+file(GLOB FZ_GROUND_SOURCES CONFIGURE_DEPENDS ${ROOT}/ground/terrain/*.cpp ${ROOT}/ground/rover/*.cpp
   ${ROOT}/ground/sensors/*.cpp ${ROOT}/ground/dynamics/*.cpp ${ROOT}/ground/sim/*.cpp
   ${ROOT}/ground/ops/*.cpp)
 list(REMOVE_ITEM FZ_GROUND_SOURCES ${ROOT}/ground/ops/run.cpp)
