@@ -66,8 +66,10 @@ int parse(int argc, char** argv, EmuArgs& a) {
       ->type_name("FILE");
   app.add_option("--profile-blocks", a.blocks_path, "per-basic-block profile to FILE")
       ->type_name("FILE");
-  app.add_option("--env", a.options.process.env, "an environment entry for the guest")
+  app.add_option("--env", a.options.process.env, "an environment entry for the guest (repeatable)")
       ->type_name("NAME=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
       ->take_all();
   cli.number("--pil-domain", a.pil_domain, 1, 100, "serve fds 3/4 over this DDS domain", true)
       ->default_str("off");
@@ -86,8 +88,10 @@ int parse(int argc, char** argv, EmuArgs& a) {
                  "the guest's argv[0] and /proc/self/exe")
       ->type_name("PATH");
   std::vector<std::string> files;
-  app.add_option("--file", files, "the guest opening exactly GUEST gets HOST")
+  app.add_option("--file", files, "the guest opening exactly GUEST gets HOST (repeatable)")
       ->type_name("GUEST=HOST")
+      ->expected(1)
+      ->allow_extra_args(false)
       ->take_all();
   app.prefix_command();  // PROGRAM and everything after it belong to the guest
   app.footer("PROGRAM [ARGS...] follow the options.");

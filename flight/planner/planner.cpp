@@ -89,19 +89,28 @@ bool Planner::evaluate_segment(Memo& memo, const Pose2* poses, int n, CycleStats
 // per tree node), and stops at the first infeasible pose.
 namespace {
 
-// Poses of a segment up to and including the first one inside the goal circle (all n if none):
-// the rover stops at the goal, so ACE need not judge ground beyond it — ground the cameras have
-// often not seen, which made every path through the goal look unsafe and the rover orbit it.
+// Poses of a segment up to where the rover can stop at the goal (all n if it never enters the
+// goal circle): the rover stops at the goal, so ACE need not judge ground beyond it — ground the
+// cameras have often not seen, which made every path through the goal look unsafe and the rover
+// orbit it. But the executed maneuver stops at its closest approach to the goal
+// (first_maneuver), not where it enters the circle: so the poses run on, inside the circle, to
+// the one closest to the goal (the stop lies within half a pose spacing of it, as everywhere
+// between ACE's poses). Judging only up to the circle's edge let the rover drive unchecked ground
+// inside it (two belly-clearance violations at 80 m goals, issue 9).
 int poses_to_goal(const Pose2* poses, int n, const Goal& goal, bool* reached) {
   const double r2 = goal.tolerance_m * goal.tolerance_m;
+  bool inside = false;
+  double last = 0;
   for (int i = 0; i < n; ++i) {
-    const double dx = poses[i].x - goal.x, dy = poses[i].y - goal.y;
-    if (dx * dx + dy * dy <= r2) {
+    const double dx = poses[i].x - goal.x, dy = poses[i].y - goal.y, d2 = dx * dx + dy * dy;
+    if (inside && d2 > last) {
       *reached = true;
-      return i + 1;
+      return i;  // poses 0 .. i-1: up to the closest
     }
+    inside = inside || d2 <= r2;
+    last = d2;
   }
-  *reached = false;
+  *reached = inside;
   return n;
 }
 

@@ -101,7 +101,7 @@ add_test(NAME emu.illegal_instruction_is_sigill
 add_test(NAME emu.limits_and_signals
          COMMAND ${RP_HERE}/limits_signals.sh ${RP_CLI} ${RP_GUEST_DIR}/random_ops)
 add_test(NAME emu.rejects_bad_limits
-         COMMAND ${RP_HERE}/expect_failure.sh 2 "--max-instructions needs a positive whole number, got '12x'"
+         COMMAND ${RP_HERE}/expect_failure.sh 2 "--max-instructions: '12x' is not a whole number in [1, 9007199254740992]"
                  ${RP_CLI} emu --max-instructions 12x ${RP_GUEST_DIR}/int_edge)
 
 # ---- what the process sees: auxv, PVR, time base, clocks ------------------------------------

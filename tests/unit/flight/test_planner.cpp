@@ -155,15 +155,16 @@ TEST(Planner, NearGoalIsRankedByReachingItNotByWherePathsEnd) {
 }
 
 TEST(Planner, AceStopsAtTheGoalCircle) {
-  // Flat ground mapped only to x = 3 m; the goal at 2.5 m. Every 6 m path runs off the map, but
-  // the rover stops at the goal circle (x >= 1.5 m on the straight path): ACE judges the poses up
-  // to there, so the straight path is feasible and chosen.
+  // Flat ground mapped only to x = 4.5 m; the goal at 2.5 m. Every 6 m path runs off the map, but
+  // the rover stops at the goal (the straight path's closest approach, x = 2.5 m, its front wheel
+  // box reaching x = 4.2 m): ACE judges the poses up to there, so the straight path is feasible
+  // and chosen.
   PlannerParams p;
   ParamError err;
   ASSERT_TRUE(validate(p, err)) << err.message;
   std::vector<Point3f> pts;
   for (const Point3f& q : test::cloud([](double, double) { return 0.0; }, 7.9))
-    if (q.x > -2.5f && q.x < 3.0f && std::fabs(q.y) < 2.5f) pts.push_back(q);
+    if (q.x > -2.5f && q.x < 4.5f && std::fabs(q.y) < 2.5f) pts.push_back(q);
   Planner planner(p);
   CycleInput in;
   in.points = pts.data();
