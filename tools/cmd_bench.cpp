@@ -20,7 +20,10 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: roverpil bench flight [GOOGLE_BENCHMARK_ARGS...]\n"
-    "       roverpil bench emulator [--baseline CLI] [--repeat N] [--no-qemu] [CYCLE_RECORD]\n";
+    "       roverpil bench emulator [--baseline CLI] [--repeat N] [--no-qemu] [CYCLE_RECORD]\n"
+    "  flight: the flight planner benchmarks (Google Benchmark; its own --help after 'flight')\n"
+    "  emulator: the emulator against older builds and qemu-ppc ('bench emulator --help')\n"
+    "Options:\n  -h,--help  Print this help message and exit\n";
 
 constexpr const char* kEmulatorHelp =
     "roverpil bench emulator [--baseline CLI] [--repeat N] [--no-qemu] [CYCLE_RECORD]\n"

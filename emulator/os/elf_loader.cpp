@@ -137,6 +137,8 @@ LoadedProgram load_elf(const std::string& path, GuestMemory& mem, SymbolTable* s
   p.phent = img.u16(42);
   p.phnum = img.u16(44);
   p.text_start = 0xFFFFFFFFu;
+  constexpr uint64_t kMaxImageBytes = uint64_t{256} << 20;
+  uint64_t loaded_bytes = 0;
   for (uint32_t i = 0; i < p.phnum; ++i) {
     const uint64_t ph = phoff + uint64_t{i} * p.phent;
     const uint32_t type = img.u32(ph), offset = img.u32(ph + 4), vaddr = img.u32(ph + 8),
@@ -144,6 +146,13 @@ LoadedProgram load_elf(const std::string& path, GuestMemory& mem, SymbolTable* s
     if (type == PT_INTERP) throw BadProgram(path + ": dynamically linked; link with -static");
     if (type != PT_LOAD) continue;
     if (filesz > memsz) throw BadProgram(path + ": segment file size exceeds memory size");
+    // The RAD750 computer has 256 MB of DRAM (FACTS §6): a program image beyond it cannot be the
+    // flight's, and mapping and zero-filling it would take gigabytes of host memory (a fuzz
+    // finding, tests/fuzz/findings/elf_timeout_*).
+    loaded_bytes += memsz;
+    if (uint64_t{vaddr} + memsz > (uint64_t{1} << 32) || loaded_bytes > kMaxImageBytes)
+      throw BadProgram(path + ": loadable segments of " + std::to_string(loaded_bytes) +
+                       " bytes exceed the RAD750's 256 MiB of memory (FACTS §6)");
     img.need(offset, filesz);
     mem.map(vaddr, memsz);
     mem.copy_in(vaddr, bytes.data() + offset, filesz);
