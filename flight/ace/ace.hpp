@@ -42,7 +42,7 @@ struct AceParams {
   double perception_margin_m = 0.015;  // FACTS §2 [S]
   double position_margin_m = 0.05;     // [A] wheel box growth for the pose's execution error
   // [A] The widest articulation range the wheel boxes are sized for, as rotations off the local
-  // plane: each rocker, each bogie, the body's roll. Boxes for 1/6, 2/6, ... and all of it are
+  // plane: each rocker, each bogie, the body's roll. Boxes for 1/4, 2/4, 3/4 and all of it are
   // tried in turn; bounds beyond the widest make the pose infeasible (geometry).
   double box_rocker_deg = 12.0;
   double box_bogie_deg = 24.0;
