@@ -175,7 +175,20 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
   img = colour_grid(layer.gsq().data(), n, kScale, cv::COLORMAP_INFERNO, &lo, &hi);
   out("gradient_map.png", framed_grid(p, img, lo, hi, cv::COLORMAP_INFERNO,
                                       "squared height gradient (Sobel)", "|grad z|^2", {unmapped}));
-  out("rover_kernel.png", colour_grid(kernel.data(), kw, 8, cv::COLORMAP_BONE));
+  {
+    // The kernel in metres about the rover's centre, on the heightmap's cells.
+    float klo = 0, khi = 1;
+    const cv::Mat k = colour_grid(kernel.data(), kw, 16, cv::COLORMAP_BONE, &klo, &khi);
+    const double half = (kr + 0.5) * hm.cell_m();
+    ground::ColourBar bar;
+    bar.label = "weight";
+    bar.lo = klo;
+    bar.hi = khi;
+    bar.stops = colormap_stops(cv::COLORMAP_BONE);
+    out("rover_kernel.png",
+        ground::framed(k, "rover kernel (gradient convolution)", {-half, half, "x [m]"},
+                       {-half, half, "y [m]"}, {}, &bar));
+  }
   img = colour_grid(gc.data(), n, kScale, cv::COLORMAP_INFERNO, &lo, &hi);
   out("gradient_costmap.png",
       framed_grid(p, img, lo, hi, cv::COLORMAP_INFERNO, "gradient-convolution cost layer",
