@@ -30,10 +30,10 @@ namespace {
 using rp::tools::UsageError;
 
 using rp::ground::Campaign;
+using rp::ground::CampaignClass;
 using rp::ground::in_paper_class;
 using rp::ground::Range;
 using rp::ground::terrain_weight;
-using rp::ground::TerrainClass;
 using rp::ground::Variant;
 using rp::ground::wilson95;
 
@@ -63,7 +63,7 @@ std::vector<Trial> make_trials(const Campaign& c) {
   std::vector<Trial> out;
   Draw draw{c.seed};
   std::uint64_t terrain_index = 0;
-  for (const TerrainClass& tc : c.classes)
+  for (const CampaignClass& tc : c.classes)
     for (int i = 0; i < c.trials; ++i) {
       char spec[160];
       const std::uint64_t seed = c.seed * 100003u + ++terrain_index;
@@ -253,7 +253,7 @@ int cmd_campaign(int argc, char** argv) {
     std::printf("%-10s %-16s %-10s %6s %22s %12s %14s %15s %9s\n", "class", "variant", "mean",
                 "trials", "success [95% Wilson]", "inefficiency", "overthink ACE", "overthink time",
                 "ACE mean");
-    for (const TerrainClass& tc : c.classes)
+    for (const CampaignClass& tc : c.classes)
       for (const Variant& v : c.variants) {
         const auto agg = aggregate(tally[{tc.name, v.name}]);
         j["results"][tc.name][v.name] = agg;

@@ -120,6 +120,13 @@ PlaneFrame::PlaneFrame(const TerrainPlane& plane, const Pose2& pose) {
   ox = pose.x, oy = pose.y, oz = plane.z_m;
 }
 
+PlanePoint PlaneFrame::place(double dx, double dy, float z, double z_ref) const {
+  // An unknown cell is placed on the plane (it has no height to lift it off).
+  const double dz = z == z ? double(z) - z_ref : 0.0;
+  return {dx * ex[0] + dy * ex[1] + dz * ex[2], dx * ey[0] + dy * ey[1] + dz * ey[2],
+          static_cast<float>(dx * n[0] + dy * n[1] + dz * n[2])};
+}
+
 // ---- Articulation range → wheel travel -------------------------------------------------------
 // Each axle's position in the plane frame for a rocker rotation, a bogie rotation (relative to the
 // rocker) and a body attitude off the plane, the body origin on the plane. The function is smooth
@@ -200,72 +207,53 @@ WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker, double max_b
   t.max_rocker_rad = max_rocker;
   t.max_bogie_rad = max_bogie;
   t.lateral_tilt_rad = max_roll;
+  fm::sincos(max_roll, &t.lateral_sin, &t.lateral_cos);
   return t;
 }
 
 // ---- Map queries -----------------------------------------------------------------------------
 
-void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
-                 double relief_m, BoxHeights* out) {
-  // The boxes share their centre; cells are measured from it along the plane axes.
-  const BoxShape& c = shapes[0];
-  const double px = f.ox + c.u * f.ex[0] + c.v * f.ey[0];
-  const double py = f.oy + c.u * f.ex[1] + c.v * f.ey[1];
-  const double pz = f.oz + c.u * f.ex[2] + c.v * f.ey[2];
+BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
+                       double relief_m) {
+  // The box's centre on the plane, world frame; cells are measured from it along the plane axes.
+  const double px = f.ox + shape.u * f.ex[0] + shape.v * f.ey[0];
+  const double py = f.oy + shape.u * f.ex[1] + shape.v * f.ey[1];
+  const double pz = f.oz + shape.u * f.ex[2] + shape.v * f.ey[2];
   // A cell (a level square of side h) spans 0.5h(|a_x| + |a_y|) along a plane axis a: it
-  // overlaps a box iff its span meets the box on both plane axes (the world axes are the scan).
-  // An inner box takes only cells lying wholly inside it, the others any overlapping cell.
+  // overlaps the box iff its span meets the box on both plane axes (the world axes are the scan).
+  // The inner box takes only cells lying wholly inside it, the others any overlapping cell.
   const double h = map.cell_m();
   const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
   const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
-  constexpr int kMaxBoxes = 8;
-  double hx[kMaxBoxes], hy[kMaxBoxes], ix_in[kMaxBoxes], iy_in[kMaxBoxes];
-  double all_x = 0, all_y = 0;
-  const float inf = std::numeric_limits<float>::infinity();
-  for (int k = 0; k < count; ++k) {
-    hx[k] = shapes[k].half_x + gu, hy[k] = shapes[k].half_y + gv;
-    ix_in[k] = shapes[k].inner_half_x - gu, iy_in[k] = shapes[k].inner_half_y - gv;
-    all_x = greater(all_x, shapes[k].half_x), all_y = greater(all_y, shapes[k].half_y);
-    out[k] = BoxHeights{inf, -inf, -inf, 0, 0};
-  }
+  const double hx = shape.half_x + gu, hy = shape.half_y + gv;
+  const double ix_in = shape.inner_half_x - gu, iy_in = shape.inner_half_y - gv;
   // Ground w off the plane lies w·n away, horizontally, from the plane point it is measured at.
-  const double ex =
-      std::fabs(f.ex[0]) * all_x + std::fabs(f.ey[0]) * all_y + std::fabs(f.n[0]) * relief_m;
-  const double ey =
-      std::fabs(f.ex[1]) * all_x + std::fabs(f.ey[1]) * all_y + std::fabs(f.n[1]) * relief_m;
+  const double ex = std::fabs(f.ex[0]) * shape.half_x + std::fabs(f.ey[0]) * shape.half_y +
+                    std::fabs(f.n[0]) * relief_m;
+  const double ey = std::fabs(f.ex[1]) * shape.half_x + std::fabs(f.ey[1]) * shape.half_y +
+                    std::fabs(f.n[1]) * relief_m;
   const int x0 = map.index_x(px - ex), x1 = map.index_x(px + ex);
   const int y0 = map.index_y(py - ey), y1 = map.index_y(py + ey);
+  const float inf = std::numeric_limits<float>::infinity();
+  BoxHeights b{inf, -inf, -inf, 0, 0};
   const int n = map.size();
   for (int iy = y0; iy <= y1; ++iy) {
     const double dy = map.cell_y(iy) - py;
     const bool row_inside = iy >= 0 && iy < n;
     const float* row = map.data() + (row_inside ? iy * n : 0);
     for (int ix = x0; ix <= x1; ++ix) {
-      const double dx = map.cell_x(ix) - px;
       const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
-      // An unknown cell is placed on the plane (it has no height to lift it off).
-      const double dz = z == z ? double(z) - pz : 0.0;
-      const double lu = std::fabs(dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2]);
-      const double lv = std::fabs(dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2]);
-      const float w = static_cast<float>(dx * f.n[0] + dy * f.n[1] + dz * f.n[2]);
-      for (int k = 0; k < count; ++k) {
-        if (lu > hx[k] || lv > hy[k]) continue;
-        BoxHeights& b = out[k];
-        ++b.total;
-        if (z != z) continue;
-        ++b.known;
-        b.lo = lesser(b.lo, w);
-        b.hi = greater(b.hi, w);
-        if (lu <= ix_in[k] && lv <= iy_in[k]) b.inner_hi = greater(b.inner_hi, w);
-      }
+      const PlanePoint q = f.place(map.cell_x(ix) - px, dy, z, pz);
+      const double lu = std::fabs(q.u), lv = std::fabs(q.v);
+      if (lu > hx || lv > hy) continue;
+      ++b.total;
+      if (z != z) continue;
+      ++b.known;
+      b.lo = lesser(b.lo, q.w);
+      b.hi = greater(b.hi, q.w);
+      if (lu <= ix_in && lv <= iy_in) b.inner_hi = greater(b.inner_hi, q.w);
     }
   }
-}
-
-BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
-                       double relief_m) {
-  BoxHeights b;
-  box_heights(map, f, &shape, 1, relief_m, &b);
   return b;
 }
 
@@ -296,6 +284,22 @@ Ace::Ace(const AceParams& params, const RoverGeometry& rover)
   pan_depth_m_ = rover.rocker_pivot_z_m - rover.belly_clearance_m;
   track_m_ = 2.0 * (2.0 * rover.front_rear_y_m + rover.middle_y_m) / 3.0;
 }
+
+namespace {
+
+// out = the maximum of `in` over ±k neighbours along one axis of a grid: `lines` lines of `n`
+// cells, cell i of line l at l·line_step + i·stride.
+void running_max(const float* in, float* out, int n, int stride, int lines, int line_step, int k) {
+  for (int l = 0; l < lines; ++l)
+    for (int i = 0; i < n; ++i) {
+      float m = -std::numeric_limits<float>::infinity();
+      for (int q = greater(0, i - k); q <= lesser(n - 1, i + k); ++q)
+        m = greater(m, in[l * line_step + q * stride]);
+      out[l * line_step + i * stride] = m;
+    }
+}
+
+}  // namespace
 
 // The highest ground that can lie under each patch of the pan. One pass over the cells under the
 // pan puts each cell into the patches its own span overlaps; a separable running maximum then
@@ -331,16 +335,14 @@ bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u
     const bool row_inside = iy >= 0 && iy < n;
     const float* row = map.data() + (row_inside ? iy * n : 0);
     for (int ix = x0; ix <= x1; ++ix) {
-      const double dx = map.cell_x(ix) - f.ox;
       const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
-      const double dz = z == z ? double(z) - f.oz : 0.0;
-      const double u = dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2];
-      const double v = dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2];
+      const PlanePoint q = f.place(map.cell_x(ix) - f.ox, dy, z, f.oz);
+      const double u = q.u, v = q.v;
       if (std::fabs(u - uc) > hu + gu || std::fabs(v - vc) > hv + gv) continue;
       ++total;
       if (z != z) continue;
       ++known;
-      const float w = static_cast<float>(dx * f.n[0] + dy * f.n[1] + dz * f.n[2]);
+      const float w = q.w;
       const int i0 = greater(0, static_cast<int>(std::floor((u - gu - u0) / du)));
       const int i1 = lesser(nu - 1, static_cast<int>(std::floor((u + gu - u0) / du)));
       const int j0 = greater(0, static_cast<int>(std::floor((v - gv - v0) / dv)));
@@ -349,23 +351,10 @@ bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u
         for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
     }
   }
-  const int ku = static_cast<int>(std::ceil(grow_u / du)),
-            kv = static_cast<int>(std::ceil(grow_v / dv));
+  // Spread along u, then along v (a square running maximum is separable).
   float along[kMaxPatches * kMaxPatches];
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      float m = lowest;
-      for (int q = greater(0, i - ku); q <= lesser(nu - 1, i + ku); ++q)
-        m = greater(m, raw[q + j * nu]);
-      along[i + j * nu] = m;
-    }
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      float m = lowest;
-      for (int q = greater(0, j - kv); q <= lesser(nv - 1, j + kv); ++q)
-        m = greater(m, along[i + q * nu]);
-      patch_h[i + j * nu] = m;
-    }
+  running_max(raw, along, nu, 1, nv, nu, static_cast<int>(std::ceil(grow_u / du)));
+  running_max(along, patch_h, nv, nu, nu, 1, static_cast<int>(std::ceil(grow_v / dv)));
   return known > 0 && total - known <= p_.max_unknown_fraction * total;
 }
 
@@ -451,8 +440,7 @@ AceResult Ace::evaluate(const Heightmap& map, const TerrainPlane& plane, const P
   for (int level = 0; level < kTravelLevels; ++level) {
     BoxHeights boxes[6];
     for (int k = 0; k < 6; ++k) {
-      const BoxShape shape = wheel_box(f, travel_[level], k / 3, k % 3);
-      box_heights(map, f, &shape, 1, p_.max_relief_m, &boxes[k]);
+      boxes[k] = box_heights(map, f, wheel_box(f, travel_[level], k / 3, k % 3), p_.max_relief_m);
     }
     r = AceResult{};
     if (evaluate_at(map, f, travel_[level], boxes, r)) return r;
@@ -479,8 +467,7 @@ constexpr double kInnerReach = 0.70710678118654752;
 // and the execution margin.
 BoxShape Ace::wheel_box(const PlaneFrame& f, const WheelTravel& travel, int side, int w) const {
   const double rad = g_.wheel_radius_m, half_w = 0.5 * g_.wheel_width_m;
-  double lat_s, lat_c;
-  fm::sincos(travel.lateral_tilt_rad, &lat_s, &lat_c);
+  const double lat_s = travel.lateral_sin, lat_c = travel.lateral_cos;
   const double tu = travel.along_m[w] + shift_u(f) + p_.position_margin_m;
   const double tv = travel.across_m[w] + shift_v(f) + p_.position_margin_m;
   return {wheel_x_[w],
@@ -497,8 +484,7 @@ bool Ace::evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTrav
   const double half_w = 0.5 * g_.wheel_width_m;
   const double shift_u = Ace::shift_u(f), shift_v = Ace::shift_v(f);
   const double margin = p_.position_margin_m;
-  double lat_s, lat_c;
-  fm::sincos(travel.lateral_tilt_rad, &lat_s, &lat_c);
+  const double lat_s = travel.lateral_sin, lat_c = travel.lateral_cos;
   // A wheel rolled by φ off the plane: its axle stands at most max(r, r·cosφ + w/2·sinφ) above a
   // contact point; ground every footprint covers lifts it by at least
   // rad·cos 45°·cosφ − w/2·sinφ.

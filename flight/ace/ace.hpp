@@ -133,6 +133,12 @@ class SideKinematics {
   double rocker_len_, rocker_sin0_, rocker_cos0_, bp_dx_, bp_dz_;
 };
 
+// A map cell in the plane frame: along the heading, to the left, off the plane.
+struct PlanePoint {
+  double u, v;
+  float w;
+};
+
 // The rover resting rigidly on the local plane at a pose: u along the heading, v to the left, w
 // along the plane normal, origin on the plane under the body origin.
 struct PlaneFrame {
@@ -140,6 +146,8 @@ struct PlaneFrame {
   double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, n[3] = {0, 0, 1};
   PlaneFrame(const TerrainPlane& plane, const Pose2& pose);
   PlaneFrame() = default;
+  // A cell at (dx, dy) from a reference point of the plane (height z_ref) with height z.
+  PlanePoint place(double dx, double dy, float z, double z_ref) const;
 };
 
 // Terrain heights (along the plane normal) inside a box of the plane frame and inside a
@@ -164,6 +172,7 @@ struct WheelTravel {
   double along_m[3], across_m[3];
   double max_rocker_rad, max_bogie_rad;  // the range it was computed for
   double lateral_tilt_rad;  // the widest roll of a wheel off the plane (widens its footprint)
+  double lateral_sin, lateral_cos;  // of lateral_tilt_rad
 };
 WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker_rad, double max_bogie_rad,
                          double max_roll_rad);
@@ -200,8 +209,5 @@ class Ace {
 
 BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
                        double relief_m);
-// Several boxes with one centre (shapes[0].u, .v) from one scan: out[k] for shapes[k]; count <= 8.
-void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
-                 double relief_m, BoxHeights* out);
 
 }  // namespace rp::flight

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "ground/ops/strict_yaml.hpp"
+#include "ground/terrain/terrain.hpp"
 
 namespace rp::ground {
 
@@ -38,9 +39,9 @@ std::vector<T> named(const YamlFile& f, const YAML::Node& n, const std::string& 
   return out;
 }
 
-TerrainClass terrain_class(const YamlFile& f, const std::string& name, const std::string& at,
-                           const YAML::Node& n) {
-  TerrainClass c;
+CampaignClass terrain_class(const YamlFile& f, const std::string& name, const std::string& at,
+                            const YAML::Node& n) {
+  CampaignClass c;
   c.name = name;
   walk(f, n, at,
        {{"cfa", [&](const YAML::Node& v) { c.cfa = range(f, v, at + ".cfa", 0, 0.3); }},
@@ -121,8 +122,8 @@ Campaign load_campaign(const std::string& file) {
          }},
         {"terrain_classes",
          [&](const YAML::Node& v) {
-           c.classes = named<TerrainClass>(f, v, "terrain_classes",
-                                           [&](auto&&... a) { return terrain_class(f, a...); });
+           c.classes = named<CampaignClass>(f, v, "terrain_classes",
+                                            [&](auto&&... a) { return terrain_class(f, a...); });
          }},
         {"variants",
          [&](const YAML::Node& v) {
@@ -134,13 +135,13 @@ Campaign load_campaign(const std::string& file) {
   return c;
 }
 
-bool in_paper_class(const TerrainClass& tc, double cfa, double slope) {
+bool in_paper_class(const CampaignClass& tc, double cfa, double slope) {
   if (tc.paper_class.empty()) return true;
-  const bool benign = cfa <= 0.07 && slope <= 15.0;  // FACTS §1
+  const bool benign = classify_terrain(cfa, slope) == TerrainClass::kBenign;
   return tc.paper_class == "benign" ? benign : !benign;
 }
 
-double terrain_weight(const TerrainClass& tc, double cfa, double slope) {
+double terrain_weight(const CampaignClass& tc, double cfa, double slope) {
   return std::exp(-std::max(0.0, cfa - 0.07) / tc.cfa_scale) *
          std::exp(-std::max(0.0, slope - 15.0) / tc.slope_scale_deg);
 }

@@ -18,7 +18,7 @@ struct Range {
 // benign limits less likely, as the paper weights its classes (its weights are unpublished [A]):
 //   w = exp(-max(0, cfa - 0.07) / cfa_scale) * exp(-max(0, slope - 15) / slope_scale_deg)
 // (docs/validation.md, "Terrain weights").
-struct TerrainClass {
+struct CampaignClass {
   std::string name;
   Range cfa, slope_deg;
   std::string paper_class;  // "", "benign" or "complex"
@@ -36,16 +36,16 @@ struct Campaign {
   int trials = 10;
   double goal_m = 30, time_limit_s = 3600;
   std::uint64_t seed = 1;
-  std::vector<TerrainClass> classes;
+  std::vector<CampaignClass> classes;
   std::vector<Variant> variants;
 };
 
 Campaign load_campaign(const std::string& file);
 
 // Whether (cfa, slope) belongs to the class's paper class (always, when it names none).
-bool in_paper_class(const TerrainClass& tc, double cfa, double slope_deg);
+bool in_paper_class(const CampaignClass& tc, double cfa, double slope_deg);
 // The trial weight of a terrain drawn for the class (the formula above).
-double terrain_weight(const TerrainClass& tc, double cfa, double slope_deg);
+double terrain_weight(const CampaignClass& tc, double cfa, double slope_deg);
 // The Wilson score interval at 95 % for a share p of n trials: it stays inside [0, 1] and does
 // not collapse to ± 0 at p = 0 or 1. For weighted trials pass Kish's effective sample size,
 // (sum w)^2 / sum w^2. n <= 0 gives [0, 1].

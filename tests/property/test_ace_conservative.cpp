@@ -28,6 +28,7 @@
 #include "ground/rover/settle.hpp"
 #include "ground/sensors/stereo.hpp"
 #include "ground/terrain/terrain.hpp"
+#include "tests/unit/flight/map_fixture.hpp"
 
 namespace {
 
@@ -62,12 +63,6 @@ rp::flight::Heightmap max_resampled(const rp::ground::HeightGrid& truth, double 
   return map;
 }
 
-rp::flight::Costmap costmap_of(const rp::flight::Heightmap& map, double cx, double cy) {
-  rp::flight::Costmap costmap{rp::flight::TerrainParams{}};
-  costmap.recentre(cx, cy);
-  costmap.update(map, nullptr, rp::flight::KeepOutZones{});
-  return costmap;
-}
 
 struct Tally {
   int poses = 0, ace_safe = 0, truth_unsafe = 0, false_negative = 0, false_positive = 0,
@@ -214,7 +209,7 @@ Tally audit(const AuditSet& set, std::uint64_t seed) {
   for (const std::string& spec : set.terrains) {
     const auto truth = rp::ground::make_terrain(spec, extent);
     const auto map = max_resampled(truth, 0.0, 0.0);
-    const auto costmap = costmap_of(map, 0.0, 0.0);
+    const auto costmap = rp::flight::test::costmap_of(map, 0.0, 0.0);
     for (int i = 0; i < set.poses_per_terrain; ++i) {
       const double x = uniform(-5, 5), y = uniform(-5, 5), h = uniform(-3.14159, 3.14159);
       const rp::flight::TerrainPlane plane = costmap.plane_at(x, y);
@@ -331,9 +326,9 @@ TEST(AceConservative, StereoMapFalseNegativesComeFromPerception) {
     std::vector<rp::flight::Point3f> pts;
     for (const auto& p : frame.points) pts.push_back({p.x, p.y, p.z});
     stereo.fold(pts.data(), static_cast<int>(pts.size()), rp::flight::Pose2{});
-    const auto stereo_costmap = costmap_of(stereo, 4.0, 0.0);
+    const auto stereo_costmap = rp::flight::test::costmap_of(stereo, 4.0, 0.0);
     const auto exact = max_resampled(truth, 4.0, 0.0);
-    const auto exact_costmap = costmap_of(exact, 4.0, 0.0);
+    const auto exact_costmap = rp::flight::test::costmap_of(exact, 4.0, 0.0);
     for (int i = 0; i < kPosesPerTerrain; ++i) {
       // Poses inside the imaged wedge, 3-8 m ahead.
       const double x = uniform(3.0, 8.0), y = uniform(-0.5, 0.5) * x,

@@ -9,7 +9,7 @@
 namespace rg = rp::ground;
 
 TEST(Campaign, PaperClassesSplitAtCfa7PercentAndSlope15Deg) {
-  rg::TerrainClass complex, benign, any;
+  rg::CampaignClass complex, benign, any;
   complex.paper_class = "complex";
   benign.paper_class = "benign";
   EXPECT_TRUE(rg::in_paper_class(complex, 0.08, 0.0));   // CFA above 7 %
@@ -21,7 +21,7 @@ TEST(Campaign, PaperClassesSplitAtCfa7PercentAndSlope15Deg) {
 }
 
 TEST(Campaign, WeightsFallOffBeyondTheBenignLimits) {
-  rg::TerrainClass c;  // cfa_scale 0.05, slope_scale_deg 5
+  rg::CampaignClass c;  // cfa_scale 0.05, slope_scale_deg 5
   EXPECT_DOUBLE_EQ(rg::terrain_weight(c, 0.05, 10.0), 1.0);
   EXPECT_NEAR(rg::terrain_weight(c, 0.12, 10.0), std::exp(-1.0), 1e-12);
   EXPECT_NEAR(rg::terrain_weight(c, 0.05, 25.0), std::exp(-2.0), 1e-12);
