@@ -62,20 +62,21 @@ CLI::Option* Cli::number(const std::string& flag, double& into, double lo, doubl
 }
 
 CLI::Option* Cli::pair(const std::string& flag, double& x, double& y, double lo, double hi,
-                       const std::string& help) {
-  auto parse_pair = [&x, &y, lo, hi, flag](const CLI::results_t& r) {
+                       const std::string& help, char sep) {
+  const std::string shape = std::string("X") + sep + "Y";
+  auto parse_pair = [&x, &y, lo, hi, flag, sep, shape](const CLI::results_t& r) {
     const std::string& s = r.at(0);
-    const auto comma = s.find(',');
-    if (comma == std::string::npos || !parse_finite(s.substr(0, comma), x) ||
-        !parse_finite(s.substr(comma + 1), y))
-      throw CLI::ValidationError(flag, "'" + s + "' is not X,Y (two finite numbers)");
+    const auto at = s.find(sep);
+    if (at == std::string::npos || !parse_finite(s.substr(0, at), x) ||
+        !parse_finite(s.substr(at + 1), y))
+      throw CLI::ValidationError(flag, "'" + s + "' is not " + shape + " (two finite numbers)");
     if (x < lo || x > hi || y < lo || y > hi)
       throw CLI::ValidationError(flag, s + ": X and Y must each lie in " + range_text(lo, hi));
     return true;
   };
   return app_
       .add_option(flag, CLI::callback_t(parse_pair), help + " (each in " + range_text(lo, hi) + ")")
-      ->type_name("X,Y")
+      ->type_name(shape)
       ->expected(1);
 }
 

@@ -22,9 +22,9 @@ class Cli {
   // the message, and the range in plain numbers: "--seed: 2.5 is not a whole number in [0, 1e15]".
   CLI::Option* number(const std::string& flag, double& into, double lo, double hi,
                       const std::string& help, bool whole = false);
-  // "X,Y" with both parts finite and in [lo, hi].
+  // "X,Y" (or "XxY" with sep 'x') with both parts finite and in [lo, hi].
   CLI::Option* pair(const std::string& flag, double& x, double& y, double lo, double hi,
-                    const std::string& help);
+                    const std::string& help, char sep = ',');
   // One of a fixed set of words.
   CLI::Option* choice(const std::string& flag, std::string& into,
                       const std::vector<std::string>& allowed, const std::string& help);

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +12,7 @@
 #include "ground/terrain/cfa.hpp"
 #include "ground/terrain/terrain.hpp"
 #include "ground/terrain/terrain_io.hpp"
+#include "tools/cli.hpp"
 #include "tools/command.hpp"
 
 namespace {
@@ -22,14 +22,6 @@ namespace rg = rp::ground;
 using nlohmann::json;
 using rp::tools::UsageError;
 
-constexpr const char* kUsage =
-    "usage: roverpil terrain (--cfa K --slope DEG --seed N [--aspect DEG] [--rough M] | --spec "
-    "SPEC)\n"
-    "                        [--size WxH] [--origin X,Y] [--res R] --out DIR\n"
-    "  writes DIR/heights.tif (float32 metres), DIR/terrain.json (axes, origin, resolution),\n"
-    "  DIR/hillshade.png and DIR/stats.json; see docs/terrain.md\n"
-    "  -h,--help  print this help and exit\n";
-
 // Diameters at which stats.json compares the measured CFA with F_k(D) [m].
 const double kStatDiameters[] = {0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0};
 
@@ -38,87 +30,59 @@ struct Options {
   std::string cfa, slope, seed, aspect, rough;
   std::string out;
   rg::TerrainExtent extent;
-  bool sized = false, placed = false;
 };
 
-double parse_double(const std::string& flag, const std::string& v) {
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used == v.size()) return d;
-  } catch (const std::exception&) {
+// The random-terrain flags are passed through as text into the SPEC, whose parser owns their
+// ranges (docs/terrain.md), so that `--cfa K` and `random:cfa=K` accept exactly the same values.
+std::string spec_from_flags(const Options& o) {
+  if (o.cfa.empty() || o.slope.empty() || o.seed.empty())
+    throw UsageError{"need --cfa, --slope and --seed (or --spec SPEC)"};
+  std::string spec = "random:cfa=" + o.cfa + ",slope=" + o.slope + ",seed=" + o.seed;
+  if (!o.aspect.empty()) spec += ",aspect=" + o.aspect;
+  if (!o.rough.empty()) spec += ",rough=" + o.rough;
+  return spec;
+}
+
+// --size centres the extent on the origin; --origin then moves its lower-left corner, whatever
+// order the two were given in.
+void place_extent(rg::TerrainExtent& e, const double size[2], const double origin[2], bool sized,
+                  bool placed) {
+  if (sized) {
+    e.x_min_m = -0.5 * size[0], e.x_max_m = 0.5 * size[0];
+    e.y_min_m = -0.5 * size[1], e.y_max_m = 0.5 * size[1];
   }
-  throw UsageError{flag + " '" + v + "' is not a number"};
-}
-
-// "AxB" (sep 'x') or "A,B" (sep ',') into two numbers.
-std::pair<double, double> parse_pair(const std::string& flag, const std::string& v, char sep) {
-  const auto p = v.find(sep);
-  if (p == std::string::npos) throw UsageError{flag + " '" + v + "' must look like A" + sep + "B"};
-  return {parse_double(flag, v.substr(0, p)), parse_double(flag, v.substr(p + 1))};
-}
-
-void apply_flag(Options& o, const std::string& flag, const std::string& v) {
-  if (flag == "--spec") {
-    o.spec = v;
-  } else if (flag == "--cfa") {
-    o.cfa = v;
-  } else if (flag == "--slope") {
-    o.slope = v;
-  } else if (flag == "--seed") {
-    o.seed = v;
-  } else if (flag == "--aspect") {
-    o.aspect = v;
-  } else if (flag == "--rough") {
-    o.rough = v;
-  } else if (flag == "--out") {
-    o.out = v;
-  } else if (flag == "--res") {
-    o.extent.res_m = parse_double(flag, v);
-  } else if (flag == "--size") {
-    const auto [w, h] = parse_pair(flag, v, 'x');
-    if (!(w > 0) || !(h > 0)) throw UsageError{"--size '" + v + "' must be positive"};
-    o.extent.x_min_m = -0.5 * w, o.extent.x_max_m = 0.5 * w;
-    o.extent.y_min_m = -0.5 * h, o.extent.y_max_m = 0.5 * h;
-    o.sized = true;
-  } else if (flag == "--origin") {
-    const auto [x, y] = parse_pair(flag, v, ',');
-    o.extent.x_max_m += x - o.extent.x_min_m, o.extent.x_min_m = x;
-    o.extent.y_max_m += y - o.extent.y_min_m, o.extent.y_min_m = y;
-    o.placed = true;
-  } else {
-    throw UsageError{"unknown option '" + flag + "'"};
+  if (placed) {
+    e.x_max_m += origin[0] - e.x_min_m, e.x_min_m = origin[0];
+    e.y_max_m += origin[1] - e.y_min_m, e.y_min_m = origin[1];
   }
 }
 
-Options parse_args(int argc, char** argv) {
-  Options o;
-  std::vector<std::pair<std::string, std::string>> flags;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag.rfind("--", 0) != 0) throw UsageError{"unexpected argument '" + flag + "'"};
-    if (i + 1 >= argc) throw UsageError{flag + " needs a value"};
-    flags.emplace_back(flag, argv[++i]);
-  }
-  // --size before --origin, whatever the order given, so that --origin moves the sized extent.
-  for (const auto& [f, v] : flags)
-    if (f != "--origin") apply_flag(o, f, v);
-  for (const auto& [f, v] : flags)
-    if (f == "--origin") apply_flag(o, f, v);
-  const bool random_flags = !o.cfa.empty() || !o.slope.empty() || !o.seed.empty();
-  if (!o.spec.empty() && (random_flags || !o.aspect.empty() || !o.rough.empty())) {
-    throw UsageError{"give either --spec or --cfa/--slope/--seed, not both"};
-  }
-  if (o.spec.empty()) {
-    if (o.cfa.empty() || o.slope.empty() || o.seed.empty()) {
-      throw UsageError{"need --cfa, --slope and --seed (or --spec SPEC)"};
-    }
-    o.spec = "random:cfa=" + o.cfa + ",slope=" + o.slope + ",seed=" + o.seed;
-    if (!o.aspect.empty()) o.spec += ",aspect=" + o.aspect;
-    if (!o.rough.empty()) o.spec += ",rough=" + o.rough;
-  }
-  if (o.out.empty()) throw UsageError{"need --out DIR"};
-  return o;
+// Returns -1 and fills `o` to go on, else the exit code (0 after --help, 2 on a mistake).
+int parse_args(int argc, char** argv, Options& o) {
+  rp::tools::Cli cli("terrain",
+                     "Generate a terrain (or load a DEM) and write OUT/heights.tif (float32 "
+                     "metres), OUT/terrain.json (axes, origin, resolution), OUT/hillshade.png and "
+                     "OUT/stats.json (measured CFA against the model, slope, heights). Either "
+                     "--spec SPEC, or --cfa/--slope/--seed for random:cfa=K,slope=DEG,seed=N "
+                     "(docs/terrain.md).");
+  auto& app = cli.app();
+  auto* spec = app.add_option("--spec", o.spec, "terrain SPEC")->type_name("SPEC");
+  auto* cfa = app.add_option("--cfa", o.cfa, "cumulative fractional area k")->type_name("K");
+  auto* slope = app.add_option("--slope", o.slope, "mean slope [deg]")->type_name("DEG");
+  auto* seed = app.add_option("--seed", o.seed, "terrain seed")->type_name("N");
+  auto* aspect = app.add_option("--aspect", o.aspect, "downhill direction [deg]")->type_name("DEG");
+  auto* rough = app.add_option("--rough", o.rough, "roughness amplitude [m]")->type_name("M");
+  for (auto* f : {cfa, slope, seed, aspect, rough}) f->excludes(spec);
+  double size[2] = {0, 0}, origin[2] = {0, 0};
+  auto* sized =
+      cli.pair("--size", size[0], size[1], 0.1, 1e4, "extent W x H [m]", 'x')->type_name("WxH");
+  auto* placed = cli.pair("--origin", origin[0], origin[1], -1e5, 1e5, "lower-left corner [m]");
+  cli.number("--res", o.extent.res_m, 0.005, 1.0, "truth resolution [m]");
+  app.add_option("--out", o.out, "output folder")->type_name("DIR")->required();
+  if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
+  place_extent(o.extent, size, origin, sized->count() > 0, placed->count() > 0);
+  if (o.spec.empty()) o.spec = spec_from_flags(o);
+  return -1;
 }
 
 json cfa_table(const rg::RandomTerrainParams& p, const std::vector<rg::Rock>& rocks, double area) {
@@ -219,14 +183,13 @@ int run(const Options& o) {
 }  // namespace
 
 static int cmd_terrain(int argc, char** argv) {
-  if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
-    std::fputs(kUsage, stdout);
-    return rp::tools::kOk;
-  }
+  Options o;
   try {
-    return run(parse_args(argc, argv));
+    if (const int rc = parse_args(argc, argv, o); rc >= 0) return rc;
+    return run(o);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "roverpil terrain: %s\n%s", e.what.c_str(), kUsage);
+    std::fprintf(stderr, "roverpil terrain: %s\n(roverpil terrain --help lists the options)\n",
+                 e.what.c_str());
   } catch (const rg::TerrainSpecError& e) {
     std::fprintf(stderr, "roverpil terrain: %s\n", e.what());
   } catch (const rg::TerrainIoError& e) {  // a DEM that cannot be loaded: the user's input

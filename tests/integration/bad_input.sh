@@ -110,6 +110,16 @@ expect 2 "^roverpil suite: --junit /nonexistent/dir/j.xml: cannot be written" "$
 expect 2 "^roverpil suite: --junit .: is a directory" "$cli" suite "$src/scenarios/suites/regression.yaml" --junit . --out "$work/so"
 [ -e "$work/so" ] && fail "a refused suite started runs"
 
+# terrain options: declared ones (CLI11), each mistake named with its range.
+expect 2 "^roverpil terrain: --spec excludes --cfa" "$cli" terrain --spec flat --cfa 0.1 --out "$work/t"
+expect 2 "^roverpil terrain: --size: '2y3' is not XxY" "$cli" terrain --spec flat --size 2y3 --out "$work/t"
+expect 2 "^roverpil terrain: --size: 0x0: X and Y must each lie in \\[0.1, 10000\\]" "$cli" terrain --spec flat --size 0x0 --out "$work/t"
+expect 2 "^roverpil terrain: --res: 'nan' is not a number in \\[0.005, 1\\]" "$cli" terrain --spec flat --res nan --out "$work/t"
+expect 2 "^roverpil terrain: --out is required" "$cli" terrain --spec flat
+expect 2 "^roverpil terrain: need --cfa, --slope and --seed" "$cli" terrain --cfa 0.1 --out "$work/t"
+expect 2 "random:cfa=0.9,slope=5,seed=1" "$cli" terrain --cfa 0.9 --slope 5 --seed 1 --out "$work/t"
+[ -e "$work/t" ] && fail "a refused terrain command wrote its folder"
+
 # --help everywhere: exit 0, options listed.
 for c in run suite campaign flight plan emu drive terrain demo watch bench; do
   checks=$((checks + 1))
