@@ -120,13 +120,6 @@ PlaneFrame::PlaneFrame(const TerrainPlane& plane, const Pose2& pose) {
   ox = pose.x, oy = pose.y, oz = plane.z_m;
 }
 
-PlanePoint PlaneFrame::place(double dx, double dy, float z, double z_ref) const {
-  // An unknown cell is placed on the plane (it has no height to lift it off).
-  const double dz = z == z ? double(z) - z_ref : 0.0;
-  return {dx * ex[0] + dy * ex[1] + dz * ex[2], dx * ey[0] + dy * ey[1] + dz * ey[2],
-          static_cast<float>(dx * n[0] + dy * n[1] + dz * n[2])};
-}
-
 // ---- Articulation range → wheel travel -------------------------------------------------------
 // Each axle's position in the plane frame for a rocker rotation, a bogie rotation (relative to the
 // rocker) and a body attitude off the plane, the body origin on the plane. The function is smooth
@@ -213,48 +206,96 @@ WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker, double max_b
 
 // ---- Map queries -----------------------------------------------------------------------------
 
-BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
-                       double relief_m) {
+namespace {
+
+// Visits every cell of map columns [x0, x1] × rows [y0, y1] with its height z (NaN: unknown or
+// off the map) and its place in the plane frame relative to a plane point (px, py, pz): the same
+// products, summed in the same order, as PlaneFrame::place, so the same bits, but each column's
+// x terms and each row's y terms are computed once per scan instead of once per cell (the scans
+// are most of ACE's cost, docs/performance.md).
+template <class Visit>
+void scan_plane(const Heightmap& map, const PlaneFrame& f, double px, double py, double pz, int x0,
+                int x1, int y0, int y1, Visit&& visit) {
+  constexpr int kChunk = 64;  // columns per pass: the column terms live on the stack
+  double cu[kChunk], cv[kChunk], cw[kChunk];
+  const int n = map.size();
+  for (int c0 = x0; c0 <= x1; c0 += kChunk) {
+    const int c1 = lesser(x1, c0 + kChunk - 1);
+    for (int ix = c0; ix <= c1; ++ix) {
+      const double dx = map.cell_x(ix) - px;
+      cu[ix - c0] = dx * f.ex[0], cv[ix - c0] = dx * f.ey[0], cw[ix - c0] = dx * f.n[0];
+    }
+    for (int iy = y0; iy <= y1; ++iy) {
+      const double dy = map.cell_y(iy) - py;
+      const double ru = dy * f.ex[1], rv = dy * f.ey[1], rw = dy * f.n[1];
+      const bool row_inside = iy >= 0 && iy < n;
+      const float* row = map.data() + (row_inside ? iy * n : 0);
+      for (int ix = c0; ix <= c1; ++ix) {
+        const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
+        const double dz = z == z ? double(z) - pz : 0.0;  // unknown: placed on the plane
+        const int k = ix - c0;
+        visit(z, cu[k] + ru + dz * f.ex[2], cv[k] + rv + dz * f.ey[2],
+              static_cast<float>(cw[k] + rw + dz * f.n[2]));
+      }
+    }
+  }
+}
+
+// floor(x) as an int, for |x| < 2^31, without a libm call in the belly's inner loop.
+int floor_int(double x) {
+  const int t = static_cast<int>(x);
+  return t - (x < t ? 1 : 0);
+}
+
+// i clamped to [0, n − 1].
+int clamped(int i, int n) {
+  return greater(0, lesser(n - 1, i));
+}
+
+}  // namespace
+
+void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
+                 double relief_m, BoxHeights* out) {
+  const BoxShape& outer = shapes[count - 1];  // the boxes share their centre
   // The box's centre on the plane, world frame; cells are measured from it along the plane axes.
-  const double px = f.ox + shape.u * f.ex[0] + shape.v * f.ey[0];
-  const double py = f.oy + shape.u * f.ex[1] + shape.v * f.ey[1];
-  const double pz = f.oz + shape.u * f.ex[2] + shape.v * f.ey[2];
+  const double px = f.ox + outer.u * f.ex[0] + outer.v * f.ey[0];
+  const double py = f.oy + outer.u * f.ex[1] + outer.v * f.ey[1];
+  const double pz = f.oz + outer.u * f.ex[2] + outer.v * f.ey[2];
   // A cell (a level square of side h) spans 0.5h(|a_x| + |a_y|) along a plane axis a: it
-  // overlaps the box iff its span meets the box on both plane axes (the world axes are the scan).
-  // The inner box takes only cells lying wholly inside it, the others any overlapping cell.
+  // overlaps a box iff its span meets the box on both plane axes (the world axes are the scan).
+  // An inner box takes only cells lying wholly inside it, the others any overlapping cell.
   const double h = map.cell_m();
   const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
   const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
-  const double hx = shape.half_x + gu, hy = shape.half_y + gv;
-  const double ix_in = shape.inner_half_x - gu, iy_in = shape.inner_half_y - gv;
-  // Ground w off the plane lies w·n away, horizontally, from the plane point it is measured at.
-  const double ex = std::fabs(f.ex[0]) * shape.half_x + std::fabs(f.ey[0]) * shape.half_y +
-                    std::fabs(f.n[0]) * relief_m;
-  const double ey = std::fabs(f.ex[1]) * shape.half_x + std::fabs(f.ey[1]) * shape.half_y +
-                    std::fabs(f.n[1]) * relief_m;
-  const int x0 = map.index_x(px - ex), x1 = map.index_x(px + ex);
-  const int y0 = map.index_y(py - ey), y1 = map.index_y(py + ey);
+  double hx[2], hy[2], ix_in[2], iy_in[2];
   const float inf = std::numeric_limits<float>::infinity();
-  BoxHeights b{inf, -inf, -inf, 0, 0};
-  const int n = map.size();
-  for (int iy = y0; iy <= y1; ++iy) {
-    const double dy = map.cell_y(iy) - py;
-    const bool row_inside = iy >= 0 && iy < n;
-    const float* row = map.data() + (row_inside ? iy * n : 0);
-    for (int ix = x0; ix <= x1; ++ix) {
-      const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
-      const PlanePoint q = f.place(map.cell_x(ix) - px, dy, z, pz);
-      const double lu = std::fabs(q.u), lv = std::fabs(q.v);
-      if (lu > hx || lv > hy) continue;
-      ++b.total;
-      if (z != z) continue;
-      ++b.known;
-      b.lo = lesser(b.lo, q.w);
-      b.hi = greater(b.hi, q.w);
-      if (lu <= ix_in && lv <= iy_in) b.inner_hi = greater(b.inner_hi, q.w);
-    }
+  for (int k = 0; k < count; ++k) {
+    hx[k] = shapes[k].half_x + gu, hy[k] = shapes[k].half_y + gv;
+    ix_in[k] = shapes[k].inner_half_x - gu, iy_in[k] = shapes[k].inner_half_y - gv;
+    out[k] = BoxHeights{inf, -inf, -inf, 0, 0};
   }
-  return b;
+  // Ground w off the plane lies w·n away, horizontally, from the plane point it is measured at.
+  const double ex = std::fabs(f.ex[0]) * outer.half_x + std::fabs(f.ey[0]) * outer.half_y +
+                    std::fabs(f.n[0]) * relief_m;
+  const double ey = std::fabs(f.ex[1]) * outer.half_x + std::fabs(f.ey[1]) * outer.half_y +
+                    std::fabs(f.n[1]) * relief_m;
+  auto add = [](BoxHeights& b, float z, float w, bool inner) {
+    ++b.total;
+    if (z != z) return;
+    ++b.known;
+    b.lo = lesser(b.lo, w);
+    b.hi = greater(b.hi, w);
+    if (inner) b.inner_hi = greater(b.inner_hi, w);
+  };
+  const int last = count - 1;
+  scan_plane(map, f, px, py, pz, map.index_x(px - ex), map.index_x(px + ex), map.index_y(py - ey),
+             map.index_y(py + ey), [&](float z, double u, double v, float w) {
+               const double lu = std::fabs(u), lv = std::fabs(v);
+               if (lu > hx[last] || lv > hy[last]) return;
+               add(out[last], z, w, lu <= ix_in[last] && lv <= iy_in[last]);
+               if (last == 1 && lu <= hx[0] && lv <= hy[0])
+                 add(out[0], z, w, lu <= ix_in[0] && lv <= iy_in[0]);
+             });
 }
 
 // ---- ACE -------------------------------------------------------------------------------------
@@ -326,31 +367,23 @@ bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u
       std::fabs(f.ex[0]) * hu + std::fabs(f.ey[0]) * hv + std::fabs(f.n[0]) * p_.max_relief_m;
   const double ey =
       std::fabs(f.ex[1]) * hu + std::fabs(f.ey[1]) * hv + std::fabs(f.n[1]) * p_.max_relief_m;
-  const int x0 = map.index_x(cx - ex), x1 = map.index_x(cx + ex);
-  const int y0 = map.index_y(cy - ey), y1 = map.index_y(cy + ey);
-  const int n = map.size();
   int total = 0, known = 0;
-  for (int iy = y0; iy <= y1; ++iy) {
-    const double dy = map.cell_y(iy) - f.oy;
-    const bool row_inside = iy >= 0 && iy < n;
-    const float* row = map.data() + (row_inside ? iy * n : 0);
-    for (int ix = x0; ix <= x1; ++ix) {
-      const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
-      const PlanePoint q = f.place(map.cell_x(ix) - f.ox, dy, z, f.oz);
-      const double u = q.u, v = q.v;
-      if (std::fabs(u - uc) > hu + gu || std::fabs(v - vc) > hv + gv) continue;
-      ++total;
-      if (z != z) continue;
-      ++known;
-      const float w = q.w;
-      const int i0 = greater(0, static_cast<int>(std::floor((u - gu - u0) / du)));
-      const int i1 = lesser(nu - 1, static_cast<int>(std::floor((u + gu - u0) / du)));
-      const int j0 = greater(0, static_cast<int>(std::floor((v - gv - v0) / dv)));
-      const int j1 = lesser(nv - 1, static_cast<int>(std::floor((v + gv - v0) / dv)));
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
-    }
-  }
+  scan_plane(map, f, f.ox, f.oy, f.oz, map.index_x(cx - ex), map.index_x(cx + ex),
+             map.index_y(cy - ey), map.index_y(cy + ey), [&](float z, double u, double v, float w) {
+               if (std::fabs(u - uc) > hu + gu || std::fabs(v - vc) > hv + gv) return;
+               ++total;
+               if (z != z) return;
+               ++known;
+               // The patches the cell's span overlaps. Ground beyond the pan's nominal edge (up
+               // to the growth) goes to the edge patch, from which the running maximum spreads it
+               // as far as the pan can move.
+               const int i0 = clamped(floor_int((u - gu - u0) / du), nu);
+               const int i1 = clamped(floor_int((u + gu - u0) / du), nu);
+               const int j0 = clamped(floor_int((v - gv - v0) / dv), nv);
+               const int j1 = clamped(floor_int((v + gv - v0) / dv), nv);
+               for (int j = j0; j <= j1; ++j)
+                 for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
+             });
   // Spread along u, then along v (a square running maximum is separable).
   float along[kMaxPatches * kMaxPatches];
   running_max(raw, along, nu, 1, nv, nu, static_cast<int>(std::ceil(grow_u / du)));
@@ -402,16 +435,43 @@ Combination combine(const SideState& L, const SideState& R, double track, double
 // The tilt term of a combination lies within [lin_min, lin_max] over the pan, so a patch h lower
 // than the highest can only win by the tilt term's spread: patches are visited highest first and a
 // combination stops at the first patch that cannot beat what it has found (exact, no bound lost).
+// The patches highest first (ties by index, so both targets visit the same order), ordered only
+// as far as the searches below reach: a heap yields one more at a time. Most searches stop after
+// a few patches, and a full sort's mispredicted comparisons cost more than all of ACE's scans.
+class HighestFirst {
+ public:
+  HighestFirst(const float* h, int count) : h_(h) {
+    for (int k = 0; k < count; ++k)
+      if (h[k] > -std::numeric_limits<float>::infinity()) heap_[size_++] = k;
+    left_ = size_;
+    std::make_heap(heap_, heap_ + left_, lower());
+  }
+  int size() const { return size_; }
+  // The q-th highest patch, q < size().
+  int at(int q) {
+    while (ordered_ <= q) {
+      std::pop_heap(heap_, heap_ + left_, lower());
+      order_[ordered_++] = heap_[--left_];
+    }
+    return order_[q];
+  }
+
+ private:
+  struct Lower {  // the heap's order: a comes after b
+    const float* h;
+    bool operator()(int a, int b) const { return h[a] < h[b] || (h[a] == h[b] && a > b); }
+  };
+  Lower lower() const { return Lower{h_}; }
+  static constexpr int kMax = kMaxBellyPatches * kMaxBellyPatches;
+  const float* h_;
+  int heap_[kMax], order_[kMax];
+  int size_ = 0, left_ = 0, ordered_ = 0;
+};
+
 double min_clearance(const Combination* combo, const float* patch_h, const double* patch_u, int nu,
                      const double* patch_v, int nv) {
-  constexpr int kMaxPatches = kMaxBellyPatches;
-  int order[kMaxPatches * kMaxPatches], n = 0;
-  for (int k = 0; k < nu * nv; ++k)
-    if (patch_h[k] > -std::numeric_limits<float>::infinity()) order[n++] = k;
-  // Highest first; ties by index, so both targets visit the same order.
-  std::sort(order, order + n, [&](int a, int b) {
-    return patch_h[a] > patch_h[b] || (patch_h[a] == patch_h[b] && a < b);
-  });
+  HighestFirst order(patch_h, nu * nv);
+  const int n = order.size();
   double best = kInf;
   for (int c = 0; c < 64; ++c) {
     const Combination& k = combo[c];
@@ -419,9 +479,10 @@ double min_clearance(const Combination* combo, const float* patch_h, const doubl
     const double lin_min =
         lesser(patch_u[0] * sp, patch_u[nu] * sp) + lesser(patch_v[0] * sv, patch_v[nv] * sv);
     for (int q = 0; q < n; ++q) {
-      const float h = patch_h[order[q]];
+      const int p = order.at(q);
+      const float h = patch_h[p];
       if (k.pan_base + lin_min - h >= best) break;  // no lower patch can do better
-      const int i = order[q] % nu, j = order[q] / nu;
+      const int i = p % nu, j = p / nu;
       const double low = lesser(patch_u[i] * sp, patch_u[i + 1] * sp) +
                          lesser(patch_v[j] * sv, patch_v[j + 1] * sv);
       best = lesser(best, k.pan_base + low - h);
@@ -437,13 +498,21 @@ AceResult Ace::evaluate(const Heightmap& map, const TerrainPlane& plane, const P
   // Boxes of the narrowest articulation range first; a wider range only where the bounds the
   // narrower boxes give leave it (a verdict of infeasible is final at any range: wider boxes only
   // widen the bounds).
+  // Two ranges share a scan (most poses need the second narrowest, docs/performance.md).
+  BoxHeights boxes[2][6];
   for (int level = 0; level < kTravelLevels; ++level) {
-    BoxHeights boxes[6];
-    for (int k = 0; k < 6; ++k) {
-      boxes[k] = box_heights(map, f, wheel_box(f, travel_[level], k / 3, k % 3), p_.max_relief_m);
+    if (level % 2 == 0) {
+      const int count = level + 1 < kTravelLevels ? 2 : 1;
+      for (int k = 0; k < 6; ++k) {
+        BoxShape shapes[2];
+        BoxHeights heights[2];
+        for (int c = 0; c < count; ++c) shapes[c] = wheel_box(f, travel_[level + c], k / 3, k % 3);
+        box_heights(map, f, shapes, count, p_.max_relief_m, heights);
+        for (int c = 0; c < count; ++c) boxes[c][k] = heights[c];
+      }
     }
     r = AceResult{};
-    if (evaluate_at(map, f, travel_[level], boxes, r)) return r;
+    if (evaluate_at(map, f, travel_[level], boxes[level % 2], r)) return r;
   }
   return infeasible(r, AceVerdict::kGeometry);  // beyond the widest range the boxes hold
 }

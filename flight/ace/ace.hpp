@@ -133,12 +133,6 @@ class SideKinematics {
   double rocker_len_, rocker_sin0_, rocker_cos0_, bp_dx_, bp_dz_;
 };
 
-// A map cell in the plane frame: along the heading, to the left, off the plane.
-struct PlanePoint {
-  double u, v;
-  float w;
-};
-
 // The rover resting rigidly on the local plane at a pose: u along the heading, v to the left, w
 // along the plane normal, origin on the plane under the body origin.
 struct PlaneFrame {
@@ -146,8 +140,6 @@ struct PlaneFrame {
   double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, n[3] = {0, 0, 1};
   PlaneFrame(const TerrainPlane& plane, const Pose2& pose);
   PlaneFrame() = default;
-  // A cell at (dx, dy) from a reference point of the plane (height z_ref) with height z.
-  PlanePoint place(double dx, double dy, float z, double z_ref) const;
 };
 
 // Terrain heights (along the plane normal) inside a box of the plane frame and inside a
@@ -207,7 +199,9 @@ class Ace {
   double track_m_;  // lateral distance between the left and right wheel lines (mean)
 };
 
-BoxHeights box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape& shape,
-                       double relief_m);
+// Heights in `count` (1 or 2) concentric boxes in one scan: shapes[1], when given, must contain
+// shapes[0] (an articulation range and the next wider one), out[k] for shapes[k].
+void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
+                 double relief_m, BoxHeights* out);
 
 }  // namespace rp::flight
