@@ -239,6 +239,21 @@ TEST(Ace, RockTallerThanTheClearanceUnderTheBellyIsInfeasible) {
   EXPECT_NEAR(low.clearance_min_m, 0.60 - 0.20 - 2 * 0.015, 0.05);
 }
 
+TEST(Ace, GroundJustBeyondThePansEdgeCountsWhereThePanCanMoveOverIt) {
+  // A 0.45 m bar across the middle, its cells wholly behind the pan's rear edge (x = -0.895 m)
+  // by 5 mm: the pan, free to move back by the origin's slack and the position margin, can stand
+  // over it (0.60 - 0.45 < 0.25 m). Farther back, beyond any movement of the pan, it cannot.
+  auto bar_at = [](double centre_x) {
+    return [centre_x](double x, double y) {
+      return std::fabs(x - centre_x) < 0.04 && std::fabs(y) < 0.3 ? 0.45 : 0.0;
+    };
+  };
+  const AceResult near = ace_on(bar_at(-0.95));
+  EXPECT_EQ(near.verdict, AceVerdict::kClearance) << to_string(near.verdict);
+  const AceResult far = ace_on(bar_at(-1.25));
+  EXPECT_TRUE(far.feasible()) << to_string(far.verdict);
+}
+
 TEST(Ace, StepBeyondTheWheelDropLimitIsInfeasible) {
   const AceResult r = ace_on([](double x, double) { return x > kRover.front_x_m ? 0.40 : 0.0; });
   EXPECT_EQ(r.verdict, AceVerdict::kWheelDrop);
