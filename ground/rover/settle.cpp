@@ -466,6 +466,8 @@ void validate(const SettleParams& p) {
     bad("tolerances must be > 0");
   }
   if (p.max_iterations < 1) bad("max_iterations must be >= 1");
+  if (!(p.stall_tol_m >= p.residual_tol_m && p.stall_tol_m <= 0.01))
+    bad("stall_tol_m must be in [residual_tol_m, 0.01]");
 }
 
 }  // namespace
@@ -554,15 +556,21 @@ SettledState RoverSettler::settle(const HeightGrid& terrain, const Pose2& pose) 
   std::string first;
   for (int attempt = 0; attempt < 3; ++attempt) {
     try {
-      return solve_from(terrain, pose, attempt);
+      return solve_from(terrain, pose, attempt, params_.residual_tol_m);
     } catch (const SettleError& e) {
       if (attempt == 0) first = e.what();
     }
   }
-  throw SettleError(first + " [also from 2 other starts]");
+  try {  // the first start once more, its stalled iterate judged by stall_tol_m
+    return solve_from(terrain, pose, 0, params_.stall_tol_m);
+  } catch (const SettleError&) {
+  }
+  throw SettleError(first + " [also from 2 other starts, and within " +
+                    std::to_string(params_.stall_tol_m) + " m]");
 }
 
-SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& pose, int attempt) {
+SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& pose, int attempt,
+                                      double tol_m) {
   Kinsol& k = *kin_;
   k.fresh_solver(params_);
   k.self = this, k.terrain = &terrain, k.pose = pose, k.last_error.clear();
@@ -571,10 +579,12 @@ SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& po
   initial_guess(geometry_, terrain, pose, u);
   if (attempt == 1) u[0] += 0.5 * geometry_.wheel_radius_m;  // every wheel starts in the air
   const int flag = KINSol(k.mem, k.u, attempt == 2 ? KIN_NONE : KIN_LINESEARCH, k.scale, k.scale);
-  if (flag < 0) {
-    throw SettleError(pose_text(pose) + ": no settled state (KINSOL " + flag_name(flag) +
-                      (k.last_error.empty() ? "" : ": " + k.last_error) + ")");
-  }
+  // KINSOL stops on its own norm, ten times tighter than the physical test below. A line search
+  // that stalls there (a contact switching wheel-rim slices makes the residual kinked) can leave
+  // an iterate that already rests on the terrain: the gaps decide, not the solver's flag.
+  const std::string kinsol_failure =
+      flag < 0 ? "KINSOL " + flag_name(flag) + (k.last_error.empty() ? "" : ": " + k.last_error)
+               : "";
   const SuspensionState q = from_vector(u);
   SettledState out;
   out.pose = pose;
@@ -600,10 +610,11 @@ SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& po
     out.wheel_drop_m[w] = footprint_drop_m(geometry_, terrain, plane, axles[w], pose.heading_rad);
     if (std::fabs(wg.gap_m) > worst) worst = std::fabs(wg.gap_m), worst_wheel = w;
   }
-  if (!(worst <= params_.residual_tol_m)) {
-    throw SettleError(pose_text(pose) + ": no settled state (the " + wheel_name(worst_wheel) +
-                      " wheel stays " + std::to_string(worst) + " m off the terrain after " +
-                      std::to_string(iters) + " iterations)");
+  if (!(worst <= tol_m)) {
+    throw SettleError(pose_text(pose) + ": no settled state (" +
+                      (kinsol_failure.empty() ? "" : kinsol_failure + "; ") + "the " +
+                      wheel_name(worst_wheel) + " wheel stays " + std::to_string(worst) +
+                      " m off the terrain after " + std::to_string(iters) + " iterations)");
   }
   auto beyond = [&](const char* what, double a, double lim_deg) {
     if (std::fabs(a) > lim_deg * kDeg) {

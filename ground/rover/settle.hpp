@@ -30,7 +30,12 @@ struct SettleParams {
   double jacobian_blend_m = 5e-4;  // contacts within ~this of a wheel's min share its Jacobian row
   double residual_tol_m = 1e-7;    // max |wheel gap| accepted as "resting on the terrain"
   double contact_tol_m = 1e-4;     // gap below which a wheel is reported in contact
-  int max_iterations = 60;         // Newton iterations
+  // Where Newton stalls from every start (a contact on a kink of the terrain, where a wheel's
+  // lowest point jumps between rim slices), the stalled iterate is accepted if no wheel is
+  // farther than this from the terrain: far below what the referee measures (0.25 m clearance,
+  // 0.35 m wheel drop, FACTS §2) [A].
+  double stall_tol_m = 1e-3;
+  int max_iterations = 60;  // Newton iterations
   // Mechanical stops: not published; generous assumptions [A] so that only a truly impossible
   // state (a wheel up a wall) is refused. The safety limits (±25 deg, FACTS §2) are the referee's.
   double max_rocker_deg = 45.0;  // |rocker differential|
@@ -78,7 +83,7 @@ class RoverSettler {
   struct Kinsol;  // implementation detail (settle.cpp): SUNDIALS objects and per-call inputs
 
  private:
-  SettledState solve_from(const HeightGrid& terrain, const Pose2& pose, int attempt);
+  SettledState solve_from(const HeightGrid& terrain, const Pose2& pose, int attempt, double tol_m);
   RoverGeometry geometry_;
   SettleParams params_;
   std::unique_ptr<Kinsol> kin_;

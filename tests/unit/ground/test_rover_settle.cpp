@@ -246,3 +246,24 @@ TEST(RoverSettle, RandomPosesOnComplexTerrainSettle) {
     ASSERT_EQ(s.bogie_left_rad, again.bogie_left_rad);
   }
 }
+
+// A pose from a benign campaign trial (benign_26 of scenarios/campaigns/ace_plane_baseline.yaml)
+// where Newton stalls from every start 0.13 mm short of the terrain: the right middle wheel's
+// lowest point jumps between rim slices on a rock's flank. Strictly it has no settled state; the
+// stalled iterate rests within stall_tol_m and is accepted, so the run is not stopped by a
+// "safety violation" the rover did not commit.
+TEST(RoverSettle, StalledNewtonOnAKinkedContactRestsWithinTheStallTolerance) {
+  rg::TerrainExtent e;
+  e.x_min_m = 15, e.x_max_m = 28, e.y_min_m = -6, e.y_max_m = 6;
+  const rg::HeightGrid g =
+      rg::make_terrain("random:cfa=0.0258,slope=8.88,aspect=346.4,seed=900054,clear=3", e);
+  const rg::Pose2 pose{21.251618418838049, 0.12428283199725708, 6.0034367191492422 * kDeg};
+  rg::SettleParams strict;
+  strict.stall_tol_m = strict.residual_tol_m;
+  EXPECT_THROW(rg::RoverSettler(rg::RoverGeometry{}, strict).settle(g, pose), rg::SettleError);
+  const rg::SettledState s = rg::RoverSettler().settle(g, pose);
+  double worst = 0;
+  for (int w = 0; w < rg::kWheels; ++w) worst = std::max(worst, std::fabs(s.gap_m[w]));
+  EXPECT_GT(worst, 1e-7);
+  EXPECT_LE(worst, rg::SettleParams{}.stall_tol_m);
+}
