@@ -433,59 +433,49 @@ Combination combine(const SideState& L, const SideState& R, double track, double
 // The lowest pan-to-ground distance over the 64 combinations and the patches. Pan bottom height
 // at plane-frame (u, v): base + u·sp + v·sr·cp, taken at the patch corner where it is lowest.
 // The tilt term of a combination lies within [lin_min, lin_max] over the pan, so a patch h lower
-// than the highest can only win by the tilt term's spread: patches are visited highest first and a
-// combination stops at the first patch that cannot beat what it has found (exact, no bound lost).
-// The patches highest first (ties by index, so both targets visit the same order), ordered only
-// as far as the searches below reach: a heap yields one more at a time. Most searches stop after
-// a few patches, and a full sort's mispredicted comparisons cost more than all of ACE's scans.
-class HighestFirst {
- public:
-  HighestFirst(const float* h, int count) : h_(h) {
-    for (int k = 0; k < count; ++k)
-      if (h[k] > -std::numeric_limits<float>::infinity()) heap_[size_++] = k;
-    left_ = size_;
-    std::make_heap(heap_, heap_ + left_, lower());
-  }
-  int size() const { return size_; }
-  // The q-th highest patch, q < size().
-  int at(int q) {
-    while (ordered_ <= q) {
-      std::pop_heap(heap_, heap_ + left_, lower());
-      order_[ordered_++] = heap_[--left_];
-    }
-    return order_[q];
-  }
-
- private:
-  struct Lower {  // the heap's order: a comes after b
-    const float* h;
-    bool operator()(int a, int b) const { return h[a] < h[b] || (h[a] == h[b] && a > b); }
-  };
-  Lower lower() const { return Lower{h_}; }
-  static constexpr int kMax = kMaxBellyPatches * kMaxBellyPatches;
-  const float* h_;
-  int heap_[kMax], order_[kMax];
-  int size_ = 0, left_ = 0, ordered_ = 0;
-};
-
+// than the best found so far can only win by the tilt term's spread. The highest patch gives every
+// combination a clearance it reaches; their least bounds the answer, and only the patches high
+// enough to beat it are searched, highest first, each combination stopping at the first that
+// cannot do better (exact: the minimum is the same whatever the order or the pruning).
 double min_clearance(const Combination* combo, const float* patch_h, const double* patch_u, int nu,
                      const double* patch_v, int nv) {
-  HighestFirst order(patch_h, nu * nv);
-  const int n = order.size();
-  double best = kInf;
+  const int count = nu * nv;
+  int top = -1;
+  for (int p = 0; p < count; ++p)
+    if (patch_h[p] > -std::numeric_limits<float>::infinity() &&
+        (top < 0 || patch_h[p] > patch_h[top]))
+      top = p;
+  if (top < 0) return kInf;
+  auto at = [&](const Combination& k, int p) {
+    const double sp = k.sin_pitch, sv = k.sin_roll * k.cos_pitch;
+    const int i = p % nu, j = p / nu;
+    const double low =
+        lesser(patch_u[i] * sp, patch_u[i + 1] * sp) + lesser(patch_v[j] * sv, patch_v[j + 1] * sv);
+    return k.pan_base + low - patch_h[p];
+  };
+  double lin_min[64], best = kInf, lowest_base = kInf;
   for (int c = 0; c < 64; ++c) {
     const Combination& k = combo[c];
     const double sp = k.sin_pitch, sv = k.sin_roll * k.cos_pitch;
-    const double lin_min =
+    lin_min[c] =
         lesser(patch_u[0] * sp, patch_u[nu] * sp) + lesser(patch_v[0] * sv, patch_v[nv] * sv);
+    best = lesser(best, at(k, top));
+    lowest_base = lesser(lowest_base, k.pan_base + lin_min[c]);
+  }
+  // A patch no higher than lowest_base − best is beaten by `best` in every combination (1 nm
+  // below, so that rounding cannot drop a patch that would tie).
+  const double cut = lowest_base - best - 1e-9;
+  int order[kMaxBellyPatches * kMaxBellyPatches], n = 0;
+  for (int p = 0; p < count; ++p)
+    if (patch_h[p] > cut) order[n++] = p;
+  std::sort(order, order + n, [&](int a, int b) {
+    return patch_h[a] > patch_h[b] || (patch_h[a] == patch_h[b] && a < b);
+  });
+  for (int c = 0; c < 64; ++c) {
+    const Combination& k = combo[c];
     for (int q = 0; q < n; ++q) {
-      const int p = order.at(q);
-      const float h = patch_h[p];
-      if (k.pan_base + lin_min - h >= best) break;  // no lower patch can do better
-      const int i = p % nu, j = p / nu;
-      const double low = lesser(patch_u[i] * sp, patch_u[i + 1] * sp) +
-                         lesser(patch_v[j] * sv, patch_v[j + 1] * sv);
-      best = lesser(best, k.pan_base + low - h);
+      if (k.pan_base + lin_min[c] - patch_h[order[q]] >= best) break;  // no lower patch can win
+      best = lesser(best, at(k, order[q]));
     }
   }
   return best;
