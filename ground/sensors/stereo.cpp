@@ -74,11 +74,13 @@ class HeightBounds {
   double top() const { return top_; }  // the highest terrain in the region
   int levels() const { return kLevels; }
   double block_m(int l) const { return level_[l].cells * g_.res_m(); }
-  // +inf outside the region: no skipping where nothing is known.
-  double bound(int l, double x, double y) const {
+  // The bound at grid coordinates (fx, fy) = ((x − x0) / res, (y − y0) / res), computed once by
+  // the caller for every level; +inf outside the region: no skipping where nothing is known.
+  // Blocks are powers of two cells wide, so multiplying by 1 / cells is the exact division.
+  double bound(int l, double fx, double fy) const {
     const Level& L = level_[l];
-    const int bx = static_cast<int>(std::floor(((x - g_.x0_m()) / g_.res_m() - ix0_) / L.cells));
-    const int by = static_cast<int>(std::floor(((y - g_.y0_m()) / g_.res_m() - iy0_) / L.cells));
+    const int bx = floor_int((fx - ix0_) * L.inv_cells);
+    const int by = floor_int((fy - iy0_) * L.inv_cells);
     if (bx < 0 || by < 0 || bx >= L.nx || by >= L.ny) return INFINITY;
     return L.z[static_cast<std::size_t>(by) * L.nx + bx];
   }
@@ -86,8 +88,14 @@ class HeightBounds {
  private:
   struct Level {
     int cells = 0, nx = 0, ny = 0;
+    double inv_cells = 0;
     std::vector<float> z;
   };
+  // floor(x) for |x| < 2^31 without a libm call (the march's inner loop).
+  static int floor_int(double x) {
+    const int t = static_cast<int>(x);
+    return t - (x < t ? 1 : 0);
+  }
   float block_max(int cells, int bx, int by) const {
     float z = -INFINITY;
     const int x0 = std::max(0, ix0_ + bx * cells - 1), y0 = std::max(0, iy0_ + by * cells - 1);
@@ -100,6 +108,7 @@ class HeightBounds {
   void build(int l, int cells, int ix1, int iy1) {
     Level& L = level_[l];
     L.cells = cells;
+    L.inv_cells = 1.0 / cells;
     L.nx = (ix1 - ix0_) / cells + 1, L.ny = (iy1 - iy0_) / cells + 1;
     std::vector<float> raw(static_cast<std::size_t>(L.nx) * L.ny);
     for (int by = 0; by < L.ny; ++by)
@@ -152,11 +161,12 @@ class Marcher {
   // The longest safe step from t: one block of the coarsest level whose bound the ray clears
   // over the whole step, else the fine step.
   double advance(V3 o, V3 d, double t, double dxy) const {
-    const double x = o.x + t * d.x, y = o.y + t * d.y;
+    const double fx = (o.x + t * d.x - g_.x0_m()) / g_.res_m();
+    const double fy = (o.y + t * d.y - g_.y0_m()) / g_.res_m();
     for (int l = bounds_.levels() - 1; l >= 0; --l) {
       const double dt = bounds_.block_m(l) / dxy;
       const double z_low = o.z + (t + (d.z < 0 ? dt : 0.0)) * d.z;
-      if (z_low > bounds_.bound(l, x, y)) return dt;
+      if (z_low > bounds_.bound(l, fx, fy)) return dt;
     }
     return step_ / dxy;
   }
