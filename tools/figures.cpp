@@ -126,7 +126,7 @@ void draw_path(cv::Mat& img, const flight::Planner& p, const flight::Pose2& star
 }
 
 void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& start,
-                const flight::CycleResult& result, int top) {
+                const flight::Goal& g, const flight::CycleResult& result, int top) {
   const int count = std::min(top, p.ranking().count());
   for (int r = count - 1; r >= 0; --r)
     draw_path(img, p, start, p.ranking().path(p.ranking().at(r).index), cv::Scalar(255, 200, 0), 1);
@@ -136,13 +136,16 @@ void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& sta
   const double fx = (start.x - hm.min_x()) / hm.cell_m(), fy = (start.y - hm.min_y()) / hm.cell_m();
   cv::circle(img, cv::Point(int(fx * kScale), int((hm.size() - fy) * kScale)), 5,
              cv::Scalar(0, 0, 255), -1);
+  const double gx = (g.x - hm.min_x()) / hm.cell_m(), gy = (g.y - hm.min_y()) / hm.cell_m();
+  ground::draw_goal(img, {gx * kScale, (hm.size() - gy) * kScale},
+                    g.tolerance_m / hm.cell_m() * kScale, g.x, g.y, cv::Scalar(255, 255, 255));
 }
 
 }  // namespace
 
 std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
-                               const flight::Pose2& start, const flight::CycleResult& result,
-                               int top_paths) {
+                               const flight::Pose2& start, const flight::Goal& goal,
+                               const flight::CycleResult& result, int top_paths) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create " + dir + ": " + ec.message();
@@ -195,14 +198,16 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
                   "cost [s/m]", {unmapped}));
   cv::Mat cost =
       colour_grid(costmap_on_heightmap(p).data(), n, kScale, cv::COLORMAP_TURBO, &lo, &hi);
-  draw_paths(cost, p, start, result, top_paths);
+  draw_paths(cost, p, start, goal, result, top_paths);
   out("costmap_paths.png",
-      framed_grid(p, cost, lo, hi, cv::COLORMAP_TURBO,
-                  "costmap with the top ranked paths (cyan) and the selected one (white)",
-                  "cost [s/m]",
-                  {{"not imaged (unknown)", cv::Scalar(90, 90, 90)},
-                   {"lethal", cv::Scalar(0, 0, 0)},
-                   {"rover", cv::Scalar(0, 0, 255), ground::LegendEntry::Mark::kCircle}}));
+      framed_grid(
+          p, cost, lo, hi, cv::COLORMAP_TURBO,
+          "costmap, the top ranked paths (cyan), the selected one and the goal (white)",
+          "cost [s/m]",
+          {{"not imaged (unknown)", cv::Scalar(90, 90, 90)},
+           {"lethal", cv::Scalar(0, 0, 0)},
+           {"rover", cv::Scalar(0, 0, 255), ground::LegendEntry::Mark::kCircle},
+           {"goal and tolerance", cv::Scalar(255, 255, 255), ground::LegendEntry::Mark::kCircle}}));
   return err;
 }
 

@@ -8,9 +8,9 @@
 namespace rp::tools {
 
 // Writes the PNGs into `dir` (created if missing): the `top_paths` best-ranked paths in cyan, the
-// selected path (if any) in white. Returns "" or an error naming the file.
+// selected path (if any) and the goal in white. Returns "" or an error naming the file.
 std::string write_plan_figures(const std::string& dir, const flight::Planner& planner,
-                               const flight::Pose2& start, const flight::CycleResult& result,
-                               int top_paths);
+                               const flight::Pose2& start, const flight::Goal& goal,
+                               const flight::CycleResult& result, int top_paths);
 
 }  // namespace rp::tools

@@ -119,7 +119,8 @@ int run_plan(const PlanOptions& o, const char* cmd) {
     print_summary(result);
   }
   if (!o.figures_dir.empty()) {
-    const std::string err = write_plan_figures(o.figures_dir, planner, rec.pose, result, 12);
+    const std::string err =
+        write_plan_figures(o.figures_dir, planner, rec.pose, in.goal, result, 12);
     if (!err.empty()) {
       std::fprintf(stderr, "roverpil %s: %s\n", cmd, err.c_str());
       return kInfrastructure;

@@ -153,4 +153,22 @@ cv::Mat framed(const cv::Mat& plot, const std::string& title, const Axis& x, con
   return img;
 }
 
+void draw_goal(cv::Mat& plot, cv::Point2d at, double radius_px, double x_m, double y_m,
+               const cv::Scalar& bgr) {
+  if (at.x >= 0 && at.x < plot.cols && at.y >= 0 && at.y < plot.rows) {
+    cv::circle(plot, at, std::max(3, static_cast<int>(radius_px)), bgr, 2, cv::LINE_AA);
+    return;
+  }
+  const cv::Point2d centre(plot.cols / 2.0, plot.rows / 2.0);
+  const cv::Point2d d = at - centre;
+  const double k = std::min(std::fabs((plot.cols / 2.0 - 12) / (d.x ? d.x : 1e-9)),
+                            std::fabs((plot.rows / 2.0 - 12) / (d.y ? d.y : 1e-9)));
+  const cv::Point tip(centre + d * k), tail(centre + d * k * 0.85);
+  cv::arrowedLine(plot, tail, tip, bgr, 2, cv::LINE_AA, 0, 0.3);
+  char label[64];
+  std::snprintf(label, sizeof label, "goal (%.0f, %.0f) m", x_m, y_m);
+  cv::putText(plot, label, tail + cv::Point(tip.x > centre.x ? -120 : 6, 16),
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, bgr, 1, cv::LINE_AA);
+}
+
 }  // namespace rp::ground

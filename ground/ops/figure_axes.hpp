@@ -32,6 +32,12 @@ struct ColourBar {
 cv::Mat framed(const cv::Mat& plot, const std::string& title, const Axis& x, const Axis& y,
                const std::vector<LegendEntry>& legend = {}, const ColourBar* bar = nullptr);
 
+// A goal at pixel `at` of `plot` (fractional pixels, y down): its tolerance circle
+// (`radius_px`) where it lies inside the plot; where it does not, an arrow at the border pointing
+// towards it, labelled "goal (x, y) m" from the world coordinates given.
+void draw_goal(cv::Mat& plot, cv::Point2d at, double radius_px, double x_m, double y_m,
+               const cv::Scalar& bgr);
+
 // Tick values between lo and hi at a 1, 2 or 5 x 10^k step giving about `target` ticks.
 std::vector<double> ticks(double lo, double hi, int target = 6);
 

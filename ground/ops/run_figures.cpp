@@ -20,19 +20,10 @@ const cv::Scalar kPathBlue(255, 160, 0), kStartGreen(0, 200, 0), kEndYellow(0, 2
 // The goals the frame could not hold (off the terrain): an arrow at the border towards each.
 void point_to_outside_goals(cv::Mat& plot, const RunRecord& r, const PathFrame& f) {
   const double sx = plot.cols / (f.x_max_m - f.x_min_m), sy = plot.rows / (f.y_max_m - f.y_min_m);
-  const cv::Point2d centre(plot.cols / 2.0, plot.rows / 2.0);
   for (const auto& w : r.overlay.waypoints) {
     const cv::Point2d at((w.x_m - f.x_min_m) * sx, (f.y_max_m - w.y_m) * sy);
     if (at.x >= 0 && at.x < plot.cols && at.y >= 0 && at.y < plot.rows) continue;
-    const cv::Point2d d = at - centre;
-    const double k = std::min(std::fabs((plot.cols / 2.0 - 12) / (d.x ? d.x : 1e-9)),
-                              std::fabs((plot.rows / 2.0 - 12) / (d.y ? d.y : 1e-9)));
-    const cv::Point tip(centre + d * k), tail(centre + d * k * 0.85);
-    cv::arrowedLine(plot, tail, tip, kGoalWhite, 2, cv::LINE_AA, 0, 0.3);
-    char label[64];
-    std::snprintf(label, sizeof label, "goal (%.0f, %.0f) m", w.x_m, w.y_m);
-    cv::putText(plot, label, tail + cv::Point(tip.x > centre.x ? -120 : 6, 16),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, kGoalWhite, 1, cv::LINE_AA);
+    draw_goal(plot, at, 0, w.x_m, w.y_m, kGoalWhite);
   }
 }
 
