@@ -382,21 +382,33 @@ class Emulator::Impl final : public CpuEnvironment {
       cpu_.next_pc = b->end;
       instructions_ += b->ops.size();
       timing::TimingModel::Dispatch d{};
+      const DecodedOp* op = ops;
+      bool scheduled = false;  // the whole block timed by its schedule
       if (kTiming) {
         model->enter_block(*b);
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
+        if (const auto* schedule = model->schedule_for(*b, d)) {
+          for (; op != &last && model->hits_mru(*op, cpu_); ++op) {
+            current_op_ = op;
+            op->exec(cpu_, *op);
+            if (kTrace) trace(*op);
+          }
+          // op: the last instruction, or the first access that missed its MRU line.
+          scheduled = op == &last && model->hits_mru(last, cpu_);
+          model->replay(*schedule, static_cast<size_t>(op - ops) + scheduled, d);
+        }
       }
-      for (const DecodedOp* op = ops; op != &last; ++op) {
-        if (kTiming) model->issue_next(d, *op, cpu_);
-        current_op_ = op;  // for the fault report: one store, no branch
-        op->exec(cpu_, *op);
-        if (kTrace) trace(*op);
+      if (!scheduled) {
+        for (; op != &last; ++op) {
+          if (kTiming) model->issue_next(d, *op, cpu_);
+          current_op_ = op;  // for the fault report: one store, no branch
+          op->exec(cpu_, *op);
+          if (kTrace) trace(*op);
+        }
+        if (kTiming) model->issue_next(d, last, cpu_);
       }
-      if (kTiming) {
-        model->issue_next(d, last, cpu_);
-        model->set_dispatch_state(d);
-      }
+      if (kTiming) model->set_dispatch_state(d);
       current_op_ = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);

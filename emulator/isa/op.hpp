@@ -1,6 +1,7 @@
 #pragma once
 // A pre-decoded instruction and a basic block of them: what the hot loop executes.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "emulator/isa/cpu.hpp"
@@ -8,6 +9,10 @@
 #include "emulator/isa/insn.hpp"
 
 namespace rp::emu {
+
+namespace timing {
+struct BlockSchedule;  // TimingModel::BlockSchedule, opaque here
+}
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
@@ -56,6 +61,8 @@ struct Block {
   // and the model cycles that passed meanwhile.
   uint64_t executions = 0;
   uint64_t cycles = 0;
+  // The timing model's precomputed schedules for this block (created on its first timed run).
+  std::shared_ptr<timing::BlockSchedule> schedule;
 };
 
 }  // namespace rp::emu

@@ -1,6 +1,7 @@
 #include "emulator/timing/model.hpp"
 
 #include <cstring>
+#include <memory>
 
 namespace rp::emu::timing {
 
@@ -34,6 +35,59 @@ TimingModel::TimingModel(const TimingProfile& profile)
       next_flush_(profile.cache_flush_interval_cycles ? profile.cache_flush_interval_cycles
                                                       : UINT64_MAX) {
   std::memset(bht_, 1, sizeof bht_);  // assumption: counters start weakly not-taken
+  for (int i = 0; i < kInsnCount; ++i) {
+    schedules_exact_ &= rows_[i].latency >= 1 && rows_[i].repeat <= rows_[i].latency;
+  }
+}
+
+// Only blocks without early-exit multiplies, multiple/string moves or dcbz (kSlow: their timing
+// depends on operand values) have schedules.
+BlockSchedule* TimingModel::new_schedule(Block& b) const {
+  auto s = std::make_shared<BlockSchedule>();
+  s->eligible = schedules_exact_;
+  for (const DecodedOp& op : b.ops) {
+    if (op.timing & packed::kSlow) s->eligible = false;
+    if (op.timing & packed::kBranch) continue;
+    for (uint8_t r : op.use.src) s->reads_lr |= r == kLr;
+  }
+  b.schedule = s;
+  return s.get();
+}
+
+// issue() itself on a scratch scoreboard whose every time is the entry cycle (anything at or
+// before it delays nothing), with IU2 one cycle earlier when it is the first free integer unit.
+std::vector<OpEffect> TimingModel::build_schedule(const Block& b, uint32_t slot, bool iu2_first) {
+  constexpr uint64_t kEntry = 1u << 20;
+  Scoreboard sb;
+  std::fill(std::begin(sb.ready), std::end(sb.ready), kEntry);
+  std::fill(std::begin(sb.unit_free), std::end(sb.unit_free), kEntry);
+  std::fill(std::begin(sb.completion_queue), std::end(sb.completion_queue), kEntry);
+  if (iu2_first) sb.unit_free[int(Unit::IU2)] = kEntry - 1;
+  Dispatch d{kEntry, slot, kEntry, 0, 0};
+  const Cpu unused;  // issue<true> reads no register
+  std::vector<OpEffect> effects;
+  effects.reserve(b.ops.size());
+  for (const DecodedOp& op : b.ops) {
+    OpEffect e{};
+    if (!(op.timing & packed::kBranch)) {
+      const int cq = d.cq_pos;
+      const int unit = issue<true>(d, sb, op, unused);
+      e = {op.use.dst[0],
+           op.use.dst[1],
+           static_cast<uint8_t>(unit),
+           true,
+           static_cast<uint32_t>(sb.ready[op.use.dst[0]] - kEntry),
+           static_cast<uint32_t>(sb.ready[op.use.dst[1]] - kEntry),
+           static_cast<uint32_t>(sb.unit_free[unit] - kEntry),
+           static_cast<uint32_t>(sb.completion_queue[cq] - kEntry),
+           static_cast<uint32_t>(d.cycle - kEntry),
+           static_cast<uint32_t>(d.last_complete - kEntry),
+           d.slot,
+           d.completed_in_cycle};
+    }
+    effects.push_back(e);
+  }
+  return effects;
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at
@@ -169,7 +223,7 @@ void TimingModel::taken_redirect(uint32_t pc) {
 
 void TimingModel::branch(const DecodedOp& op, bool taken) {
   ++stats_.branches;
-  if (op.w.lk()) ready_[kLr] = cycle_ + 1;
+  if (op.w.lk()) sb_.ready[kLr] = cycle_ + 1;
   if (op.id == Insn::b) {
     taken_redirect(op.pc);
     return;
@@ -178,7 +232,7 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
   const bool uses_cr = !(bo & kBoIgnoreCr);
   const bool uses_ctr = op.id != Insn::bcctr && !(bo & kBoKeepCtr);
   const uint64_t condition_ready =
-      std::max(uses_cr ? ready_[op.use.src[0]] : 0, uses_ctr ? ready_[kCtr] : 0);
+      std::max(uses_cr ? sb_.ready[op.use.src[0]] : 0, uses_ctr ? sb_.ready[kCtr] : 0);
   if (condition_ready > cycle_) {
     // Not resolvable at dispatch: predict with the BHT, pay the refetch when wrong.
     uint8_t& counter = bht_[(op.pc >> 2) & 511];
@@ -197,7 +251,7 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
     return;
   }
   // bclr / bcctr: the target comes from LR / CTR, once it is written.
-  const uint64_t target_ready = ready_[op.id == Insn::bclr ? kLr : kCtr];
+  const uint64_t target_ready = sb_.ready[op.id == Insn::bclr ? kLr : kCtr];
   cycle_ = std::max(cycle_, target_ready) + profile_.indirect_branch_cycles;
   slot_ = 0;
 }

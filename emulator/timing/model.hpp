@@ -12,6 +12,8 @@
 // FACTS.md section 6.
 #include <algorithm>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "emulator/isa/op.hpp"
 #include "emulator/timing/cache.hpp"
@@ -47,8 +49,33 @@ constexpr uint32_t kCaptureRb = 1u << 28;
 }  // namespace packed
 uint32_t pack(Insn id);
 
+// Block schedules (docs/timing-model.md, "Block schedules").
+// A block entered with the pipeline drained (everything issued so far has completed by the
+// dispatch cycle, so no register, unit or queue entry can delay it) is timed the same way
+// every time it is so entered, whenever its loads and stores hit their sets' MRU lines: issue()
+// then reads nothing but the dispatch slot and which integer unit is free first. Its effects
+// are computed once per such entry state, by issue() itself on a scratch scoreboard, and
+// replayed relative to the entry cycle. Any access that misses the MRU line stops the replay
+// there: the ops before it are replayed, the full model times the rest.
+struct OpEffect {
+  uint8_t dst0, dst1, unit;
+  bool timed;  // false for the branch that ends a block (branch() times it)
+  // Relative to the entry cycle: what issue() wrote, and the dispatch state after the op.
+  uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
+  uint32_t slot, completed_in_cycle;
+};
+struct BlockSchedule {
+  bool eligible = false;
+  bool reads_lr = false;              // LR, the only resource that can be ready after last_complete
+  std::vector<OpEffect> variants[6];  // by entry slot (0-2) x IU2 free before IU1; built lazily
+};
+
 class TimingModel {
  public:
+  static constexpr int kCompletionQueue = 6;  // FACTS.md section 6: 6-entry completion queue
+  static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
+  static constexpr int kCompleteWidth = 2;
+
   explicit TimingModel(const TimingProfile& profile);
 
   // Called by the run loop before an instruction executes: the value the model will need.
@@ -66,6 +93,14 @@ class TimingModel {
       if (!icache_.is_mru(line, false)) fetch_line(line);
     }
   }
+
+  // When each register (scoreboard resource) is ready, each unit free, each completion-queue
+  // entry free: what issue() reads and writes besides the dispatch state.
+  struct Scoreboard {
+    uint64_t ready[kResourceCount] = {};
+    uint64_t unit_free[kUnitCount] = {};
+    uint64_t completion_queue[kCompletionQueue] = {};
+  };
 
   // The dispatch state, held by the run loop in locals while it times a block (so the model's
   // members are not stored and reloaded around every call to the semantics) and handed back
@@ -91,7 +126,7 @@ class TimingModel {
   // One instruction, just before it executes (so its input is read from the registers as they
   // are then). Branches are timed by branch().
   __attribute__((always_inline)) void issue_next(Dispatch& d, const DecodedOp& op, const Cpu& c) {
-    if (!(op.timing & packed::kBranch)) issue(d, op, c);
+    if (!(op.timing & packed::kBranch)) issue(d, sb_, op, c);
   }
 
   // What a run that ends inside a block reports: a fault before the block's last instruction
@@ -104,6 +139,47 @@ class TimingModel {
   void restore(const Checkpoint& k) {
     stats_.dcache_misses = k.dcache_misses;
     stats_.l2_misses = k.l2_misses;
+  }
+
+  // ---- Block schedules (above) ----
+  // The schedule for block b entered with dispatch state d, or null when the full model must
+  // time it.
+  const std::vector<OpEffect>* schedule_for(Block& b, const Dispatch& d) {
+    BlockSchedule* s = b.schedule.get();
+    if (__builtin_expect(!s, 0)) s = new_schedule(b);
+    if (!s->eligible || d.last_complete > d.cycle) return nullptr;
+    if (s->reads_lr && sb_.ready[kLr] > d.cycle) return nullptr;
+    const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
+    std::vector<OpEffect>& v = s->variants[d.slot * 2 + iu2_first];
+    if (__builtin_expect(v.empty(), 0)) v = build_schedule(b, d.slot, iu2_first);
+    return &v;
+  }
+  // True unless op is a load or store whose line is not its set's MRU line (for a store: not
+  // yet dirty), the only case the schedule cannot answer.
+  bool hits_mru(const DecodedOp& op, const Cpu& c) const {
+    using namespace packed;
+    if (!(op.timing & (kLoad | kStore))) return true;
+    return dcache_.is_mru(effective_address(op, c) >> 5, op.timing & kStore);
+  }
+  // Applies the first n ops of a schedule to the scoreboard and d (still the entry state).
+  void replay(const std::vector<OpEffect>& effects, size_t n, Dispatch& d) {
+    const uint64_t entry = d.cycle;
+    const OpEffect* last = nullptr;
+    for (size_t i = 0; i < n; ++i) {
+      const OpEffect& e = effects[i];
+      if (!e.timed) continue;
+      sb_.ready[e.dst0] = entry + e.done;
+      sb_.ready[e.dst1] = entry + e.dst1_ready;
+      sb_.unit_free[e.unit] = entry + e.unit_free;
+      sb_.completion_queue[d.cq_pos] = entry + e.at;
+      d.cq_pos = d.cq_pos == kCompletionQueue - 1 ? 0 : d.cq_pos + 1;
+      last = &e;
+    }
+    if (!last) return;
+    d.cycle = entry + last->cycle;
+    d.slot = last->slot;
+    d.last_complete = entry + last->last_complete;
+    d.completed_in_cycle = last->completed_in_cycle;
   }
 
   // A branch ending the block, after its semantics ran: taken or not.
@@ -121,10 +197,6 @@ class TimingModel {
   const TimingProfile& profile() const { return profile_; }
 
  private:
-  static constexpr int kCompletionQueue = 6;  // FACTS.md section 6: 6-entry completion queue
-  static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
-  static constexpr int kCompleteWidth = 2;
-
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
     const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
     // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
@@ -133,19 +205,23 @@ class TimingModel {
   }
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
-  // that uses it: the registers are those just before the instruction executes either way.
-  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, const Cpu& c) {
+  // that uses it: the registers are those just before the instruction executes either way. With
+  // kAssumeHit (building a block schedule, below) every load and store hits its set's MRU line
+  // and no kSlow op is passed in: the scoreboard sb is then a scratch copy, never the model's.
+  template <bool kAssumeHit = false>
+  __attribute__((always_inline)) int issue(Dispatch& d, Scoreboard& sb, const DecodedOp& op,
+                                           const Cpu& c) {
     using namespace packed;
     const uint32_t tw = op.timing;
-    const uint64_t operands =
-        std::max(std::max(ready_[op.use.src[0]], ready_[op.use.src[1]]), ready_[op.use.src[2]]);
-    uint64_t start = std::max(std::max(d.cycle, operands), completion_queue_[d.cq_pos]);
+    const uint64_t operands = std::max(std::max(sb.ready[op.use.src[0]], sb.ready[op.use.src[1]]),
+                                       sb.ready[op.use.src[2]]);
+    uint64_t start = std::max(std::max(d.cycle, operands), sb.completion_queue[d.cq_pos]);
     int unit = static_cast<int>((tw >> kUnitShift) & 0xF);
     if (unit == static_cast<int>(Unit::AnyIU)) {
-      unit =
-          unit_free_[int(Unit::IU2)] < unit_free_[int(Unit::IU1)] ? int(Unit::IU2) : int(Unit::IU1);
+      unit = sb.unit_free[int(Unit::IU2)] < sb.unit_free[int(Unit::IU1)] ? int(Unit::IU2)
+                                                                         : int(Unit::IU1);
     }
-    start = std::max(start, unit_free_[unit]);
+    start = std::max(start, sb.unit_free[unit]);
     if (tw & kWaitForAll) start = std::max(start, d.last_complete);
     // In-order dispatch: at most two instructions a cycle, never before the previous one.
     if (start > d.cycle) {
@@ -157,7 +233,7 @@ class TimingModel {
     }
     ++d.slot;
     uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
-    if (tw & (kLoad | kStore | kSlow)) {
+    if (!kAssumeHit && (tw & (kLoad | kStore | kSlow))) {
       if (tw & kLoad) {
         latency += data_access(effective_address(op, c), false, start);
       } else if (tw & kStore) {
@@ -166,10 +242,10 @@ class TimingModel {
         adjust(op, capture(op, c), c, rows_[static_cast<int>(op.id)], start, latency, repeat);
       }
     }
-    unit_free_[unit] = start + repeat;
+    sb.unit_free[unit] = start + repeat;
     const uint64_t done = start + latency;
-    ready_[op.use.dst[0]] = done;
-    ready_[op.use.dst[1]] = (tw & kUpdate) ? start + 1 : done;
+    sb.ready[op.use.dst[0]] = done;
+    sb.ready[op.use.dst[1]] = (tw & kUpdate) ? start + 1 : done;
     // In-order completion, two per cycle; the queue entry frees when the instruction completes.
     uint64_t at = std::max(done, d.last_complete);
     if (at == d.last_complete) {
@@ -181,12 +257,13 @@ class TimingModel {
       d.completed_in_cycle = 1;
     }
     d.last_complete = at;
-    completion_queue_[d.cq_pos] = at;
+    sb.completion_queue[d.cq_pos] = at;
     d.cq_pos = d.cq_pos == kCompletionQueue - 1 ? 0 : d.cq_pos + 1;
     if (tw & kHoldAfter) {
       d.cycle = std::max(d.cycle, done);
       d.slot = 0;
     }
+    return unit;
   }
 
   // Extra cycles before a load's data is available (0 on a hit).
@@ -194,6 +271,8 @@ class TimingModel {
     if (dcache_.is_mru(ea >> 5, is_store)) return 0;
     return data_access_slow(ea >> 5, is_store, start);
   }
+  BlockSchedule* new_schedule(Block& b) const;
+  std::vector<OpEffect> build_schedule(const Block& b, uint32_t slot, bool iu2_first);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
               uint64_t start, uint32_t& latency, uint32_t& repeat);
@@ -204,11 +283,13 @@ class TimingModel {
 
   TimingProfile profile_;
   const InsnTiming* rows_;
+  // Block schedules rely on every unit being free by the time its instruction completes and on
+  // every result taking a cycle (1 <= latency, repeat <= latency in every row of the timing
+  // table): checked once, at construction.
+  bool schedules_exact_ = true;
   uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
   uint32_t slot_ = 0;   // instructions dispatched in cycle_
-  uint64_t ready_[kResourceCount] = {};
-  uint64_t unit_free_[kUnitCount] = {};
-  uint64_t completion_queue_[kCompletionQueue] = {};
+  Scoreboard sb_;
   int cq_pos_ = 0;
   uint64_t last_complete_ = 0;
   uint32_t completed_in_cycle_ = 0;
