@@ -345,6 +345,7 @@ class Emulator::Impl final : public CpuEnvironment {
     if (options_.profile_functions) fold_profile();  // the counters live in the blocks
     blocks_.clear();
     lookup_.assign(kLookupSlots, {1, nullptr});
+    if (model_) model_->forget_schedules();
     cpu_.code_flush = false;
     cpu_.code_base = cpu_.code_span = 0;
     std::fill(code_pages_.begin(), code_pages_.end(), 0);

@@ -45,25 +45,86 @@ TimingModel::TimingModel(const TimingProfile& profile)
 BlockSchedule* TimingModel::new_schedule(Block& b) const {
   auto s = std::make_shared<BlockSchedule>();
   s->eligible = schedules_exact_;
-  for (const DecodedOp& op : b.ops) {
-    if (op.timing & packed::kSlow) s->eligible = false;
-    if (op.timing & packed::kBranch) continue;
-    for (uint8_t r : op.use.src) s->reads_lr |= r == kLr;
-  }
+  for (const DecodedOp& op : b.ops) s->eligible &= !(op.timing & packed::kSlow);
   b.schedule = s;
   return s.get();
 }
 
-// issue() itself on a scratch scoreboard whose every time is the entry cycle (anything at or
-// before it delays nothing), with IU2 one cycle earlier when it is the first free integer unit.
-std::vector<OpEffect> TimingModel::build_schedule(const Block& b, uint32_t slot, bool iu2_first) {
+namespace {
+// The keys of a schedule's entry state: a resource's ready time, a unit's free time, the
+// completion queue from the next entry to use, the last completion and how many completed in
+// its cycle, the dispatch slot, and whether IU2 is free before IU1 when both are free by entry.
+enum EntryKey : uint32_t {
+  kReady = 0,
+  kUnitFree = kReady + kResourceCount,
+  kQueue = kUnitFree + kUnitCount,
+  kLastComplete = kQueue + TimingModel::kCompletionQueue,
+  kCompletedInCycle,
+  kSlot,
+  kIu2First,
+};
+}  // namespace
+
+// The entry state of b relative to d.cycle, read from the scoreboard, and the schedule for it
+// (built the first time it is seen; null once the block has 16).
+const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSchedule& s,
+                                                      const Dispatch& d) {
+  constexpr size_t kMaxVariants = 16;
+  const uint64_t e = d.cycle;
+  std::vector<std::pair<uint32_t, uint32_t>> entry;
+  auto after_entry = [&](uint32_t key, uint64_t t) {
+    if (t > e) entry.emplace_back(key, static_cast<uint32_t>(t - e));
+  };
+  for (uint32_t r = 0; r < kNoDest; ++r) after_entry(kReady + r, sb_.ready[r]);
+  for (uint32_t u = 0; u < kUnitCount; ++u) after_entry(kUnitFree + u, sb_.unit_free[u]);
+  for (int j = 0; j < kCompletionQueue; ++j) {
+    after_entry(kQueue + j, sb_.completion_queue[(d.cq_pos + j) % kCompletionQueue]);
+  }
+  if (d.last_complete > e) {
+    after_entry(kLastComplete, d.last_complete);
+    entry.emplace_back(kCompletedInCycle, d.completed_in_cycle);
+  }
+  entry.emplace_back(kSlot, d.slot);
+  const uint64_t iu1 = sb_.unit_free[int(Unit::IU1)], iu2 = sb_.unit_free[int(Unit::IU2)];
+  if (iu1 <= e && iu2 <= e) entry.emplace_back(kIu2First, iu2 < iu1);
+  for (const auto& v : s.variants) {
+    if (v->entry == entry) return v.get();
+  }
+  if (s.variants.size() == kMaxVariants) return nullptr;
+  auto v = std::make_unique<ScheduleVariant>();
+  v->entry = std::move(entry);
+  v->effects = build_schedule(b, *v);
+  s.variants.push_back(std::move(v));
+  return s.variants.back().get();
+}
+
+// issue() itself on a scratch scoreboard holding the entry state: every time left out of it is
+// the entry cycle (anything at or before it delays nothing), IU2 one cycle earlier when it is
+// the first free integer unit.
+std::vector<OpEffect> TimingModel::build_schedule(const Block& b, const ScheduleVariant& v) {
   constexpr uint64_t kEntry = 1u << 20;
   Scoreboard sb;
   std::fill(std::begin(sb.ready), std::end(sb.ready), kEntry);
   std::fill(std::begin(sb.unit_free), std::end(sb.unit_free), kEntry);
   std::fill(std::begin(sb.completion_queue), std::end(sb.completion_queue), kEntry);
-  if (iu2_first) sb.unit_free[int(Unit::IU2)] = kEntry - 1;
-  Dispatch d{kEntry, slot, kEntry, 0, 0};
+  Dispatch d{kEntry, 0, kEntry, 0, 0};
+  for (const auto& [key, value] : v.entry) {
+    if (key < kUnitFree) {
+      sb.ready[key - kReady] = kEntry + value;
+    } else if (key < kQueue) {
+      sb.unit_free[key - kUnitFree] = kEntry + value;
+    } else if (key < kLastComplete) {
+      sb.completion_queue[key - kQueue] = kEntry + value;
+    } else if (key == kLastComplete) {
+      d.last_complete = kEntry + value;
+    } else if (key == kCompletedInCycle) {
+      d.completed_in_cycle = value;
+    } else if (key == kSlot) {
+      d.slot = value;
+    } else if (key == kIu2First && value) {
+      sb.unit_free[int(Unit::IU2)] = kEntry - 1;
+    }
+  }
   const Cpu unused;  // issue<true> reads no register
   std::vector<OpEffect> effects;
   effects.reserve(b.ops.size());

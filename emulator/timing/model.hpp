@@ -49,14 +49,17 @@ constexpr uint32_t kCaptureRb = 1u << 28;
 }  // namespace packed
 uint32_t pack(Insn id);
 
-// Block schedules (docs/timing-model.md, "Block schedules").
-// A block entered with the pipeline drained (everything issued so far has completed by the
-// dispatch cycle, so no register, unit or queue entry can delay it) is timed the same way
-// every time it is so entered, whenever its loads and stores hit their sets' MRU lines: issue()
-// then reads nothing but the dispatch slot and which integer unit is free first. Its effects
-// are computed once per such entry state, by issue() itself on a scratch scoreboard, and
-// replayed relative to the entry cycle. Any access that misses the MRU line stops the replay
-// there: the ops before it are replayed, the full model times the rest.
+// Block schedules (docs/timing-model.md, "Block schedules"). Whenever a block's loads and stores
+// hit their sets' MRU lines, what issue() does in it depends only on the scoreboard and dispatch
+// state at entry, relative to the entry cycle, with every time at or before the entry cycle
+// equivalent to it (only which integer unit is free first still tells such times apart). That
+// entry state is known without reading the scoreboard in two cases: the pipeline is drained
+// (nothing issued earlier completes after the entry cycle), or the previous block was itself
+// timed by a schedule entered in a known state, and this block is entered a known number of
+// cycles after that one in a known dispatch slot. A schedule records, once per entry state,
+// what issue() itself wrote on a scratch scoreboard; the run loop replays it relative to the
+// entry cycle. The first access that misses its MRU line stops the replay there: the ops before
+// it are replayed, the full model times the rest, and the next block needs a drained entry.
 struct OpEffect {
   uint8_t dst0, dst1, unit;
   bool timed;  // false for the branch that ends a block (branch() times it)
@@ -64,10 +67,24 @@ struct OpEffect {
   uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
   uint32_t slot, completed_in_cycle;
 };
+struct ScheduleVariant {
+  // The entry state, times relative to the entry cycle, those at or before it left out: pairs
+  // (EntryKey, value) in key order.
+  std::vector<std::pair<uint32_t, uint32_t>> entry;
+  std::vector<OpEffect> effects;
+  // The last two successors entered straight after this schedule ran to its end: block, cycles
+  // from this block's entry to the successor's, the successor's entry slot, its schedule.
+  struct Next {
+    const Block* block = nullptr;
+    uint64_t delta = 0;
+    uint32_t slot = 0;
+    const ScheduleVariant* variant = nullptr;
+  } next[2];
+};
 struct BlockSchedule {
   bool eligible = false;
-  bool reads_lr = false;              // LR, the only resource that can be ready after last_complete
-  std::vector<OpEffect> variants[6];  // by entry slot (0-2) x IU2 free before IU1; built lazily
+  const ScheduleVariant* drained[6] = {};  // by entry slot (0-2) x IU2 free before IU1
+  std::vector<std::unique_ptr<ScheduleVariant>> variants;  // every entry state seen, at most 16
 };
 
 class TimingModel {
@@ -144,15 +161,31 @@ class TimingModel {
   // ---- Block schedules (above) ----
   // The schedule for block b entered with dispatch state d, or null when the full model must
   // time it.
-  const std::vector<OpEffect>* schedule_for(Block& b, const Dispatch& d) {
+  const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
+    const ScheduleVariant* previous = chain_;
+    chain_ = nullptr;  // until a replay runs to the end of this block
     BlockSchedule* s = b.schedule.get();
     if (__builtin_expect(!s, 0)) s = new_schedule(b);
-    if (!s->eligible || d.last_complete > d.cycle) return nullptr;
-    if (s->reads_lr && sb_.ready[kLr] > d.cycle) return nullptr;
+    if (!s->eligible) return nullptr;
+    chain_entry_next_ = d.cycle;
+    if (previous) {
+      const uint64_t delta = d.cycle - chain_entry_;
+      for (const auto& n : previous->next) {
+        if (n.block == &b && n.delta == delta && n.slot == d.slot) return n.variant;
+      }
+      const ScheduleVariant* v = variant_for_entry(b, *s, d);
+      if (v) {
+        auto& next = const_cast<ScheduleVariant*>(previous)->next;
+        next[1] = next[0];
+        next[0] = {&b, delta, d.slot, v};
+      }
+      return v;
+    }
+    if (d.last_complete > d.cycle || sb_.ready[kLr] > d.cycle) return nullptr;
     const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
-    std::vector<OpEffect>& v = s->variants[d.slot * 2 + iu2_first];
-    if (__builtin_expect(v.empty(), 0)) v = build_schedule(b, d.slot, iu2_first);
-    return &v;
+    const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
+    if (__builtin_expect(!v, 0)) v = variant_for_entry(b, *s, d);
+    return v;
   }
   // True unless op is a load or store whose line is not its set's MRU line (for a store: not
   // yet dirty), the only case the schedule cannot answer.
@@ -162,8 +195,13 @@ class TimingModel {
     return dcache_.is_mru(effective_address(op, c) >> 5, op.timing & kStore);
   }
   // Applies the first n ops of a schedule to the scoreboard and d (still the entry state).
-  void replay(const std::vector<OpEffect>& effects, size_t n, Dispatch& d) {
+  void replay(const ScheduleVariant& v, size_t n, Dispatch& d) {
+    const std::vector<OpEffect>& effects = v.effects;
     const uint64_t entry = d.cycle;
+    if (n == effects.size()) {
+      chain_ = &v;
+      chain_entry_ = chain_entry_next_;
+    }
     const OpEffect* last = nullptr;
     for (size_t i = 0; i < n; ++i) {
       const OpEffect& e = effects[i];
@@ -190,6 +228,9 @@ class TimingModel {
     cycle_ = std::max(cycle_, last_complete_) + profile_.syscall_cycles;
     slot_ = 0;
   }
+
+  // Decoded code was dropped (and with it every schedule).
+  void forget_schedules() { chain_ = nullptr; }
 
   // Cycles until everything issued so far has completed.
   uint64_t cycles() const { return std::max(cycle_, last_complete_); }
@@ -272,7 +313,8 @@ class TimingModel {
     return data_access_slow(ea >> 5, is_store, start);
   }
   BlockSchedule* new_schedule(Block& b) const;
-  std::vector<OpEffect> build_schedule(const Block& b, uint32_t slot, bool iu2_first);
+  const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d);
+  std::vector<OpEffect> build_schedule(const Block& b, const ScheduleVariant& v);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
               uint64_t start, uint32_t& latency, uint32_t& repeat);
@@ -287,8 +329,11 @@ class TimingModel {
   // every result taking a cycle (1 <= latency, repeat <= latency in every row of the timing
   // table): checked once, at construction.
   bool schedules_exact_ = true;
-  uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
-  uint32_t slot_ = 0;   // instructions dispatched in cycle_
+  const ScheduleVariant* chain_ = nullptr;  // the schedule that timed the last block to its end
+  uint64_t chain_entry_ = 0;                // that block's entry cycle
+  uint64_t chain_entry_next_ = 0;           // the entry cycle of the block being timed
+  uint64_t cycle_ = 0;                      // the cycle the most recent instruction dispatched in
+  uint32_t slot_ = 0;                       // instructions dispatched in cycle_
   Scoreboard sb_;
   int cq_pos_ = 0;
   uint64_t last_complete_ = 0;
