@@ -390,14 +390,18 @@ class Emulator::Impl final : public CpuEnvironment {
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
         if (const auto* schedule = model->schedule_for(*b, d)) {
-          for (; op != &last && model->hits_mru(*op, cpu_); ++op) {
+          for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
             current_op_ = op;
             op->exec(cpu_, *op);
             if (kTrace) trace(*op);
           }
-          // op: the last instruction, or the first access that missed its MRU line.
-          scheduled = op == &last && model->hits_mru(last, cpu_);
-          model->replay(*schedule, static_cast<size_t>(op - ops) + scheduled, d);
+          // op: the last instruction, or the first access that missed the D-cache.
+          scheduled = op == &last && model->hits_dcache(last, cpu_);
+          if (scheduled) {
+            model->replay(*schedule, d);
+          } else {
+            model->replay_prefix(*schedule, static_cast<size_t>(op - ops), d);
+          }
         }
       }
       if (!scheduled) {

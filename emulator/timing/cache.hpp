@@ -40,11 +40,7 @@ class Cache {
     uint32_t* tags = &tags_[size_t{set} * ways_];
     const int w = find_way(tags, line);
     if (w >= 0) {
-      touch(set, static_cast<uint32_t>(w));
-      uint8_t& dirty = dirty_[size_t{set} * ways_ + w];
-      if (is_store) dirty = 1;
-      mru_line_[set] = line;
-      mru_dirty_[set] = dirty;
+      hit(set, static_cast<uint32_t>(w), line, is_store);
       return {true, false};
     }
     const uint32_t victim = choose_victim(set, tags);
@@ -58,6 +54,15 @@ class Cache {
     return {false, castout};
   }
 
+  // access() when the line is present (true); nothing at all when it is not (false).
+  bool access_if_hit(uint32_t line, bool is_store) {
+    const uint32_t set = line & set_mask_;
+    const int w = find_way(&tags_[size_t{set} * ways_], line);
+    if (w < 0) return false;
+    hit(set, static_cast<uint32_t>(w), line, is_store);
+    return true;
+  }
+
   void invalidate_all() {
     std::fill(tags_.begin(), tags_.end(), kInvalid);
     std::fill(dirty_.begin(), dirty_.end(), 0);
@@ -66,6 +71,14 @@ class Cache {
 
  private:
   static constexpr uint32_t kInvalid = 0xFFFFFFFFu;
+
+  void hit(uint32_t set, uint32_t w, uint32_t line, bool is_store) {
+    touch(set, w);
+    uint8_t& dirty = dirty_[size_t{set} * ways_ + w];
+    if (is_store) dirty = 1;
+    mru_line_[set] = line;
+    mru_dirty_[set] = dirty;
+  }
 
   // The way holding line, or -1. Eight ways compare in two SSE2 operations (the model's hottest
   // path after the instruction handlers).

@@ -71,7 +71,8 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
                                                       const Dispatch& d) {
   constexpr size_t kMaxVariants = 16;
   const uint64_t e = d.cycle;
-  std::vector<std::pair<uint32_t, uint32_t>> entry;
+  std::vector<std::pair<uint32_t, uint32_t>>& entry = entry_scratch_;
+  entry.clear();
   auto after_entry = [&](uint32_t key, uint64_t t) {
     if (t > e) entry.emplace_back(key, static_cast<uint32_t>(t - e));
   };
@@ -87,13 +88,17 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   entry.emplace_back(kSlot, d.slot);
   const uint64_t iu1 = sb_.unit_free[int(Unit::IU1)], iu2 = sb_.unit_free[int(Unit::IU2)];
   if (iu1 <= e && iu2 <= e) entry.emplace_back(kIu2First, iu2 < iu1);
+  uint64_t hash = 0;
+  for (const auto& [key, value] : entry)
+    hash = (hash ^ (uint64_t{key} << 32 | value)) * 0x100000001b3u;
   for (const auto& v : s.variants) {
-    if (v->entry == entry) return v.get();
+    if (v->entry_hash == hash && v->entry == entry) return v.get();
   }
   if (s.variants.size() == kMaxVariants) return nullptr;
   auto v = std::make_unique<ScheduleVariant>();
-  v->entry = std::move(entry);
-  v->effects = build_schedule(b, *v);
+  v->entry = entry;
+  v->entry_hash = hash;
+  build_schedule(b, *v);
   s.variants.push_back(std::move(v));
   return s.variants.back().get();
 }
@@ -101,7 +106,7 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
 // issue() itself on a scratch scoreboard holding the entry state: every time left out of it is
 // the entry cycle (anything at or before it delays nothing), IU2 one cycle earlier when it is
 // the first free integer unit.
-std::vector<OpEffect> TimingModel::build_schedule(const Block& b, const ScheduleVariant& v) {
+void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
   constexpr uint64_t kEntry = 1u << 20;
   Scoreboard sb;
   std::fill(std::begin(sb.ready), std::end(sb.ready), kEntry);
@@ -126,8 +131,9 @@ std::vector<OpEffect> TimingModel::build_schedule(const Block& b, const Schedule
     }
   }
   const Cpu unused;  // issue<true> reads no register
-  std::vector<OpEffect> effects;
-  effects.reserve(b.ops.size());
+  auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
+  bool written[kResourceCount] = {}, used[kUnitCount] = {};
+  std::vector<uint32_t> completions;
   for (const DecodedOp& op : b.ops) {
     OpEffect e{};
     if (!(op.timing & packed::kBranch)) {
@@ -137,18 +143,30 @@ std::vector<OpEffect> TimingModel::build_schedule(const Block& b, const Schedule
            op.use.dst[1],
            static_cast<uint8_t>(unit),
            true,
-           static_cast<uint32_t>(sb.ready[op.use.dst[0]] - kEntry),
-           static_cast<uint32_t>(sb.ready[op.use.dst[1]] - kEntry),
-           static_cast<uint32_t>(sb.unit_free[unit] - kEntry),
-           static_cast<uint32_t>(sb.completion_queue[cq] - kEntry),
-           static_cast<uint32_t>(d.cycle - kEntry),
-           static_cast<uint32_t>(d.last_complete - kEntry),
+           rel(sb.ready[op.use.dst[0]]),
+           rel(sb.ready[op.use.dst[1]]),
+           rel(sb.unit_free[unit]),
+           rel(sb.completion_queue[cq]),
+           rel(d.cycle),
+           rel(d.last_complete),
            d.slot,
            d.completed_in_cycle};
+      written[op.use.dst[0]] = written[op.use.dst[1]] = used[unit] = true;
+      completions.push_back(e.at);
+      v.issues = true;
+      v.exit = {e.cycle, e.slot, e.last_complete, e.completed_in_cycle};
     }
-    effects.push_back(e);
+    v.effects.push_back(e);
   }
-  return effects;
+  for (int r = 0; r < kNoDest; ++r) {
+    if (written[r]) v.ready.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+  }
+  for (int u = 0; u < kUnitCount; ++u) {
+    if (used[u]) v.unit_free.emplace_back(static_cast<uint8_t>(u), rel(sb.unit_free[u]));
+  }
+  const size_t kept = std::min<size_t>(completions.size(), kCompletionQueue);
+  v.queue.assign(completions.end() - kept, completions.end());
+  v.queue_skip = static_cast<int>((completions.size() - kept) % kCompletionQueue);
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at

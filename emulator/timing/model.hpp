@@ -69,17 +69,29 @@ struct OpEffect {
 };
 struct ScheduleVariant {
   // The entry state, times relative to the entry cycle, those at or before it left out: pairs
-  // (EntryKey, value) in key order.
+  // (EntryKey, value) in key order, and their hash.
   std::vector<std::pair<uint32_t, uint32_t>> entry;
-  std::vector<OpEffect> effects;
-  // The last two successors entered straight after this schedule ran to its end: block, cycles
-  // from this block's entry to the successor's, the successor's entry slot, its schedule.
+  uint64_t entry_hash = 0;
+  std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
+  // The whole block's effect, each time written once (relative to the entry cycle): the last
+  // ready time of each resource written, the last free time of each unit used, the block's last
+  // min(issued, 6) completion-queue entries (written from the queue position plus queue_skip),
+  // and the dispatch state after the block's last issued instruction.
+  std::vector<std::pair<uint8_t, uint32_t>> ready, unit_free;
+  std::vector<uint32_t> queue;
+  int queue_skip = 0;
+  bool issues = false;  // false for a block that is a lone branch
+  struct Exit {
+    uint32_t cycle, slot, last_complete, completed_in_cycle;
+  } exit{};
+  // The last successors entered straight after this schedule ran to its end: block, cycles from
+  // this block's entry to the successor's, the successor's entry slot, its schedule.
   struct Next {
     const Block* block = nullptr;
     uint64_t delta = 0;
     uint32_t slot = 0;
     const ScheduleVariant* variant = nullptr;
-  } next[2];
+  } next[4];
 };
 struct BlockSchedule {
   bool eligible = false;
@@ -167,7 +179,6 @@ class TimingModel {
     BlockSchedule* s = b.schedule.get();
     if (__builtin_expect(!s, 0)) s = new_schedule(b);
     if (!s->eligible) return nullptr;
-    chain_entry_next_ = d.cycle;
     if (previous) {
       const uint64_t delta = d.cycle - chain_entry_;
       for (const auto& n : previous->next) {
@@ -176,7 +187,7 @@ class TimingModel {
       const ScheduleVariant* v = variant_for_entry(b, *s, d);
       if (v) {
         auto& next = const_cast<ScheduleVariant*>(previous)->next;
-        next[1] = next[0];
+        std::copy_backward(next, next + 3, next + 4);
         next[0] = {&b, delta, d.slot, v};
       }
       return v;
@@ -187,25 +198,41 @@ class TimingModel {
     if (__builtin_expect(!v, 0)) v = variant_for_entry(b, *s, d);
     return v;
   }
-  // True unless op is a load or store whose line is not its set's MRU line (for a store: not
-  // yet dirty), the only case the schedule cannot answer.
-  bool hits_mru(const DecodedOp& op, const Cpu& c) const {
+  // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
+  // answer. A hit outside the set's MRU line updates the cache as issue() would.
+  bool hits_dcache(const DecodedOp& op, const Cpu& c) {
     using namespace packed;
     if (!(op.timing & (kLoad | kStore))) return true;
-    return dcache_.is_mru(effective_address(op, c) >> 5, op.timing & kStore);
+    const uint32_t line = effective_address(op, c) >> 5;
+    const bool is_store = op.timing & kStore;
+    return dcache_.is_mru(line, is_store) || dcache_.access_if_hit(line, is_store);
   }
-  // Applies the first n ops of a schedule to the scoreboard and d (still the entry state).
-  void replay(const ScheduleVariant& v, size_t n, Dispatch& d) {
-    const std::vector<OpEffect>& effects = v.effects;
+  // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
+  void replay(const ScheduleVariant& v, Dispatch& d) {
     const uint64_t entry = d.cycle;
-    if (n == effects.size()) {
-      chain_ = &v;
-      chain_entry_ = chain_entry_next_;
+    chain_ = &v;
+    chain_entry_ = entry;
+    for (const auto& [r, t] : v.ready) sb_.ready[r] = entry + t;
+    for (const auto& [u, t] : v.unit_free) sb_.unit_free[u] = entry + t;
+    int pos = d.cq_pos + v.queue_skip;
+    if (pos >= kCompletionQueue) pos -= kCompletionQueue;
+    for (uint32_t t : v.queue) {
+      sb_.completion_queue[pos] = entry + t;
+      pos = pos == kCompletionQueue - 1 ? 0 : pos + 1;
     }
+    d.cq_pos = pos;
+    if (!v.issues) return;
+    d.cycle = entry + v.exit.cycle;
+    d.slot = v.exit.slot;
+    d.last_complete = entry + v.exit.last_complete;
+    d.completed_in_cycle = v.exit.completed_in_cycle;
+  }
+  // Applies the first n ops of a schedule (an access among the rest missed), op by op.
+  void replay_prefix(const ScheduleVariant& v, size_t n, Dispatch& d) {
+    const uint64_t entry = d.cycle;
     const OpEffect* last = nullptr;
     for (size_t i = 0; i < n; ++i) {
-      const OpEffect& e = effects[i];
-      if (!e.timed) continue;
+      const OpEffect& e = v.effects[i];
       sb_.ready[e.dst0] = entry + e.done;
       sb_.ready[e.dst1] = entry + e.dst1_ready;
       sb_.unit_free[e.unit] = entry + e.unit_free;
@@ -314,7 +341,7 @@ class TimingModel {
   }
   BlockSchedule* new_schedule(Block& b) const;
   const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d);
-  std::vector<OpEffect> build_schedule(const Block& b, const ScheduleVariant& v);
+  void build_schedule(const Block& b, ScheduleVariant& v);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
               uint64_t start, uint32_t& latency, uint32_t& repeat);
@@ -331,9 +358,9 @@ class TimingModel {
   bool schedules_exact_ = true;
   const ScheduleVariant* chain_ = nullptr;  // the schedule that timed the last block to its end
   uint64_t chain_entry_ = 0;                // that block's entry cycle
-  uint64_t chain_entry_next_ = 0;           // the entry cycle of the block being timed
-  uint64_t cycle_ = 0;                      // the cycle the most recent instruction dispatched in
-  uint32_t slot_ = 0;                       // instructions dispatched in cycle_
+  std::vector<std::pair<uint32_t, uint32_t>> entry_scratch_;  // variant_for_entry's
+  uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
+  uint32_t slot_ = 0;   // instructions dispatched in cycle_
   Scoreboard sb_;
   int cq_pos_ = 0;
   uint64_t last_complete_ = 0;
