@@ -381,7 +381,7 @@ class Emulator::Impl final : public CpuEnvironment {
       const DecodedOp* ops = b->ops.data();
       const DecodedOp& last = b->ops.back();
       cpu_.next_pc = b->end;
-      instructions_ += b->ops.size();
+      instructions_ += (b->end - b->start) / 4;  // ops.size(), without the division by 40
       timing::TimingModel::Dispatch d{};
       const DecodedOp* op = ops;
       bool scheduled = false;  // the whole block timed by its schedule

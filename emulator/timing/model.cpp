@@ -50,6 +50,29 @@ BlockSchedule* TimingModel::new_schedule(Block& b) const {
   return s.get();
 }
 
+// schedule_for() when the previous schedule has no link to b in this entry state: a new link
+// (the entry state read from the scoreboard), or a drained entry.
+const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch& d,
+                                                       const ScheduleVariant* previous) {
+  BlockSchedule* s = b.schedule.get();
+  if (!s) s = new_schedule(b);
+  if (!s->eligible) return nullptr;
+  if (previous) {
+    const ScheduleVariant* v = variant_for_entry(b, *s, d);
+    if (v) {
+      auto& next = const_cast<ScheduleVariant*>(previous)->next;
+      std::copy_backward(next, next + 3, next + 4);
+      next[0] = {&b, d.cycle - chain_entry_, d.slot, v};
+    }
+    return v;
+  }
+  if (d.last_complete > d.cycle || sb_.ready[kLr] > d.cycle) return nullptr;
+  const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
+  const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
+  if (!v) v = variant_for_entry(b, *s, d);
+  return v;
+}
+
 namespace {
 // The keys of a schedule's entry state: a resource's ready time, a unit's free time, the
 // completion queue from the next entry to use, the last completion and how many completed in

@@ -173,30 +173,16 @@ class TimingModel {
   // ---- Block schedules (above) ----
   // The schedule for block b entered with dispatch state d, or null when the full model must
   // time it.
-  const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
+  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
     const ScheduleVariant* previous = chain_;
     chain_ = nullptr;  // until a replay runs to the end of this block
-    BlockSchedule* s = b.schedule.get();
-    if (__builtin_expect(!s, 0)) s = new_schedule(b);
-    if (!s->eligible) return nullptr;
     if (previous) {
       const uint64_t delta = d.cycle - chain_entry_;
       for (const auto& n : previous->next) {
         if (n.block == &b && n.delta == delta && n.slot == d.slot) return n.variant;
       }
-      const ScheduleVariant* v = variant_for_entry(b, *s, d);
-      if (v) {
-        auto& next = const_cast<ScheduleVariant*>(previous)->next;
-        std::copy_backward(next, next + 3, next + 4);
-        next[0] = {&b, delta, d.slot, v};
-      }
-      return v;
     }
-    if (d.last_complete > d.cycle || sb_.ready[kLr] > d.cycle) return nullptr;
-    const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
-    const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
-    if (__builtin_expect(!v, 0)) v = variant_for_entry(b, *s, d);
-    return v;
+    return first_schedule_for(b, d, previous);
   }
   // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
   // answer. A hit outside the set's MRU line updates the cache as issue() would.
@@ -339,6 +325,8 @@ class TimingModel {
     if (dcache_.is_mru(ea >> 5, is_store)) return 0;
     return data_access_slow(ea >> 5, is_store, start);
   }
+  const ScheduleVariant* first_schedule_for(Block& b, const Dispatch& d,
+                                            const ScheduleVariant* previous);
   BlockSchedule* new_schedule(Block& b) const;
   const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d);
   void build_schedule(const Block& b, ScheduleVariant& v);
