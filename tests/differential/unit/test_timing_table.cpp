@@ -59,6 +59,26 @@ TEST(TimingTable, IsTotal) {
   }
 }
 
+// Block schedules (docs/timing-model.md) treat every time at or before a drained entry cycle as
+// equal, which holds because a unit is free by the time its instruction's result is ready. A row
+// that breaks this silently turns the schedules off (TimingModel's constructor checks it).
+TEST(TimingTable, UnitsAreFreeWhenResultsAreReady) {
+  for (int i = 0; i < rp::emu::kInsnCount; ++i) {
+    const auto& t = timing_of(static_cast<Insn>(i));
+    EXPECT_LE(t.repeat, t.latency) << rp::emu::mnemonic(static_cast<Insn>(i));
+  }
+}
+
+TEST(Cache, AccessIfHitIsAHitOrNothing) {
+  rp::emu::timing::Cache c({32 * 1024, 8, 32});
+  EXPECT_FALSE(c.access_if_hit(5, false));
+  EXPECT_FALSE(c.access(5, false).hit);  // the probe did not allocate the line
+  c.access(5 + 128, false);              // same set: line 5 is no longer the MRU line
+  EXPECT_FALSE(c.is_mru(5, false));
+  EXPECT_TRUE(c.access_if_hit(5, true));  // a store hit: MRU again, and dirty
+  EXPECT_TRUE(c.is_mru(5, true));
+}
+
 TEST(Cache, EightWayPseudoLruKeepsRecentLines) {
   rp::emu::timing::Cache c({32 * 1024, 8, 32});
   const uint32_t set_stride = 128;  // 128 sets: lines 128 apart share a set
