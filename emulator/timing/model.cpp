@@ -93,6 +93,7 @@ enum EntryKey : uint32_t {
 const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSchedule& s,
                                                       const Dispatch& d) {
   constexpr size_t kMaxVariants = 16;
+  if (s.full) return nullptr;
   const uint64_t e = d.cycle;
   std::vector<std::pair<uint32_t, uint32_t>>& entry = entry_scratch_;
   entry.clear();
@@ -117,7 +118,10 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   for (const auto& v : s.variants) {
     if (v->entry_hash == hash && v->entry == entry) return v.get();
   }
-  if (s.variants.size() == kMaxVariants) return nullptr;
+  if (s.variants.size() == kMaxVariants) {
+    s.full = true;  // a block timed in this many ways is not worth reading the scoreboard for
+    return nullptr;
+  }
   auto v = std::make_unique<ScheduleVariant>();
   v->entry = entry;
   v->entry_hash = hash;

@@ -95,6 +95,7 @@ struct ScheduleVariant {
 };
 struct BlockSchedule {
   bool eligible = false;
+  bool full = false;  // a 17th entry state was seen: entry states are no longer read
   const ScheduleVariant* drained[6] = {};  // by entry slot (0-2) x IU2 free before IU1
   std::vector<std::unique_ptr<ScheduleVariant>> variants;  // every entry state seen, at most 16
 };
