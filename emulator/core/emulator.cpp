@@ -371,7 +371,10 @@ class Emulator::Impl final : public CpuEnvironment {
   // instructions), with the dispatch state in locals that are handed back before the block's
   // last instruction runs: a system call or time-base read there sees the exact cycle count. A
   // fault before the last instruction leaves the block untimed, as when the model timed whole
-  // blocks after their semantics (report_fault restores the data-miss counts).
+  // blocks after their semantics (report_fault restores the data-miss counts). A block the model
+  // has a schedule for (entered in a known state) runs its semantics with only a D-cache check
+  // per load and store, and the schedule is replayed before its last instruction; a miss hands
+  // the rest of the block to the per-instruction model (docs/timing-model.md).
   template <bool kTiming, bool kTrace, bool kProfile>
   void loop() {
     timing::TimingModel* const model = model_.get();

@@ -11,7 +11,7 @@
 namespace rp::emu {
 
 namespace timing {
-struct BlockSchedule;  // TimingModel::BlockSchedule, opaque here
+struct BlockSchedule;  // timing/model.hpp; opaque here
 }
 
 struct DecodedOp;

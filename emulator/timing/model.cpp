@@ -169,7 +169,6 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
       e = {op.use.dst[0],
            op.use.dst[1],
            static_cast<uint8_t>(unit),
-           true,
            rel(sb.ready[op.use.dst[0]]),
            rel(sb.ready[op.use.dst[1]]),
            rel(sb.unit_free[unit]),

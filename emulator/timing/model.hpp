@@ -50,7 +50,7 @@ constexpr uint32_t kCaptureRb = 1u << 28;
 uint32_t pack(Insn id);
 
 // Block schedules (docs/timing-model.md, "Block schedules"). Whenever a block's loads and stores
-// hit their sets' MRU lines, what issue() does in it depends only on the scoreboard and dispatch
+// hit the D-cache, what issue() does in it depends only on the scoreboard and dispatch
 // state at entry, relative to the entry cycle, with every time at or before the entry cycle
 // equivalent to it (only which integer unit is free first still tells such times apart). That
 // entry state is known without reading the scoreboard in two cases: the pipeline is drained
@@ -58,11 +58,11 @@ uint32_t pack(Insn id);
 // timed by a schedule entered in a known state, and this block is entered a known number of
 // cycles after that one in a known dispatch slot. A schedule records, once per entry state,
 // what issue() itself wrote on a scratch scoreboard; the run loop replays it relative to the
-// entry cycle. The first access that misses its MRU line stops the replay there: the ops before
+// entry cycle. The first access that misses the D-cache stops the replay there: the ops before
 // it are replayed, the full model times the rest, and the next block needs a drained entry.
+// One issued instruction (none for the branch that ends a block: branch() times it).
 struct OpEffect {
   uint8_t dst0, dst1, unit;
-  bool timed;  // false for the branch that ends a block (branch() times it)
   // Relative to the entry cycle: what issue() wrote, and the dispatch state after the op.
   uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
   uint32_t slot, completed_in_cycle;
