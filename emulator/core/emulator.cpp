@@ -392,14 +392,14 @@ class Emulator::Impl final : public CpuEnvironment {
         model->enter_block(*b);
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
-        if (const auto* schedule = model->schedule_for(*b, d, cpu_)) {
-          for (; op != &last && model->schedule_holds(*schedule, op - ops, *op, cpu_); ++op) {
+        if (const auto* schedule = model->schedule_for(*b, d)) {
+          for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
             current_op_ = op;
             op->exec(cpu_, *op);
             if (kTrace) trace(*op);
           }
-          // op: the last instruction, or the first the schedule does not hold for.
-          scheduled = op == &last && model->schedule_holds(*schedule, op - ops, last, cpu_);
+          // op: the last instruction, or the first access that missed the D-cache.
+          scheduled = op == &last && model->hits_dcache(last, cpu_);
           if (scheduled) {
             model->replay(*schedule, d);
           } else {

@@ -8,6 +8,22 @@ namespace rp::emu::timing {
 namespace {
 constexpr uint32_t kBoIgnoreCr = 0x10, kBoKeepCtr = 0x04;
 
+// mullw/mulhw(u) exit early on small multipliers (FACTS.md section 6: 2-5 cycles, 2-6 for mulhwu,
+// "by operand size [unconfirmed per size]"). Assumption: one cycle per significant byte of RB.
+uint32_t multiply_latency(Insn id, uint32_t rb) {
+  const bool is_unsigned = id == Insn::mulhwu;
+  const int32_t s = static_cast<int32_t>(rb);
+  auto fits = [&](int bits) {
+    if (is_unsigned) return (rb >> bits) == 0;
+    const int32_t lo = -(1 << (bits - 1)), hi = (1 << (bits - 1)) - 1;
+    return s >= lo && s <= hi;
+  };
+  if (fits(8)) return 2;
+  if (fits(16)) return 3;
+  if (fits(24)) return 4;
+  return is_unsigned ? 6 : 5;
+}
+
 }  // namespace
 
 TimingModel::TimingModel(const TimingProfile& profile)
@@ -24,18 +40,12 @@ TimingModel::TimingModel(const TimingProfile& profile)
   }
 }
 
-// Only blocks without multiple/string moves or dcbz (kSlow: their timing depends on operand
-// values) have schedules. An early-exit multiply's latency is part of the entry state, read
-// from its multiplier register at entry, and checked when the multiply executes.
+// Only blocks without early-exit multiplies, multiple/string moves or dcbz (kSlow: their timing
+// depends on operand values) have schedules.
 BlockSchedule* TimingModel::new_schedule(Block& b) const {
   auto s = std::make_shared<BlockSchedule>();
   s->eligible = schedules_exact_;
-  for (const DecodedOp& op : b.ops) {
-    if (!(op.timing & packed::kSlow)) continue;
-    const bool multiply = rows_[static_cast<int>(op.id)].behaviour == Behaviour::MulByOperandSize;
-    s->eligible &= multiply;
-    s->multiplies |= multiply;
-  }
+  for (const DecodedOp& op : b.ops) s->eligible &= !(op.timing & packed::kSlow);
   b.schedule = s;
   return s.get();
 }
@@ -43,13 +53,12 @@ BlockSchedule* TimingModel::new_schedule(Block& b) const {
 // schedule_for() when the previous schedule has no link to b in this entry state: a new link
 // (the entry state read from the scoreboard), or a drained entry.
 const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch& d,
-                                                       const ScheduleVariant* previous,
-                                                       const Cpu& c) {
+                                                       const ScheduleVariant* previous) {
   BlockSchedule* s = b.schedule.get();
   if (!s) s = new_schedule(b);
   if (!s->eligible) return nullptr;
   if (previous) {
-    const ScheduleVariant* v = variant_for_entry(b, *s, d, c);
+    const ScheduleVariant* v = variant_for_entry(b, *s, d);
     if (v) {
       auto& next = const_cast<ScheduleVariant*>(previous)->next;
       std::copy_backward(next, next + 3, next + 4);
@@ -58,10 +67,9 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
     return v;
   }
   if (d.last_complete > d.cycle || sb_.ready[kLr] > d.cycle) return nullptr;
-  if (s->multiplies) return variant_for_entry(b, *s, d, c);  // the multipliers are in the state
   const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
   const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
-  if (!v) v = variant_for_entry(b, *s, d, c);
+  if (!v) v = variant_for_entry(b, *s, d);
   return v;
 }
 
@@ -77,15 +85,13 @@ enum EntryKey : uint32_t {
   kCompletedInCycle,
   kSlot,
   kIu2First,
-  kMultiply,  // + the op's index in its block: an early-exit multiply's latency
 };
 }  // namespace
 
-// The entry state of b relative to d.cycle, read from the scoreboard (and the multipliers from
-// the registers), and the schedule for it (built the first time it is seen; null once the block
-// has 16).
+// The entry state of b relative to d.cycle, read from the scoreboard, and the schedule for it
+// (built the first time it is seen; null once the block has 16).
 const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSchedule& s,
-                                                      const Dispatch& d, const Cpu& c) {
+                                                      const Dispatch& d) {
   constexpr size_t kMaxVariants = 16;
   if (s.full) return nullptr;
   const uint64_t e = d.cycle;
@@ -106,12 +112,6 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   entry.emplace_back(kSlot, d.slot);
   const uint64_t iu1 = sb_.unit_free[int(Unit::IU1)], iu2 = sb_.unit_free[int(Unit::IU2)];
   if (iu1 <= e && iu2 <= e) entry.emplace_back(kIu2First, iu2 < iu1);
-  if (s.multiplies) {
-    for (uint32_t i = 0; i < b.ops.size(); ++i) {
-      const DecodedOp& op = b.ops[i];
-      if (op.timing & packed::kSlow) entry.emplace_back(kMultiply + i, multiplier_latency(op, c));
-    }
-  }
   uint64_t hash = 0;
   for (const auto& [key, value] : entry)
     hash = (hash ^ (uint64_t{key} << 32 | value)) * 0x100000001b3u;
@@ -140,7 +140,6 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
   std::fill(std::begin(sb.unit_free), std::end(sb.unit_free), kEntry);
   std::fill(std::begin(sb.completion_queue), std::end(sb.completion_queue), kEntry);
   Dispatch d{kEntry, 0, kEntry, 0, 0};
-  std::vector<uint8_t> multiply(b.ops.size(), 0);
   for (const auto& [key, value] : v.entry) {
     if (key < kUnitFree) {
       sb.ready[key - kReady] = kEntry + value;
@@ -154,26 +153,22 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
       d.completed_in_cycle = value;
     } else if (key == kSlot) {
       d.slot = value;
-    } else if (key == kIu2First) {
-      if (value) sb.unit_free[int(Unit::IU2)] = kEntry - 1;
-    } else {
-      multiply[key - kMultiply] = static_cast<uint8_t>(value);
+    } else if (key == kIu2First && value) {
+      sb.unit_free[int(Unit::IU2)] = kEntry - 1;
     }
   }
   const Cpu unused;  // issue<true> reads no register
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
   std::vector<uint32_t> completions;
-  for (size_t i = 0; i < b.ops.size(); ++i) {
-    const DecodedOp& op = b.ops[i];
+  for (const DecodedOp& op : b.ops) {
     OpEffect e{};
     if (!(op.timing & packed::kBranch)) {
       const int cq = d.cq_pos;
-      const int unit = issue<true>(d, sb, op, unused, multiply[i]);
+      const int unit = issue<true>(d, sb, op, unused);
       e = {op.use.dst[0],
            op.use.dst[1],
            static_cast<uint8_t>(unit),
-           multiply[i],
            rel(sb.ready[op.use.dst[0]]),
            rel(sb.ready[op.use.dst[1]]),
            rel(sb.unit_free[unit]),

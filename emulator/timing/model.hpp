@@ -63,7 +63,6 @@ uint32_t pack(Insn id);
 // One issued instruction (none for the branch that ends a block: branch() times it).
 struct OpEffect {
   uint8_t dst0, dst1, unit;
-  uint8_t multiply;  // an early-exit multiply's latency (part of the entry state), else 0
   // Relative to the entry cycle: what issue() wrote, and the dispatch state after the op.
   uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
   uint32_t slot, completed_in_cycle;
@@ -96,8 +95,7 @@ struct ScheduleVariant {
 };
 struct BlockSchedule {
   bool eligible = false;
-  bool multiplies = false;  // has early-exit multiplies: their latencies are in the entry state
-  bool full = false;        // a 17th entry state was seen: entry states are no longer read
+  bool full = false;  // a 17th entry state was seen: entry states are no longer read
   const ScheduleVariant* drained[6] = {};  // by entry slot (0-2) x IU2 free before IU1
   std::vector<std::unique_ptr<ScheduleVariant>> variants;  // every entry state seen, at most 16
 };
@@ -176,8 +174,7 @@ class TimingModel {
   // ---- Block schedules (above) ----
   // The schedule for block b entered with dispatch state d, or null when the full model must
   // time it.
-  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b, const Dispatch& d,
-                                                                     const Cpu& c) {
+  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
     const ScheduleVariant* previous = chain_;
     chain_ = nullptr;  // until a replay runs to the end of this block
     if (previous) {
@@ -186,19 +183,16 @@ class TimingModel {
         if (n.block == &b && n.delta == delta && n.slot == d.slot) return n.variant;
       }
     }
-    return first_schedule_for(b, d, previous, c);
+    return first_schedule_for(b, d, previous);
   }
-  // True unless op (at index i of its block) is a load or store that misses the D-cache or a
-  // multiply whose latency is not the one its schedule was built for: the cases a schedule cannot
+  // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
   // answer. A hit outside the set's MRU line updates the cache as issue() would.
-  bool schedule_holds(const ScheduleVariant& v, size_t i, const DecodedOp& op, const Cpu& c) {
+  bool hits_dcache(const DecodedOp& op, const Cpu& c) {
     using namespace packed;
-    if (op.timing & (kLoad | kStore)) {
-      const uint32_t line = effective_address(op, c) >> 5;
-      const bool is_store = op.timing & kStore;
-      return dcache_.is_mru(line, is_store) || dcache_.access_if_hit(line, is_store);
-    }
-    return !(op.timing & kSlow) || multiplier_latency(op, c) == v.effects[i].multiply;
+    if (!(op.timing & (kLoad | kStore))) return true;
+    const uint32_t line = effective_address(op, c) >> 5;
+    const bool is_store = op.timing & kStore;
+    return dcache_.is_mru(line, is_store) || dcache_.access_if_hit(line, is_store);
   }
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
@@ -258,26 +252,6 @@ class TimingModel {
   const TimingProfile& profile() const { return profile_; }
 
  private:
-  // mullw/mulhw(u) exit early on small multipliers (FACTS.md section 6: 2-5 cycles, 2-6 for
-  // mulhwu, "by operand size [unconfirmed per size]"). Assumption: one cycle per significant byte
-  // of RB.
-  static uint32_t multiply_latency(Insn id, uint32_t rb) {
-    const bool is_unsigned = id == Insn::mulhwu;
-    const int32_t s = static_cast<int32_t>(rb);
-    auto fits = [&](int bits) {
-      if (is_unsigned) return (rb >> bits) == 0;
-      const int32_t lo = -(1 << (bits - 1)), hi = (1 << (bits - 1)) - 1;
-      return s >= lo && s <= hi;
-    };
-    if (fits(8)) return 2;
-    if (fits(16)) return 3;
-    if (fits(24)) return 4;
-    return is_unsigned ? 6 : 5;
-  }
-  static uint32_t multiplier_latency(const DecodedOp& op, const Cpu& c) {
-    return multiply_latency(op.id, c.gpr[op.w.rb()]);
-  }
-
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
     const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
     // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
@@ -287,12 +261,11 @@ class TimingModel {
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
   // that uses it: the registers are those just before the instruction executes either way. With
-  // kAssumeHit (building a block schedule, below) every load and store hits the D-cache, the only
-  // kSlow ops are early-exit multiplies of the given latency, and the scoreboard sb is a scratch
-  // copy, never the model's.
+  // kAssumeHit (building a block schedule, below) every load and store hits its set's MRU line
+  // and no kSlow op is passed in: the scoreboard sb is then a scratch copy, never the model's.
   template <bool kAssumeHit = false>
   __attribute__((always_inline)) int issue(Dispatch& d, Scoreboard& sb, const DecodedOp& op,
-                                           const Cpu& c, uint32_t multiply = 0) {
+                                           const Cpu& c) {
     using namespace packed;
     const uint32_t tw = op.timing;
     const uint64_t operands = std::max(std::max(sb.ready[op.use.src[0]], sb.ready[op.use.src[1]]),
@@ -315,7 +288,6 @@ class TimingModel {
     }
     ++d.slot;
     uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
-    if (kAssumeHit && (tw & kSlow)) latency = repeat = multiply;  // an early-exit multiply
     if (!kAssumeHit && (tw & (kLoad | kStore | kSlow))) {
       if (tw & kLoad) {
         latency += data_access(effective_address(op, c), false, start);
@@ -355,10 +327,9 @@ class TimingModel {
     return data_access_slow(ea >> 5, is_store, start);
   }
   const ScheduleVariant* first_schedule_for(Block& b, const Dispatch& d,
-                                            const ScheduleVariant* previous, const Cpu& c);
+                                            const ScheduleVariant* previous);
   BlockSchedule* new_schedule(Block& b) const;
-  const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d,
-                                           const Cpu& c);
+  const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d);
   void build_schedule(const Block& b, ScheduleVariant& v);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
