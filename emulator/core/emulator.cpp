@@ -345,6 +345,7 @@ class Emulator::Impl final : public CpuEnvironment {
     if (options_.profile_functions) fold_profile();  // the counters live in the blocks
     blocks_.clear();
     lookup_.assign(kLookupSlots, {1, nullptr});
+    if (model_) model_->forget_schedules();
     cpu_.code_flush = false;
     cpu_.code_base = cpu_.code_span = 0;
     std::fill(code_pages_.begin(), code_pages_.end(), 0);
@@ -370,7 +371,10 @@ class Emulator::Impl final : public CpuEnvironment {
   // instructions), with the dispatch state in locals that are handed back before the block's
   // last instruction runs: a system call or time-base read there sees the exact cycle count. A
   // fault before the last instruction leaves the block untimed, as when the model timed whole
-  // blocks after their semantics (report_fault restores the data-miss counts).
+  // blocks after their semantics (report_fault restores the data-miss counts). A block the model
+  // has a schedule for (entered in a known state) runs its semantics with only a D-cache check
+  // per load and store, and the schedule is replayed before its last instruction; a miss hands
+  // the rest of the block to the per-instruction model (docs/timing-model.md).
   template <bool kTiming, bool kTrace, bool kProfile>
   void loop() {
     timing::TimingModel* const model = model_.get();
@@ -380,23 +384,39 @@ class Emulator::Impl final : public CpuEnvironment {
       const DecodedOp* ops = b->ops.data();
       const DecodedOp& last = b->ops.back();
       cpu_.next_pc = b->end;
-      instructions_ += b->ops.size();
+      instructions_ += (b->end - b->start) / 4;  // ops.size(), without the division by 40
       timing::TimingModel::Dispatch d{};
+      const DecodedOp* op = ops;
+      bool scheduled = false;  // the whole block timed by its schedule
       if (kTiming) {
         model->enter_block(*b);
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
+        if (const auto* schedule = model->schedule_for(*b, d)) {
+          for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
+            current_op_ = op;
+            op->exec(cpu_, *op);
+            if (kTrace) trace(*op);
+          }
+          // op: the last instruction, or the first access that missed the D-cache.
+          scheduled = op == &last && model->hits_dcache(last, cpu_);
+          if (scheduled) {
+            model->replay(*schedule, d);
+          } else {
+            model->replay_prefix(*schedule, static_cast<size_t>(op - ops), d);
+          }
+        }
       }
-      for (const DecodedOp* op = ops; op != &last; ++op) {
-        if (kTiming) model->issue_next(d, *op, cpu_);
-        current_op_ = op;  // for the fault report: one store, no branch
-        op->exec(cpu_, *op);
-        if (kTrace) trace(*op);
+      if (!scheduled) {
+        for (; op != &last; ++op) {
+          if (kTiming) model->issue_next(d, *op, cpu_);
+          current_op_ = op;  // for the fault report: one store, no branch
+          op->exec(cpu_, *op);
+          if (kTrace) trace(*op);
+        }
+        if (kTiming) model->issue_next(d, last, cpu_);
       }
-      if (kTiming) {
-        model->issue_next(d, last, cpu_);
-        model->set_dispatch_state(d);
-      }
+      if (kTiming) model->set_dispatch_state(d);
       current_op_ = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);

@@ -1,6 +1,7 @@
 #include "emulator/timing/model.hpp"
 
 #include <cstring>
+#include <memory>
 
 namespace rp::emu::timing {
 
@@ -34,6 +35,164 @@ TimingModel::TimingModel(const TimingProfile& profile)
       next_flush_(profile.cache_flush_interval_cycles ? profile.cache_flush_interval_cycles
                                                       : UINT64_MAX) {
   std::memset(bht_, 1, sizeof bht_);  // assumption: counters start weakly not-taken
+  for (int i = 0; i < kInsnCount; ++i) {
+    schedules_exact_ &= rows_[i].latency >= 1 && rows_[i].repeat <= rows_[i].latency;
+  }
+}
+
+// Only blocks without early-exit multiplies, multiple/string moves or dcbz (kSlow: their timing
+// depends on operand values) have schedules.
+BlockSchedule* TimingModel::new_schedule(Block& b) const {
+  auto s = std::make_shared<BlockSchedule>();
+  s->eligible = schedules_exact_;
+  for (const DecodedOp& op : b.ops) s->eligible &= !(op.timing & packed::kSlow);
+  b.schedule = s;
+  return s.get();
+}
+
+// schedule_for() when the previous schedule has no link to b in this entry state: a new link
+// (the entry state read from the scoreboard), or a drained entry.
+const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch& d,
+                                                       const ScheduleVariant* previous) {
+  BlockSchedule* s = b.schedule.get();
+  if (!s) s = new_schedule(b);
+  if (!s->eligible) return nullptr;
+  if (previous) {
+    const ScheduleVariant* v = variant_for_entry(b, *s, d);
+    if (v) {
+      auto& next = const_cast<ScheduleVariant*>(previous)->next;
+      std::copy_backward(next, next + 3, next + 4);
+      next[0] = {&b, d.cycle - chain_entry_, d.slot, v};
+    }
+    return v;
+  }
+  if (d.last_complete > d.cycle || sb_.ready[kLr] > d.cycle) return nullptr;
+  const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
+  const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
+  if (!v) v = variant_for_entry(b, *s, d);
+  return v;
+}
+
+namespace {
+// The keys of a schedule's entry state: a resource's ready time, a unit's free time, the
+// completion queue from the next entry to use, the last completion and how many completed in
+// its cycle, the dispatch slot, and whether IU2 is free before IU1 when both are free by entry.
+enum EntryKey : uint32_t {
+  kReady = 0,
+  kUnitFree = kReady + kResourceCount,
+  kQueue = kUnitFree + kUnitCount,
+  kLastComplete = kQueue + TimingModel::kCompletionQueue,
+  kCompletedInCycle,
+  kSlot,
+  kIu2First,
+};
+}  // namespace
+
+// The entry state of b relative to d.cycle, read from the scoreboard, and the schedule for it
+// (built the first time it is seen; null once the block has 16).
+const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSchedule& s,
+                                                      const Dispatch& d) {
+  constexpr size_t kMaxVariants = 16;
+  if (s.full) return nullptr;
+  const uint64_t e = d.cycle;
+  std::vector<std::pair<uint32_t, uint32_t>>& entry = entry_scratch_;
+  entry.clear();
+  auto after_entry = [&](uint32_t key, uint64_t t) {
+    if (t > e) entry.emplace_back(key, static_cast<uint32_t>(t - e));
+  };
+  for (uint32_t r = 0; r < kNoDest; ++r) after_entry(kReady + r, sb_.ready[r]);
+  for (uint32_t u = 0; u < kUnitCount; ++u) after_entry(kUnitFree + u, sb_.unit_free[u]);
+  for (int j = 0; j < kCompletionQueue; ++j) {
+    after_entry(kQueue + j, sb_.completion_queue[(d.cq_pos + j) % kCompletionQueue]);
+  }
+  if (d.last_complete > e) {
+    after_entry(kLastComplete, d.last_complete);
+    entry.emplace_back(kCompletedInCycle, d.completed_in_cycle);
+  }
+  entry.emplace_back(kSlot, d.slot);
+  const uint64_t iu1 = sb_.unit_free[int(Unit::IU1)], iu2 = sb_.unit_free[int(Unit::IU2)];
+  if (iu1 <= e && iu2 <= e) entry.emplace_back(kIu2First, iu2 < iu1);
+  uint64_t hash = 0;
+  for (const auto& [key, value] : entry)
+    hash = (hash ^ (uint64_t{key} << 32 | value)) * 0x100000001b3u;
+  for (const auto& v : s.variants) {
+    if (v->entry_hash == hash && v->entry == entry) return v.get();
+  }
+  if (s.variants.size() == kMaxVariants) {
+    s.full = true;  // a block timed in this many ways is not worth reading the scoreboard for
+    return nullptr;
+  }
+  auto v = std::make_unique<ScheduleVariant>();
+  v->entry = entry;
+  v->entry_hash = hash;
+  build_schedule(b, *v);
+  s.variants.push_back(std::move(v));
+  return s.variants.back().get();
+}
+
+// issue() itself on a scratch scoreboard holding the entry state: every time left out of it is
+// the entry cycle (anything at or before it delays nothing), IU2 one cycle earlier when it is
+// the first free integer unit.
+void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
+  constexpr uint64_t kEntry = 1u << 20;
+  Scoreboard sb;
+  std::fill(std::begin(sb.ready), std::end(sb.ready), kEntry);
+  std::fill(std::begin(sb.unit_free), std::end(sb.unit_free), kEntry);
+  std::fill(std::begin(sb.completion_queue), std::end(sb.completion_queue), kEntry);
+  Dispatch d{kEntry, 0, kEntry, 0, 0};
+  for (const auto& [key, value] : v.entry) {
+    if (key < kUnitFree) {
+      sb.ready[key - kReady] = kEntry + value;
+    } else if (key < kQueue) {
+      sb.unit_free[key - kUnitFree] = kEntry + value;
+    } else if (key < kLastComplete) {
+      sb.completion_queue[key - kQueue] = kEntry + value;
+    } else if (key == kLastComplete) {
+      d.last_complete = kEntry + value;
+    } else if (key == kCompletedInCycle) {
+      d.completed_in_cycle = value;
+    } else if (key == kSlot) {
+      d.slot = value;
+    } else if (key == kIu2First && value) {
+      sb.unit_free[int(Unit::IU2)] = kEntry - 1;
+    }
+  }
+  const Cpu unused;  // issue<true> reads no register
+  auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
+  bool written[kResourceCount] = {}, used[kUnitCount] = {};
+  std::vector<uint32_t> completions;
+  for (const DecodedOp& op : b.ops) {
+    OpEffect e{};
+    if (!(op.timing & packed::kBranch)) {
+      const int cq = d.cq_pos;
+      const int unit = issue<true>(d, sb, op, unused);
+      e = {op.use.dst[0],
+           op.use.dst[1],
+           static_cast<uint8_t>(unit),
+           rel(sb.ready[op.use.dst[0]]),
+           rel(sb.ready[op.use.dst[1]]),
+           rel(sb.unit_free[unit]),
+           rel(sb.completion_queue[cq]),
+           rel(d.cycle),
+           rel(d.last_complete),
+           d.slot,
+           d.completed_in_cycle};
+      written[op.use.dst[0]] = written[op.use.dst[1]] = used[unit] = true;
+      completions.push_back(e.at);
+      v.issues = true;
+      v.exit = {e.cycle, e.slot, e.last_complete, e.completed_in_cycle};
+    }
+    v.effects.push_back(e);
+  }
+  for (int r = 0; r < kNoDest; ++r) {
+    if (written[r]) v.ready.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+  }
+  for (int u = 0; u < kUnitCount; ++u) {
+    if (used[u]) v.unit_free.emplace_back(static_cast<uint8_t>(u), rel(sb.unit_free[u]));
+  }
+  const size_t kept = std::min<size_t>(completions.size(), kCompletionQueue);
+  v.queue.assign(completions.end() - kept, completions.end());
+  v.queue_skip = static_cast<int>((completions.size() - kept) % kCompletionQueue);
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at
@@ -169,7 +328,7 @@ void TimingModel::taken_redirect(uint32_t pc) {
 
 void TimingModel::branch(const DecodedOp& op, bool taken) {
   ++stats_.branches;
-  if (op.w.lk()) ready_[kLr] = cycle_ + 1;
+  if (op.w.lk()) sb_.ready[kLr] = cycle_ + 1;
   if (op.id == Insn::b) {
     taken_redirect(op.pc);
     return;
@@ -178,7 +337,7 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
   const bool uses_cr = !(bo & kBoIgnoreCr);
   const bool uses_ctr = op.id != Insn::bcctr && !(bo & kBoKeepCtr);
   const uint64_t condition_ready =
-      std::max(uses_cr ? ready_[op.use.src[0]] : 0, uses_ctr ? ready_[kCtr] : 0);
+      std::max(uses_cr ? sb_.ready[op.use.src[0]] : 0, uses_ctr ? sb_.ready[kCtr] : 0);
   if (condition_ready > cycle_) {
     // Not resolvable at dispatch: predict with the BHT, pay the refetch when wrong.
     uint8_t& counter = bht_[(op.pc >> 2) & 511];
@@ -197,7 +356,7 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
     return;
   }
   // bclr / bcctr: the target comes from LR / CTR, once it is written.
-  const uint64_t target_ready = ready_[op.id == Insn::bclr ? kLr : kCtr];
+  const uint64_t target_ready = sb_.ready[op.id == Insn::bclr ? kLr : kCtr];
   cycle_ = std::max(cycle_, target_ready) + profile_.indirect_branch_cycles;
   slot_ = 0;
 }

@@ -12,6 +12,8 @@
 // FACTS.md section 6.
 #include <algorithm>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "emulator/isa/op.hpp"
 #include "emulator/timing/cache.hpp"
@@ -47,8 +49,63 @@ constexpr uint32_t kCaptureRb = 1u << 28;
 }  // namespace packed
 uint32_t pack(Insn id);
 
+// Block schedules (docs/timing-model.md, "Block schedules"). Whenever a block's loads and stores
+// hit the D-cache, what issue() does in it depends only on the scoreboard and dispatch
+// state at entry, relative to the entry cycle, with every time at or before the entry cycle
+// equivalent to it (only which integer unit is free first still tells such times apart). That
+// entry state is known without reading the scoreboard in two cases: the pipeline is drained
+// (nothing issued earlier completes after the entry cycle), or the previous block was itself
+// timed by a schedule entered in a known state, and this block is entered a known number of
+// cycles after that one in a known dispatch slot. A schedule records, once per entry state,
+// what issue() itself wrote on a scratch scoreboard; the run loop replays it relative to the
+// entry cycle. The first access that misses the D-cache stops the replay there: the ops before
+// it are replayed, the full model times the rest, and the next block needs a drained entry.
+// One issued instruction (none for the branch that ends a block: branch() times it).
+struct OpEffect {
+  uint8_t dst0, dst1, unit;
+  // Relative to the entry cycle: what issue() wrote, and the dispatch state after the op.
+  uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
+  uint32_t slot, completed_in_cycle;
+};
+struct ScheduleVariant {
+  // The entry state, times relative to the entry cycle, those at or before it left out: pairs
+  // (EntryKey, value) in key order, and their hash.
+  std::vector<std::pair<uint32_t, uint32_t>> entry;
+  uint64_t entry_hash = 0;
+  std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
+  // The whole block's effect, each time written once (relative to the entry cycle): the last
+  // ready time of each resource written, the last free time of each unit used, the block's last
+  // min(issued, 6) completion-queue entries (written from the queue position plus queue_skip),
+  // and the dispatch state after the block's last issued instruction.
+  std::vector<std::pair<uint8_t, uint32_t>> ready, unit_free;
+  std::vector<uint32_t> queue;
+  int queue_skip = 0;
+  bool issues = false;  // false for a block that is a lone branch
+  struct Exit {
+    uint32_t cycle, slot, last_complete, completed_in_cycle;
+  } exit{};
+  // The last successors entered straight after this schedule ran to its end: block, cycles from
+  // this block's entry to the successor's, the successor's entry slot, its schedule.
+  struct Next {
+    const Block* block = nullptr;
+    uint64_t delta = 0;
+    uint32_t slot = 0;
+    const ScheduleVariant* variant = nullptr;
+  } next[4];
+};
+struct BlockSchedule {
+  bool eligible = false;
+  bool full = false;  // a 17th entry state was seen: entry states are no longer read
+  const ScheduleVariant* drained[6] = {};  // by entry slot (0-2) x IU2 free before IU1
+  std::vector<std::unique_ptr<ScheduleVariant>> variants;  // every entry state seen, at most 16
+};
+
 class TimingModel {
  public:
+  static constexpr int kCompletionQueue = 6;  // FACTS.md section 6: 6-entry completion queue
+  static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
+  static constexpr int kCompleteWidth = 2;
+
   explicit TimingModel(const TimingProfile& profile);
 
   // Called by the run loop before an instruction executes: the value the model will need.
@@ -66,6 +123,14 @@ class TimingModel {
       if (!icache_.is_mru(line, false)) fetch_line(line);
     }
   }
+
+  // When each register (scoreboard resource) is ready, each unit free, each completion-queue
+  // entry free: what issue() reads and writes besides the dispatch state.
+  struct Scoreboard {
+    uint64_t ready[kResourceCount] = {};
+    uint64_t unit_free[kUnitCount] = {};
+    uint64_t completion_queue[kCompletionQueue] = {};
+  };
 
   // The dispatch state, held by the run loop in locals while it times a block (so the model's
   // members are not stored and reloaded around every call to the semantics) and handed back
@@ -91,7 +156,7 @@ class TimingModel {
   // One instruction, just before it executes (so its input is read from the registers as they
   // are then). Branches are timed by branch().
   __attribute__((always_inline)) void issue_next(Dispatch& d, const DecodedOp& op, const Cpu& c) {
-    if (!(op.timing & packed::kBranch)) issue(d, op, c);
+    if (!(op.timing & packed::kBranch)) issue(d, sb_, op, c);
   }
 
   // What a run that ends inside a block reports: a fault before the block's last instruction
@@ -106,6 +171,69 @@ class TimingModel {
     stats_.l2_misses = k.l2_misses;
   }
 
+  // ---- Block schedules (above) ----
+  // The schedule for block b entered with dispatch state d, or null when the full model must
+  // time it.
+  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
+    const ScheduleVariant* previous = chain_;
+    chain_ = nullptr;  // until a replay runs to the end of this block
+    if (previous) {
+      const uint64_t delta = d.cycle - chain_entry_;
+      for (const auto& n : previous->next) {
+        if (n.block == &b && n.delta == delta && n.slot == d.slot) return n.variant;
+      }
+    }
+    return first_schedule_for(b, d, previous);
+  }
+  // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
+  // answer. A hit outside the set's MRU line updates the cache as issue() would.
+  bool hits_dcache(const DecodedOp& op, const Cpu& c) {
+    using namespace packed;
+    if (!(op.timing & (kLoad | kStore))) return true;
+    const uint32_t line = effective_address(op, c) >> 5;
+    const bool is_store = op.timing & kStore;
+    return dcache_.is_mru(line, is_store) || dcache_.access_if_hit(line, is_store);
+  }
+  // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
+  void replay(const ScheduleVariant& v, Dispatch& d) {
+    const uint64_t entry = d.cycle;
+    chain_ = &v;
+    chain_entry_ = entry;
+    for (const auto& [r, t] : v.ready) sb_.ready[r] = entry + t;
+    for (const auto& [u, t] : v.unit_free) sb_.unit_free[u] = entry + t;
+    int pos = d.cq_pos + v.queue_skip;
+    if (pos >= kCompletionQueue) pos -= kCompletionQueue;
+    for (uint32_t t : v.queue) {
+      sb_.completion_queue[pos] = entry + t;
+      pos = pos == kCompletionQueue - 1 ? 0 : pos + 1;
+    }
+    d.cq_pos = pos;
+    if (!v.issues) return;
+    d.cycle = entry + v.exit.cycle;
+    d.slot = v.exit.slot;
+    d.last_complete = entry + v.exit.last_complete;
+    d.completed_in_cycle = v.exit.completed_in_cycle;
+  }
+  // Applies the first n ops of a schedule (an access among the rest missed), op by op.
+  void replay_prefix(const ScheduleVariant& v, size_t n, Dispatch& d) {
+    const uint64_t entry = d.cycle;
+    const OpEffect* last = nullptr;
+    for (size_t i = 0; i < n; ++i) {
+      const OpEffect& e = v.effects[i];
+      sb_.ready[e.dst0] = entry + e.done;
+      sb_.ready[e.dst1] = entry + e.dst1_ready;
+      sb_.unit_free[e.unit] = entry + e.unit_free;
+      sb_.completion_queue[d.cq_pos] = entry + e.at;
+      d.cq_pos = d.cq_pos == kCompletionQueue - 1 ? 0 : d.cq_pos + 1;
+      last = &e;
+    }
+    if (!last) return;
+    d.cycle = entry + last->cycle;
+    d.slot = last->slot;
+    d.last_complete = entry + last->last_complete;
+    d.completed_in_cycle = last->completed_in_cycle;
+  }
+
   // A branch ending the block, after its semantics ran: taken or not.
   void branch(const DecodedOp& op, bool taken);
 
@@ -115,16 +243,15 @@ class TimingModel {
     slot_ = 0;
   }
 
+  // Decoded code was dropped (and with it every schedule).
+  void forget_schedules() { chain_ = nullptr; }
+
   // Cycles until everything issued so far has completed.
   uint64_t cycles() const { return std::max(cycle_, last_complete_); }
   const TimingStats& stats() const { return stats_; }
   const TimingProfile& profile() const { return profile_; }
 
  private:
-  static constexpr int kCompletionQueue = 6;  // FACTS.md section 6: 6-entry completion queue
-  static constexpr int kDispatchWidth = 2;    // 2 instructions + 1 folded branch per cycle
-  static constexpr int kCompleteWidth = 2;
-
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
     const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
     // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
@@ -133,19 +260,23 @@ class TimingModel {
   }
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
-  // that uses it: the registers are those just before the instruction executes either way.
-  __attribute__((always_inline)) void issue(Dispatch& d, const DecodedOp& op, const Cpu& c) {
+  // that uses it: the registers are those just before the instruction executes either way. With
+  // kAssumeHit (building a block schedule, below) every load and store hits its set's MRU line
+  // and no kSlow op is passed in: the scoreboard sb is then a scratch copy, never the model's.
+  template <bool kAssumeHit = false>
+  __attribute__((always_inline)) int issue(Dispatch& d, Scoreboard& sb, const DecodedOp& op,
+                                           const Cpu& c) {
     using namespace packed;
     const uint32_t tw = op.timing;
-    const uint64_t operands =
-        std::max(std::max(ready_[op.use.src[0]], ready_[op.use.src[1]]), ready_[op.use.src[2]]);
-    uint64_t start = std::max(std::max(d.cycle, operands), completion_queue_[d.cq_pos]);
+    const uint64_t operands = std::max(std::max(sb.ready[op.use.src[0]], sb.ready[op.use.src[1]]),
+                                       sb.ready[op.use.src[2]]);
+    uint64_t start = std::max(std::max(d.cycle, operands), sb.completion_queue[d.cq_pos]);
     int unit = static_cast<int>((tw >> kUnitShift) & 0xF);
     if (unit == static_cast<int>(Unit::AnyIU)) {
-      unit =
-          unit_free_[int(Unit::IU2)] < unit_free_[int(Unit::IU1)] ? int(Unit::IU2) : int(Unit::IU1);
+      unit = sb.unit_free[int(Unit::IU2)] < sb.unit_free[int(Unit::IU1)] ? int(Unit::IU2)
+                                                                         : int(Unit::IU1);
     }
-    start = std::max(start, unit_free_[unit]);
+    start = std::max(start, sb.unit_free[unit]);
     if (tw & kWaitForAll) start = std::max(start, d.last_complete);
     // In-order dispatch: at most two instructions a cycle, never before the previous one.
     if (start > d.cycle) {
@@ -157,7 +288,7 @@ class TimingModel {
     }
     ++d.slot;
     uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
-    if (tw & (kLoad | kStore | kSlow)) {
+    if (!kAssumeHit && (tw & (kLoad | kStore | kSlow))) {
       if (tw & kLoad) {
         latency += data_access(effective_address(op, c), false, start);
       } else if (tw & kStore) {
@@ -166,10 +297,10 @@ class TimingModel {
         adjust(op, capture(op, c), c, rows_[static_cast<int>(op.id)], start, latency, repeat);
       }
     }
-    unit_free_[unit] = start + repeat;
+    sb.unit_free[unit] = start + repeat;
     const uint64_t done = start + latency;
-    ready_[op.use.dst[0]] = done;
-    ready_[op.use.dst[1]] = (tw & kUpdate) ? start + 1 : done;
+    sb.ready[op.use.dst[0]] = done;
+    sb.ready[op.use.dst[1]] = (tw & kUpdate) ? start + 1 : done;
     // In-order completion, two per cycle; the queue entry frees when the instruction completes.
     uint64_t at = std::max(done, d.last_complete);
     if (at == d.last_complete) {
@@ -181,12 +312,13 @@ class TimingModel {
       d.completed_in_cycle = 1;
     }
     d.last_complete = at;
-    completion_queue_[d.cq_pos] = at;
+    sb.completion_queue[d.cq_pos] = at;
     d.cq_pos = d.cq_pos == kCompletionQueue - 1 ? 0 : d.cq_pos + 1;
     if (tw & kHoldAfter) {
       d.cycle = std::max(d.cycle, done);
       d.slot = 0;
     }
+    return unit;
   }
 
   // Extra cycles before a load's data is available (0 on a hit).
@@ -194,6 +326,11 @@ class TimingModel {
     if (dcache_.is_mru(ea >> 5, is_store)) return 0;
     return data_access_slow(ea >> 5, is_store, start);
   }
+  const ScheduleVariant* first_schedule_for(Block& b, const Dispatch& d,
+                                            const ScheduleVariant* previous);
+  BlockSchedule* new_schedule(Block& b) const;
+  const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d);
+  void build_schedule(const Block& b, ScheduleVariant& v);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
               uint64_t start, uint32_t& latency, uint32_t& repeat);
@@ -204,11 +341,16 @@ class TimingModel {
 
   TimingProfile profile_;
   const InsnTiming* rows_;
+  // Block schedules rely on every unit being free by the time its instruction completes and on
+  // every result taking a cycle (1 <= latency, repeat <= latency in every row of the timing
+  // table): checked once, at construction.
+  bool schedules_exact_ = true;
+  const ScheduleVariant* chain_ = nullptr;  // the schedule that timed the last block to its end
+  uint64_t chain_entry_ = 0;                // that block's entry cycle
+  std::vector<std::pair<uint32_t, uint32_t>> entry_scratch_;  // variant_for_entry's
   uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
   uint32_t slot_ = 0;   // instructions dispatched in cycle_
-  uint64_t ready_[kResourceCount] = {};
-  uint64_t unit_free_[kUnitCount] = {};
-  uint64_t completion_queue_[kCompletionQueue] = {};
+  Scoreboard sb_;
   int cq_pos_ = 0;
   uint64_t last_complete_ = 0;
   uint32_t completed_in_cycle_ = 0;
