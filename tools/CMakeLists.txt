@@ -1,7 +1,8 @@
 # The roverpil CLI. Every tools/cmd_*.cpp registers one subcommand (see command.hpp).
 add_library(rp_tools_support STATIC plan_run.cpp figures.cpp scenario_run.cpp self_path.cpp
   cli.cpp run_report.cpp out_lock.cpp
-  domain_lease.cpp run_pool.cpp)
+  domain_lease.cpp run_pool.cpp
+  campaign/trial_store.cpp campaign/results.cpp campaign/progress.cpp campaign/slurm.cpp)
 target_include_directories(rp_tools_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rp_tools_support PUBLIC rp_flight_app rp_ground rp_link rp_emulator opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
@@ -23,3 +24,6 @@ add_executable(roverpil-emu main.cpp cmd_emu.cpp cli.cpp self_path.cpp
 target_include_directories(roverpil-emu PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(roverpil-emu PRIVATE rp_emulator)
 target_link_options(roverpil-emu PRIVATE -Wl,--as-needed)
+
+# roverpil report runs this script from the build tree (build_dir()/tools/report/report.py).
+configure_file(report/report.py ${CMAKE_CURRENT_BINARY_DIR}/report/report.py COPYONLY)

@@ -1,10 +1,13 @@
-// roverpil campaign CAMPAIGN.yaml [--jobs N] [--out DIR]
+// roverpil campaign CAMPAIGN.yaml [--jobs N] [--out DIR] [--slurm [--partition P] [--chunk K]]
+//                                 [--collect]
 // Monte Carlo trials in the paper's manner (its "Experiments"): for each terrain class, `trials`
 // random terrains (CFA, slope and aspect drawn from the class's ranges with the campaign's seed),
 // each run once per planner variant on the same terrain, start and goal. Writes OUT/trials.csv
 // (one row per run), OUT/campaign.json (per class and variant: success rate with its 95 % margin
-// of error, path inefficiency, overthink rates, ACE evaluations, planning p95) and prints the
+// of error, path inefficiency, overthink rates, ACE evaluations, planning time) and prints the
 // table. Deterministic: the same file gives the same trials and, run after run, the same results.
+// Resumable: rerun into the same folder, only the trials that have not finished run again
+// (tools/campaign/trial_store.hpp), here or as a Slurm job array (tools/campaign/slurm.hpp).
 // Exit 0 when every run ran, 3 if any could not, 2 on a malformed campaign.
 #include <algorithm>
 #include <cctype>
@@ -20,7 +23,12 @@
 #include <vector>
 
 #include "ground/ops/campaign_file.hpp"
+#include "ground/ops/run_files.hpp"
 #include "ground/ops/scenario.hpp"
+#include "tools/campaign/progress.hpp"
+#include "tools/campaign/results.hpp"
+#include "tools/campaign/slurm.hpp"
+#include "tools/campaign/trial_store.hpp"
 #include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
@@ -35,7 +43,9 @@ using rp::ground::in_paper_class;
 using rp::ground::Range;
 using rp::ground::terrain_weight;
 using rp::ground::Variant;
-using rp::ground::wilson95;
+using rp::tools::campaign::Trial;
+using rp::tools::campaign::TrialResult;
+using rp::tools::campaign::TrialStore;
 
 // SplitMix64: a fixed, portable sequence (std:: distributions differ between libraries).
 struct Draw {
@@ -47,14 +57,6 @@ struct Draw {
     z ^= z >> 31;
     return r.lo + (r.hi - r.lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
   }
-};
-
-struct Trial {
-  std::string cls, variant;
-  int index = 0;
-  std::string terrain;
-  std::uint64_t seed = 0;
-  double cfa = 0, slope_deg = 0, weight = 1;
 };
 
 // One scenario file per (class, trial, variant); the terrain depends on (class, trial) only, so
@@ -95,188 +97,111 @@ std::string scenario_text(const Campaign& c, const Trial& t, const Variant& v) {
   return o.str();
 }
 
-// Sums for one (class, variant), once with every trial weighing 1 and once with the terrain
-// weights; trials that did not run are counted apart.
-struct Sums {
-  double n = 0, n2 = 0, success = 0, inefficiency = 0, cycles = 0, over_ace = 0, over_time = 0,
-         ace = 0, p95 = 0;
-  void add(double w, const nlohmann::json& s) {
-    const double cyc = s["cycles"].get<int>();
-    n += w, n2 += w * w;
-    if (s["success"].get<bool>()) {
-      success += w;
-      inefficiency += w * s["path_inefficiency"].get<double>();
-    }
-    // Pooled over cycles, as the paper's rates are shares of planning cycles.
-    cycles += w * cyc;
-    over_ace += w * s["overthink_rate_ace"].get<double>() * cyc;
-    over_time += w * s["overthink_rate_time"].get<double>() * cyc;
-    ace += w * s["ace_evaluations_mean"].get<double>() * cyc;
-    p95 += w * s["planning_time_s"]["p95"].get<double>();
+// Two trials may not share a folder: class "a_1" with variant "b" and class "a" with variant
+// "1_b" would both be trial "a_1_1_b".
+void check_unique_names(const std::string& file, const std::vector<Trial>& trials) {
+  std::map<std::string, const Trial*> seen;
+  for (const Trial& t : trials)
+    if (const auto [it, fresh] = seen.emplace(t.name(), &t); !fresh)
+      throw UsageError{file + ": class '" + t.cls + "' with variant '" + t.variant +
+                       "' and class '" + it->second->cls + "' with variant '" +
+                       it->second->variant + "' both name trial folder " + t.name() +
+                       ": rename one"};
+}
+
+// Reads every trial's result and writes trials.csv and campaign.json (each atomically), prints
+// the table. Exit 0 when every trial ran, 3 when some did not (rerun the campaign to resume).
+int collect(const Campaign& c, const std::vector<Trial>& trials, const TrialStore& store,
+            const std::string& out) {
+  std::vector<TrialResult> results;
+  for (const Trial& t : trials) results.push_back(store.read(t.name()));
+  const auto r = rp::tools::campaign::aggregate(c, trials, results);
+  std::fputs(r.table.c_str(), stdout);
+  rp::ground::write_atomically(out + "/trials.csv", r.trials_csv);
+  rp::ground::write_atomically(out + "/campaign.json", r.json.dump(2) + "\n");
+  std::printf("wrote %s/{campaign.json,trials.csv}\n", out.c_str());
+  if (r.complete()) return rp::tools::kOk;
+  std::printf(
+      "campaign %s is incomplete: %d of %zu trials did not run; run it again into %s "
+      "to resume\n",
+      c.name.c_str(), r.not_run, trials.size(), out.c_str());
+  return rp::tools::kInfrastructure;
+}
+
+// Runs the unfinished trials here, `jobs` at a time, recording each one as it ends.
+void run_here(const Campaign& c, const std::vector<std::string>& names, int kept,
+              const TrialStore& store, int jobs) {
+  std::vector<rp::tools::PoolRun> runs;
+  for (const std::string& name : names) {
+    rp::tools::PoolRun r;
+    r.name = name;
+    r.scenario = store.scenario_path(name);
+    r.out = store.run_dir(name);
+    runs.push_back(r);
   }
-};
-
-struct Tally {
-  int n = 0, ran = 0, cycles = 0;
-  Sums plain, weighted;
-  std::map<std::string, int> outcomes;
-};
-
-void add(Tally& t, const nlohmann::json& s, double weight) {
-  ++t.n;
-  if (!s.is_object() || !s.contains("outcome")) {
-    ++t.outcomes["not_run"];
-    return;
-  }
-  ++t.ran;
-  ++t.outcomes[s["outcome"].get<std::string>()];
-  t.cycles += s["cycles"].get<int>();
-  t.plain.add(1.0, s);
-  t.weighted.add(weight, s);
-}
-
-nlohmann::ordered_json metrics(const Sums& s, double effective_n) {
-  const double p = s.n > 0 ? s.success / s.n : 0.0, cyc = s.cycles > 0 ? s.cycles : 1;
-  const auto [lo, hi] = wilson95(p, effective_n);
-  nlohmann::ordered_json j;
-  j["success_rate"] = p;
-  j["success_ci95"] = {lo, hi};
-  j["success_moe95"] = 0.5 * (hi - lo);
-  j["effective_trials"] = effective_n;
-  // A mean over no successes does not exist: null, not 0 (which would read as a perfect path).
-  j["path_inefficiency_mean"] = s.success > 0 ? nlohmann::ordered_json(s.inefficiency / s.success)
-                                              : nlohmann::ordered_json(nullptr);
-  j["overthink_rate_ace"] = s.over_ace / cyc;
-  j["overthink_rate_time"] = s.over_time / cyc;
-  j["ace_evaluations_mean"] = s.ace / cyc;
-  j["planning_p95_mean_s"] = s.n > 0 ? s.p95 / s.n : 0.0;
-  return j;
-}
-
-nlohmann::ordered_json aggregate(const Tally& t) {
-  nlohmann::ordered_json j;
-  j["trials"] = t.n;
-  j["trials_run"] = t.ran;
-  j["trials_not_run"] = t.n - t.ran;
-  j["unweighted"] = metrics(t.plain, t.plain.n);
-  j["weighted"] =
-      metrics(t.weighted, t.weighted.n2 > 0 ? t.weighted.n * t.weighted.n / t.weighted.n2 : 0);
-  // The unweighted figures also under the names earlier readers used.
-  for (const char* k :
-       {"success_rate", "success_moe95", "path_inefficiency_mean", "overthink_rate_ace",
-        "overthink_rate_time", "ace_evaluations_mean", "planning_p95_mean_s"})
-    j[k] = j["unweighted"][k];
-  j["cycles"] = t.cycles;
-  j["outcomes"] = t.outcomes;
-  return j;
-}
-
-void write_atomically(const std::string& path, const std::string& text) {
-  std::ofstream(path + ".partial") << text;
-  std::filesystem::rename(path + ".partial", path);
-}
-
-std::string trials_csv(const std::vector<Trial>& trials, const std::vector<rp::tools::PoolRun>& r) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "class,trial,variant,terrain,cfa,slope_deg,weight,exit_code,outcome,cycles,path_length_m,"
-       "path_inefficiency,ace_evaluations_mean,overthink_rate_ace,overthink_rate_time,"
-       "planning_p95_s\n";
-  for (std::size_t i = 0; i < trials.size(); ++i) {
-    const auto& s = r[i].summary;
-    const bool ok = s.is_object() && s.contains("outcome");
-    o << trials[i].cls << ',' << trials[i].index << ',' << trials[i].variant << ",\""
-      << trials[i].terrain << "\"," << trials[i].cfa << ',' << trials[i].slope_deg << ','
-      << trials[i].weight << ',' << r[i].exit_code << ','
-      << (ok ? s["outcome"].get<std::string>() : "not_run");
-    if (ok) {
-      o << ',' << s["cycles"].get<int>() << ',' << s["path_length_m"].get<double>() << ',';
-      if (s["path_inefficiency"].is_number()) o << s["path_inefficiency"].get<double>();
-      o << ',' << s["ace_evaluations_mean"].get<double>() << ','
-        << s["overthink_rate_ace"].get<double>() << ',' << s["overthink_rate_time"].get<double>()
-        << ',' << s["planning_time_s"]["p95"].get<double>();
-    } else {
-      o << ",,,,,,,";
-    }
-    o << '\n';
-  }
-  return o.str();
+  std::fprintf(stderr, "campaign %s: %zu runs to go, %d kept, %d at a time\n", c.name.c_str(),
+               runs.size(), kept, jobs);
+  rp::tools::campaign::ProgressLine line("campaign " + c.name, kept);
+  rp::tools::run_all(
+      runs, "", jobs, [&](int d, int r, int w) { line.update(d, r, w); },
+      [&](const rp::tools::PoolRun& r) { store.record_exit(r.name, r.exit_code); });
 }
 
 int cmd_campaign(int argc, char** argv) {
-  std::string path, out;
-  double jobs_arg = 2;
+  std::string path, out, partition;
+  double jobs_arg = 2, chunk = 0;
+  bool slurm = false, collect_only = false;
   rp::tools::Cli cli("campaign",
                      "Monte Carlo trials per terrain class and planner variant, as the paper's "
                      "experiments: writes OUT/trials.csv and OUT/campaign.json (success rate with "
                      "its 95 % margin of error, path inefficiency, overthink, ACE evaluations). "
+                     "Rerun into the same folder to resume: finished trials are kept. "
                      "Exit 0 every run ran, 2 bad input, 3 a run could not run.");
-  cli.app().add_option("campaign", path, "the campaign file (YAML)")->required()->type_name("FILE");
-  cli.number("--jobs", jobs_arg, 1, 64, "runs at a time", true);
-  cli.app()
-      .add_option("--out", out, "output folder")
-      ->type_name("DIR")
-      ->default_str("out/campaign/NAME");
+  auto& app = cli.app();
+  app.add_option("campaign", path, "the campaign file (YAML)")->required()->type_name("FILE");
+  cli.number("--jobs", jobs_arg, 1, 64, "runs at a time (here, not under Slurm)", true);
+  app.add_option("--out", out, "output folder")->type_name("DIR")->default_str("out/campaign/NAME");
+  auto* slurm_flag = app.add_flag(
+      "--slurm", slurm,
+      "submit the unfinished trials to Slurm as one job array and a dependent collect job");
+  app.add_option("--partition", partition, "Slurm partition (with --slurm)")
+      ->type_name("P")
+      ->needs(slurm_flag);
+  cli.number("--chunk", chunk, 1, 1e6, "trials per Slurm array task (with --slurm)", true)
+      ->default_str("as few as keep the array at 1000 tasks")
+      ->needs(slurm_flag);
+  app.add_flag("--collect", collect_only,
+               "run nothing: aggregate the trials that finished into campaign.json")
+      ->excludes(slurm_flag);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
     const Campaign c = rp::ground::load_campaign(path);
-    const int jobs = static_cast<int>(jobs_arg);
     if (out.empty()) out = "out/campaign/" + c.name;
-    std::filesystem::create_directories(out + "/trials");
-    for (const char* f : {"trials.csv", "campaign.json"}) std::filesystem::remove(out + "/" + f);
     const std::vector<Trial> trials = make_trials(c);
+    check_unique_names(path, trials);
     std::map<std::string, const Variant*> by_name;
     for (const Variant& v : c.variants) by_name[v.name] = &v;
-    std::vector<rp::tools::PoolRun> runs;
-    for (const Trial& t : trials) {
-      rp::tools::PoolRun r;
-      r.name = t.cls + "_" + std::to_string(t.index) + "_" + t.variant;
-      r.scenario = out + "/trials/" + r.name + ".yaml";
-      r.out = out + "/trials/" + r.name;
-      write_atomically(r.scenario, scenario_text(c, t, *by_name[t.variant]));
-      runs.push_back(r);
+    const TrialStore store(out);
+    // Results of an earlier session must not pass for this one's until it has collected.
+    if (!collect_only)
+      for (const char* f : {"trials.csv", "campaign.json"}) std::filesystem::remove(out + "/" + f);
+    std::vector<std::string> to_run;
+    for (const Trial& t : trials)
+      if (!store.keep_or_reset(t.name(), scenario_text(c, t, *by_name[t.variant]), !collect_only))
+        to_run.push_back(t.name());
+    const int kept = static_cast<int>(trials.size() - to_run.size());
+    if (slurm && !to_run.empty()) {
+      rp::tools::campaign::SlurmOptions o;
+      o.campaign_file = path;
+      o.out_dir = out;
+      o.name = c.name;
+      o.partition = partition;
+      o.chunk = static_cast<int>(chunk);
+      o.cpus_per_task = c.flight == "emulated" ? 2 : 1;  // ground + emulator both busy
+      return rp::tools::campaign::submit_to_slurm(o, to_run);
     }
-    std::fprintf(stderr, "campaign %s: %zu runs, %d at a time\n", c.name.c_str(), runs.size(),
-                 jobs);
-    rp::tools::run_all(runs, "", jobs);
-    std::map<std::pair<std::string, std::string>, Tally> tally;
-    int worst = rp::tools::kOk;
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      add(tally[{trials[i].cls, trials[i].variant}], runs[i].summary, trials[i].weight);
-      if (runs[i].exit_code > 1) worst = rp::tools::kInfrastructure;
-    }
-    nlohmann::ordered_json j;
-    j["campaign"] = c.name;
-    j["flight"] = c.flight;
-    j["seed"] = c.seed;
-    j["goal_m"] = c.goal_m;
-    std::printf("%-10s %-16s %-10s %6s %22s %12s %14s %15s %9s\n", "class", "variant", "mean",
-                "trials", "success [95% Wilson]", "inefficiency", "overthink ACE", "overthink time",
-                "ACE mean");
-    for (const CampaignClass& tc : c.classes)
-      for (const Variant& v : c.variants) {
-        const auto agg = aggregate(tally[{tc.name, v.name}]);
-        j["results"][tc.name][v.name] = agg;
-        for (const char* kind : {"unweighted", "weighted"}) {
-          const auto& m = agg[kind];
-          char ineff[32] = "-";  // no success: no inefficiency
-          if (m["path_inefficiency_mean"].is_number())
-            std::snprintf(ineff, sizeof ineff, "%.1f%%",
-                          100 * m["path_inefficiency_mean"].get<double>());
-          std::printf("%-10s %-16s %-10s %6d %7.1f%% [%5.1f, %5.1f] %12s %13.1f%% %14.1f%% %9.0f\n",
-                      tc.name.c_str(), v.name.c_str(), kind, agg["trials_run"].get<int>(),
-                      100 * m["success_rate"].get<double>(),
-                      100 * m["success_ci95"][0].get<double>(),
-                      100 * m["success_ci95"][1].get<double>(), ineff,
-                      100 * m["overthink_rate_ace"].get<double>(),
-                      100 * m["overthink_rate_time"].get<double>(),
-                      m["ace_evaluations_mean"].get<double>());
-        }
-      }
-    write_atomically(out + "/trials.csv", trials_csv(trials, runs));
-    write_atomically(out + "/campaign.json", j.dump(2) + "\n");
-    std::printf("wrote %s/{campaign.json,trials.csv}\n", out.c_str());
-    return worst;
+    if (!collect_only) run_here(c, to_run, kept, store, static_cast<int>(jobs_arg));
+    return collect(c, trials, store, out);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "roverpil campaign: %s\n", e.what.c_str());
     return rp::tools::kBadInput;

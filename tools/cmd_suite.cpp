@@ -3,7 +3,6 @@
 // domain), checks each against its `expect:` bounds, prints a table, writes JUnit XML. Exit: the
 // worst of its runs' codes (1 regressed, 2 bad input, 3 could not run); 2 on a malformed suite.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 
 #include "ground/ops/scenario.hpp"
 #include "ground/ops/suite_file.hpp"
+#include "tools/campaign/progress.hpp"
 #include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
@@ -90,16 +90,6 @@ void check_writable(const std::string& path) {
   std::filesystem::remove(path + ".partial", ec);
 }
 
-// "suite regression: 2 done, 2 running, 1 to go" on stderr, at most once a second and at the end.
-void progress(const std::string& suite, int done, int running, int waiting) {
-  static auto last = std::chrono::steady_clock::time_point{};
-  const auto now = std::chrono::steady_clock::now();
-  if (running > 0 && now - last < std::chrono::seconds(1)) return;
-  last = now;
-  std::fprintf(stderr, "suite %s: %d done, %d running, %d to go\n", suite.c_str(), done, running,
-               waiting);
-}
-
 int worst_code(const std::vector<Entry>& all) {
   int worst = rp::tools::kOk;
   for (const auto& e : all) worst = std::max(worst, e.exit_code < 0 ? 3 : std::min(e.exit_code, 3));
@@ -137,8 +127,9 @@ int cmd_suite(int argc, char** argv) {
       e.out = out + "/" + e.name;
       all.push_back(e);
     }
+    rp::tools::campaign::ProgressLine line("suite " + suite.name);
     rp::tools::run_all(all, flight, static_cast<int>(jobs),
-                       [&](int d, int r, int w) { progress(suite.name, d, r, w); });
+                       [&](int d, int r, int w) { line.update(d, r, w); });
     std::printf("%-22s %-10s %-20s %7s %9s %9s %9s\n", "scenario", "verdict", "outcome", "cycles",
                 "ACE mean", "plan p95", "overthink");
     for (const auto& e : all) {

@@ -37,7 +37,7 @@ pid_t start(const PoolRun& e, const std::string& flight) {
 }  // namespace
 
 void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
-             const PoolProgress& progress) {
+             const PoolProgress& progress, const PoolDone& on_done) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   while (next < runs.size() || !running.empty()) {
@@ -57,6 +57,7 @@ void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
     e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 3;
     std::ifstream f(e.out + "/summary.json");
     e.summary = nlohmann::json::parse(f, nullptr, false);
+    if (on_done) on_done(e);
     if (progress)
       progress(static_cast<int>(next - running.size()), static_cast<int>(running.size()),
                static_cast<int>(runs.size() - next));

@@ -17,10 +17,12 @@ struct PoolRun {
 
 // Called as runs start and end: how many are done, running and waiting.
 using PoolProgress = std::function<void(int done, int running, int waiting)>;
+// Called as each run ends, before the progress callback: how a campaign records it at once.
+using PoolDone = std::function<void(const PoolRun& run)>;
 
 // Runs every entry; `flight` ("" = each scenario's own) overrides the flight mode. The runs die
 // with this process (PR_SET_PDEATHSIG), and their flights with them.
 void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
-             const PoolProgress& progress = {});
+             const PoolProgress& progress = {}, const PoolDone& done = {});
 
 }  // namespace rp::tools

@@ -20,8 +20,10 @@ nlohmann::ordered_json summary(const RunRecord& r, double straight_line, bool ex
   int over_ace = 0, over_time = 0, counted = 0;
   double budget_min = INFINITY;
   std::vector<double> budgets, phase_mean(4, 0.0);
+  double planning_sum = 0;
   for (const auto& c : r.cycles) {
     planning.push_back(c.planning);
+    planning_sum += c.planning;
     ace.push_back(c.report.ace_evaluations);
     over_ace += c.report.ace_evaluations > kOverthinkAce;
     for (int p = 0; p < 4; ++p) phase_mean[p] += c.report.phase_s[p] / r.cycles.size();
@@ -73,6 +75,7 @@ nlohmann::ordered_json summary(const RunRecord& r, double straight_line, bool ex
   j["planning_time_s"] = {
       {"p50", percentile(planning, 0.5)},
       {"p95", percentile(planning, 0.95)},
+      {"mean", planning.empty() ? 0.0 : planning_sum / planning.size()},
       {"max", planning.empty() ? 0.0 : *std::max_element(planning.begin(), planning.end())},
       {"clock", r.sc.flight == "native" ? "ace_count_model" : "emulated"}};
   j["phase_time_s"] = {{"map", phase_mean[0]},

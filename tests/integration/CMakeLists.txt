@@ -60,6 +60,17 @@ add_test(NAME integration.campaign
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli.sh $<TARGET_FILE:roverpil-cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
+# Issue 11: SIGKILL a trial and the campaign, resume, byte-identical results; progress on stderr.
+add_test(NAME integration.campaign_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:roverpil-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_resume)
+set_tests_properties(integration.campaign_resume PROPERTIES TIMEOUT 300)
+# Issue 11: a single-node Slurm cluster on localhost runs a campaign as a job array, cancelled and
+# resubmitted; skipped (77) only when not root.
+add_test(NAME integration.campaign_slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_slurm.sh $<TARGET_FILE:roverpil-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_slurm)
+set_tests_properties(integration.campaign_slurm PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
 
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
