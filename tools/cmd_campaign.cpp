@@ -97,18 +97,6 @@ std::string scenario_text(const Campaign& c, const Trial& t, const Variant& v) {
   return o.str();
 }
 
-// Two trials may not share a folder: class "a_1" with variant "b" and class "a" with variant
-// "1_b" would both be trial "a_1_1_b".
-void check_unique_names(const std::string& file, const std::vector<Trial>& trials) {
-  std::map<std::string, const Trial*> seen;
-  for (const Trial& t : trials)
-    if (const auto [it, fresh] = seen.emplace(t.name(), &t); !fresh)
-      throw UsageError{file + ": class '" + t.cls + "' with variant '" + t.variant +
-                       "' and class '" + it->second->cls + "' with variant '" +
-                       it->second->variant + "' both name trial folder " + t.name() +
-                       ": rename one"};
-}
-
 // Reads every trial's result and writes trials.csv and campaign.json (each atomically), prints
 // the table. Exit 0 when every trial ran, 3 when some did not (rerun the campaign to resume).
 int collect(const Campaign& c, const std::vector<Trial>& trials, const TrialStore& store,
@@ -178,7 +166,6 @@ int cmd_campaign(int argc, char** argv) {
     const Campaign c = rp::ground::load_campaign(path);
     if (out.empty()) out = "out/campaign/" + c.name;
     const std::vector<Trial> trials = make_trials(c);
-    check_unique_names(path, trials);
     std::map<std::string, const Variant*> by_name;
     for (const Variant& v : c.variants) by_name[v.name] = &v;
     const TrialStore store(out);

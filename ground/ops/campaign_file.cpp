@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "ground/ops/strict_yaml.hpp"
@@ -92,7 +93,25 @@ Variant variant(const YamlFile& f, const std::string& name, const std::string& a
   return v;
 }
 
+// Class "a_1" with variant "b" and class "a" with variant "1_b" would both name trial a_1_1_b.
+void check_trial_names(const YamlFile& f, const YAML::Node& variants, const Campaign& c) {
+  std::map<std::string, std::string> seen;  // trial name -> "class 'C' with variant 'V'"
+  for (const auto& kv : variants)
+    for (const CampaignClass& tc : c.classes)
+      for (int i = 0; i < c.trials; ++i) {
+        const std::string v = kv.first.Scalar(), name = trial_name(tc.name, i, v);
+        const std::string who = "class '" + tc.name + "' with variant '" + v + "'";
+        if (const auto [it, fresh] = seen.emplace(name, who); !fresh)
+          f.fail(kv.first, "variants." + v,
+                 who + " and " + it->second + " both name trial " + name + ": rename one");
+      }
+}
+
 }  // namespace
+
+std::string trial_name(const std::string& cls, int index, const std::string& variant) {
+  return cls + "_" + std::to_string(index) + "_" + variant;
+}
 
 Campaign load_campaign(const std::string& file) {
   const YamlFile f(file);
@@ -132,6 +151,7 @@ Campaign load_campaign(const std::string& file) {
          }}},
        {"version", "terrain_classes", "variants"});
   check_name(f, root, "name", c.name);  // it names the output folder
+  check_trial_names(f, root["variants"], c);
   return c;
 }
 

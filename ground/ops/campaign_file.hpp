@@ -40,7 +40,11 @@ struct Campaign {
   std::vector<Variant> variants;
 };
 
+// Also refuses two (class, trial, variant) that would share a trial folder (trial_name).
 Campaign load_campaign(const std::string& file);
+
+// A trial's name, which names its scenario file and run folder: CLASS_INDEX_VARIANT.
+std::string trial_name(const std::string& cls, int index, const std::string& variant);
 
 // Whether (cfa, slope) belongs to the class's paper class (always, when it names none).
 bool in_paper_class(const CampaignClass& tc, double cfa, double slope_deg);

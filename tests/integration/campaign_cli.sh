@@ -78,4 +78,29 @@ err=$("$cli" campaign "$work/noclass.yaml" --out "$work/noclass" 2>&1 >/dev/null
 set -e
 [ $rc -eq 2 ] || fail "impossible class exited $rc"
 echo "$err" | grep -q "hold no complex terrain" || fail "message: $err"
-echo "campaign_cli: 4 checks passed"
+# 5. Duplicate names are errors at their line (yaml-cpp keeps both entries of a duplicated key;
+#    the strict reader refuses the second): a variant, a class, and two trials that would share a
+#    folder (class "a_0_x" with variant "v" against class "a" with variant "x_0_v").
+expect_bad() {  # FILE MESSAGE
+  set +e
+  err=$("$cli" campaign "$1" --out "$work/dup" 2>&1 >/dev/null); rc=$?
+  set -e
+  [ $rc -eq 2 ] || fail "$1 exited $rc"
+  echo "$err" | grep -qF "$2" || fail "message for $1: $err"
+}
+sed 's/^  gradient: {heuristic: gradient}/  baseline: {heuristic: gradient}/' "$work/mini.yaml" > "$work/dupv.yaml"
+expect_bad "$work/dupv.yaml" "dupv.yaml:11: key 'variants.baseline': given twice"
+sed 's/^  complex: {class: complex/  benign: {class: complex/' "$work/mini.yaml" > "$work/dupc.yaml"
+expect_bad "$work/dupc.yaml" "dupc.yaml:8: key 'terrain_classes.benign': given twice"
+sed 's/^  benign: /  a_0_x: /; s/^  complex: /  a: /; s/^  baseline: /  v: /; s/^  gradient: /  x_0_v: /' \
+  "$work/mini.yaml" > "$work/clash.yaml"
+expect_bad "$work/clash.yaml" "clash.yaml:11: key 'variants.x_0_v': class 'a' with variant 'x_0_v' and class 'a_0_x' with variant 'v' both name trial a_0_x_0_v"
+# 6. A suite that lists one scenario twice: exit 2 at the second entry.
+printf 'version: 1\nname: twice\nscenarios:\n  - %s\n  - %s\n' "$work/a/trials/benign_0_baseline.yaml" \
+  "$work/a/trials/benign_0_baseline.yaml" > "$work/twice.yaml"
+set +e
+err=$("$cli" suite "$work/twice.yaml" --out "$work/twice" 2>&1 >/dev/null); rc=$?
+set -e
+[ $rc -eq 2 ] && echo "$err" | grep -q "twice.yaml:5: key 'scenarios': two entries named 'benign_0_baseline'" ||
+  fail "suite duplicate: $rc $err"
+echo "campaign_cli: 6 checks passed"

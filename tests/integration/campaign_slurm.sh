@@ -136,9 +136,8 @@ echo "$out" | grep -Eq "$missing trials as job array" || fail "resubmitted $out,
 set +e
 err=$("$cli" campaign "$work/mini.yaml" --out "$work/s" --slurm 2>&1 >/dev/null); rc=$?
 set -e
-if [ -n "$(squeue -h -o %i 2>/dev/null)" ]; then
-  [ $rc -eq 2 ] && echo "$err" | grep -q "still queued or running" || fail "double submission: $rc $err"
-fi
+# (the collect job waits on the array, so the submission is queued until its trials finished)
+[ $rc -eq 2 ] && echo "$err" | grep -q "still queued or running" || fail "double submission: $rc $err"
 wait_for "$work/s/campaign.json" 120 || fail "the second collect job wrote no campaign.json"
 grep -q '"complete": true' "$work/s/campaign.json" || fail "campaign incomplete after resubmission"
 

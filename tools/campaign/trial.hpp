@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ground/ops/campaign_file.hpp"
+
 namespace rp::tools::campaign {
 
 struct Trial {
@@ -14,7 +16,7 @@ struct Trial {
   std::uint64_t seed = 0;
   double cfa = 0, slope_deg = 0, weight = 1;
   // The run's folder and scenario file under OUT/trials/ are named after it.
-  std::string name() const { return cls + "_" + std::to_string(index) + "_" + variant; }
+  std::string name() const { return ground::trial_name(cls, index, variant); }
 };
 
 // What a trial's run left: its exit code (-1 while it has none) and its summary.json.
