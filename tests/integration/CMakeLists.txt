@@ -71,6 +71,12 @@ add_test(NAME integration.campaign_slurm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_slurm.sh $<TARGET_FILE:roverpil-cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_slurm)
 set_tests_properties(integration.campaign_slurm PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
+# Issue 11: roverpil report (matplotlib) on the shipped small campaign.
+add_test(NAME integration.report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_cli.sh $<TARGET_FILE:roverpil-cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/campaign_small
+                 ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties(integration.report PROPERTIES TIMEOUT 120)
 
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml

@@ -91,4 +91,13 @@ grep -Eq "campaign resume: [0-9]+ of 4 done \([0-9]+ kept\), [0-9]+ running, [0-
   "$work/b2.err" || fail "no progress line: $(cat "$work/b2.err")"
 grep -q "to go" "$work/b2.out" "$work/b/trials.csv" "$work/b/campaign.json" &&
   fail "progress in stdout or results"
-echo "campaign_resume: 5 checks passed"
+
+# 6. An edited campaign reruns exactly the trials it changed (the gradient variant's), keeping the
+#    others.
+sed 's/gradient: {heuristic: gradient}/gradient: {heuristic: gradient, min_evaluations: 0}/' \
+  "$work/mini.yaml" > "$work/edited.yaml"
+"$cli" campaign "$work/edited.yaml" --jobs 2 --out "$work/b" >/dev/null 2>"$work/b3.err" ||
+  fail "edited campaign exited $?"
+grep -q "2 runs to go, 2 kept" "$work/b3.err" || fail "edited campaign: $(head -1 "$work/b3.err")"
+grep -q "min_evaluations: 0" "$work/b/trials/benign_0_gradient.yaml" || fail "scenario not rewritten"
+echo "campaign_resume: 6 checks passed"

@@ -169,13 +169,15 @@ def figure(campaign, rows, cls, variants, with_paper, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
 
     clock = ("emulated RAD750 time" if campaign.get("planning_clock") == "emulated"
-             else "ACE-count clock (native flight)")
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+             else "ACE-count clock, native flight")
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.8))
     xs = list(range(len(variants)))
+    drawn = set()
     for ax, (key, label, scale) in zip(axes.flat, PANELS):
-        ours_plotted = paper_plotted = False
         for x, v in zip(xs, variants):
             m, _ = metrics(campaign, rows, cls, v)
             val, err = m[key]
@@ -184,10 +186,12 @@ def figure(campaign, rows, cls, variants, with_paper, path):
                 if err is not None:
                     e = err if isinstance(err, tuple) else (min(err, val), err)
                     yerr = [[e[0] * scale], [e[1] * scale]]
-                ax.bar(x, val * scale, width=0.6, color="tab:blue", alpha=0.8,
-                       label=None if ours_plotted else "ours (95 % interval)")
+                ax.bar(x, val * scale, width=0.6, color="tab:blue", alpha=0.8)
                 ax.errorbar(x, val * scale, yerr=yerr, fmt="none", ecolor="black", capsize=4)
-                ours_plotted = True
+                top = val * scale + (yerr[1][0] if yerr else 0)
+                ax.annotate(f"{val * scale:.{0 if key == 'ace' else 1}f}", (x, top),
+                            textcoords="offset points", xytext=(0, 3), ha="center", fontsize=7)
+                drawn.add("ours")
             if with_paper:
                 entry, note = paper_entry(campaign.get("variants", {}).get(v, {}))
                 pv = (entry or {}).get(cls, {}).get(key)
@@ -195,12 +199,10 @@ def figure(campaign, rows, cls, variants, with_paper, path):
                     perr = None
                     if key == "success":
                         perr = 1.96 * math.sqrt(pv * (1 - pv) / PAPER_N) * scale
-                    ax.errorbar(x + 0.33, pv * scale, yerr=perr, fmt="D",
-                                color="tab:red" if not note else "white",
-                                markeredgecolor="tab:red", capsize=3,
-                                label=None if paper_plotted else
-                                f"paper (FACTS §1, n = {PAPER_N})")
-                    paper_plotted = True
+                    ax.errorbar(x + 0.36, pv * scale, yerr=perr, fmt="D",
+                                color="white" if note else "tab:red",
+                                markeredgecolor="tab:red", ecolor="tab:red", capsize=3)
+                    drawn.add("paper_near" if note else "paper")
         if key == "overthink_time":
             label = f"overthink by time [%]\n({clock})"
         if key == "planning":
@@ -208,22 +210,30 @@ def figure(campaign, rows, cls, variants, with_paper, path):
         ax.set_ylabel(label)
         ax.set_xticks(xs)
         ax.set_xticklabels(variants, rotation=20, ha="right")
-        ax.set_xlim(-0.6, len(variants) - 0.2)
-        if scale == 100 and key != "ace":
-            top = ax.get_ylim()[1]
-            ax.set_ylim(0, max(5.0, min(105.0, top)))
+        ax.set_xlim(-0.6, len(variants) - 0.1)
+        lo, hi = ax.get_ylim()
+        if scale == 100:
+            ax.set_ylim(0, max(5.0, min(110.0, hi * 1.08)))
         else:
-            ax.set_ylim(bottom=0)
+            ax.set_ylim(0, hi * 1.08 if hi > 0 else 1)
         ax.grid(axis="y", alpha=0.3)
-        if ours_plotted or paper_plotted:
-            ax.legend(fontsize=7, loc="best")
+    handles = [Patch(color="tab:blue", alpha=0.8, label="ours (unweighted)"),
+               Line2D([], [], color="black", marker="_", markersize=10, linestyle="-",
+                      label="95 % interval")]
+    if "paper" in drawn:
+        handles.append(Line2D([], [], color="tab:red", marker="D", linestyle="none",
+                              label=f"paper (FACTS §1; weighted, n = {PAPER_N})"))
+    if "paper_near" in drawn:
+        handles.append(Line2D([], [], color="white", markeredgecolor="tab:red", marker="D",
+                              linestyle="none", label="paper, same tree with its learned heuristic"))
+    fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=8,
+               bbox_to_anchor=(0.5, 0.955), frameon=False)
     n_run = sum(campaign["results"][cls][v]["trials_run"] for v in variants)
     n_all = sum(campaign["results"][cls][v]["trials"] for v in variants)
     fig.suptitle(f"campaign {campaign['campaign']}: {cls} terrain, {n_run} of {n_all} trials ran "
-                 f"({campaign.get('goal_m', '?')} m goals, {campaign['flight']} flight)"
-                 + ("; hollow paper markers: the paper's run used the learned heuristic"
-                    if with_paper else ""), fontsize=10)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
+                 f"({campaign.get('goal_m', '?'):g} m goals, {campaign['flight']} flight)",
+                 fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     fig.savefig(path, dpi=110, metadata={"Software": None})
     plt.close(fig)
 
