@@ -168,6 +168,12 @@ int cmd_campaign(int argc, char** argv) {
     const std::vector<Trial> trials = make_trials(c);
     std::map<std::string, const Variant*> by_name;
     for (const Variant& v : c.variants) by_name[v.name] = &v;
+    // Trials an earlier Slurm submission still runs must not run twice.
+    if (const std::string jobs = rp::tools::campaign::active_slurm_jobs(out);
+        !collect_only && !jobs.empty())
+      throw UsageError{"jobs " + jobs + " of an earlier Slurm submission into " + out +
+                       " are still queued or running (squeue -j " + jobs +
+                       "): wait for them or scancel them, then run again"};
     const TrialStore store(out);
     // Results of an earlier session must not pass for this one's until it has collected.
     if (!collect_only)
@@ -195,6 +201,9 @@ int cmd_campaign(int argc, char** argv) {
   } catch (const rp::ground::ScenarioError& e) {
     std::fprintf(stderr, "roverpil campaign: %s\n", e.what());
     return rp::tools::kBadInput;
+  } catch (const std::exception& e) {  // the folder cannot be written, ...
+    std::fprintf(stderr, "roverpil campaign: %s\n", e.what());
+    return rp::tools::kInfrastructure;
   }
 }
 

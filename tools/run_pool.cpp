@@ -40,15 +40,19 @@ void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
              const PoolProgress& progress, const PoolDone& on_done) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
+  const auto report = [&] {
+    if (progress)
+      progress(static_cast<int>(next - running.size()), static_cast<int>(running.size()),
+               static_cast<int>(runs.size() - next));
+  };
   while (next < runs.size() || !running.empty()) {
+    // Refilled before reporting, so that a line never shows a slot as idle that is not.
     while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
       const pid_t pid = start(runs[next], flight);
       if (pid < 0) throw UsageError{"cannot start a run process"};
       running[pid] = next++;
-      if (progress)
-        progress(static_cast<int>(next - running.size()), static_cast<int>(running.size()),
-                 static_cast<int>(runs.size() - next));
     }
+    report();
     int status = 0;
     const pid_t done = wait(&status);
     if (done < 0) break;
@@ -58,10 +62,8 @@ void run_all(std::vector<PoolRun>& runs, const std::string& flight, int jobs,
     std::ifstream f(e.out + "/summary.json");
     e.summary = nlohmann::json::parse(f, nullptr, false);
     if (on_done) on_done(e);
-    if (progress)
-      progress(static_cast<int>(next - running.size()), static_cast<int>(running.size()),
-               static_cast<int>(runs.size() - next));
   }
+  report();
 }
 
 }  // namespace rp::tools

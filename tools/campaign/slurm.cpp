@@ -38,9 +38,10 @@ std::string capture(const std::string& command, int& rc) {
   return out;
 }
 
-// The jobs of the last submission into this folder that are still queued or running.
-std::string active_jobs(const fs::path& slurm_dir) {
-  std::ifstream f(slurm_dir / "jobs.txt");
+}  // namespace
+
+std::string active_slurm_jobs(const std::string& out_dir) {
+  std::ifstream f(fs::path(out_dir) / "slurm" / "jobs.txt");
   std::string line, last;
   while (std::getline(f, line))
     if (!line.empty()) last = line;
@@ -56,6 +57,8 @@ std::string active_jobs(const fs::path& slurm_dir) {
               rc);
   return active.empty() ? "" : ids;
 }
+
+namespace {
 
 // The array task script: task i runs the trials on line i + 1 of tasks.txt, one after the other,
 // and records each one's exit code atomically, as the local pool does.
@@ -100,10 +103,6 @@ int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names
   const fs::path out = fs::absolute(o.out_dir).lexically_normal();
   const fs::path slurm_dir = out / "slurm";
   fs::create_directories(slurm_dir);
-  if (const std::string jobs = active_jobs(slurm_dir); !jobs.empty())
-    throw UsageError{"jobs " + jobs + " of an earlier submission into " + out.string() +
-                     " are still queued or running (squeue -j " + jobs +
-                     "): wait for them or scancel them, then submit again"};
   int k = 1;
   while (fs::exists(slurm_dir / ("submit-" + std::to_string(k)))) ++k;
   const std::string submission = "submit-" + std::to_string(k);

@@ -19,9 +19,10 @@ struct SlurmOptions {
   int cpus_per_task = 1;
 };
 
+// The jobs ("12,13") of the last Slurm submission into `out_dir` still queued or running, or "".
+std::string active_slurm_jobs(const std::string& out_dir);
+
 // Submits `names` (trials not finished); prints the job ids and returns a tools::Exit code.
-// Refuses (UsageError) while an earlier submission into the same folder is still queued or
-// running, which would run the same trials twice.
 int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names);
 
 }  // namespace rp::tools::campaign
