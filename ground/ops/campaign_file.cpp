@@ -93,7 +93,8 @@ Variant variant(const YamlFile& f, const std::string& name, const std::string& a
   return v;
 }
 
-// Class "a_1" with variant "b" and class "a" with variant "1_b" would both name trial a_1_1_b.
+// Class "a_0_x" with variant "v" and class "a" with variant "x_0_v" would both name trial
+// a_0_x_0_v (trial 0 of each).
 void check_trial_names(const YamlFile& f, const YAML::Node& variants, const Campaign& c) {
   std::map<std::string, std::string> seen;  // trial name -> "class 'C' with variant 'V'"
   for (const auto& kv : variants)

@@ -12,7 +12,8 @@ planning time per cycle, each with its 95 % interval:
   - path inefficiency: mean over the successful trials +- t(0.975, n-1) s / sqrt(n);
   - per-cycle quantities (ACE evaluations, overthink rates, planning time): pooled over cycles
     as the paper's rates are (sum over trials / sum of cycles), with the ratio estimator's
-    standard error clustered by trial (cycles of one trial are not independent).
+    standard error clustered by trial (cycles of one trial are not independent), times
+    t(0.975, n-1) for n trials.
 With --paper the paper's numbers (FACTS.md section 1: complex terrain, n = 780, weighted over
 the class) are drawn beside ours for the variants that match one of its experiments.
 Exit 0 written, 2 bad input (no campaign there), 3 matplotlib missing.
@@ -113,7 +114,7 @@ def pooled_ci(rows, column):
     if n < 2:
         return ratio, None
     var = n / (n - 1) * sum((y - ratio * x) ** 2 for y, x in pairs) / c ** 2
-    return ratio, 1.96 * math.sqrt(var)
+    return ratio, t975(n - 1) * math.sqrt(var)
 
 
 def load(campaign_dir):
@@ -188,9 +189,10 @@ def figure(campaign, rows, cls, variants, with_paper, path):
                     yerr = [[e[0] * scale], [e[1] * scale]]
                 ax.bar(x, val * scale, width=0.6, color="tab:blue", alpha=0.8)
                 ax.errorbar(x, val * scale, yerr=yerr, fmt="none", ecolor="black", capsize=4)
-                top = val * scale + (yerr[1][0] if yerr else 0)
-                ax.annotate(f"{val * scale:.{0 if key == 'ace' else 1}f}", (x, top),
-                            textcoords="offset points", xytext=(0, 3), ha="center", fontsize=7)
+                # The value beside its interval's line, just above the bar.
+                ax.annotate(f"{val * scale:.{0 if key == 'ace' else 1}f}", (x, val * scale),
+                            textcoords="offset points", xytext=(-3, 2), ha="right",
+                            fontsize=7)
                 drawn.add("ours")
             if with_paper:
                 entry, note = paper_entry(campaign.get("variants", {}).get(v, {}))
