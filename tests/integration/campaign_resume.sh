@@ -75,6 +75,10 @@ for v, agg in j["results"]["benign"].items():
     assert agg["success_rate"] == (ok / len(mine) if mine else 0), (v, agg["success_rate"], ok)
 PY
 
+# roverpil report says so too.
+"$cli" report "$work/b" --out "$work/b_report" >/dev/null || fail "report of an incomplete campaign"
+grep -q "of 4 ran; \*\*incomplete\*\*" "$work/b_report/report.md" || fail "report: $(head -5 "$work/b_report/report.md")"
+
 # 4. Resume: the finished trial is kept (its files untouched), the rest run, and the results are
 #    those of the uninterrupted campaign, byte for byte.
 "$cli" campaign "$work/mini.yaml" --jobs 2 --out "$work/b" >"$work/b2.out" 2>"$work/b2.err" ||

@@ -142,6 +142,8 @@ def metrics(campaign, rows, cls, variant):
     agg = campaign["results"][cls][variant]
     ran = [r for r in rows if r["class"] == cls and r["variant"] == variant
            and r["outcome"] != "not_run"]
+    if not ran:  # nothing to show: no bar, rather than a 0 % with a [0, 100] interval
+        return {key: (None, None) for key, _, _ in PANELS}, agg
     un = agg["unweighted"]
     lo, hi = un["success_ci95"]
     m = {"success": (un["success_rate"], (un["success_rate"] - lo, hi - un["success_rate"]))}
@@ -250,10 +252,10 @@ def pct(v, err=None):
     return f"{100 * v:.1f} ± {100 * err:.1f} %"
 
 
-def num(v, err=None, digits=0):
+def num(v, err=None, digits=0, unit=""):
     if v is None:
         return "—"
-    return f"{v:.{digits}f}" + (f" ± {err:.{digits}f}" if err is not None else "")
+    return f"{v:.{digits}f}" + (f" ± {err:.{digits}f}" if err is not None else "") + unit
 
 
 def markdown(campaign, rows, campaign_dir, variants_by_class, with_paper, pngs):
@@ -279,6 +281,9 @@ def markdown(campaign, rows, campaign_dir, variants_by_class, with_paper, pngs):
         "paper's rates) the ratio estimator's standard error with trials as clusters. "
         "Unweighted; the weighted means (terrain weights, docs/validation.md) follow each table.",
     ]
+    waiting = [c for c in campaign["results"] if c not in variants_by_class]
+    if waiting:
+        lines += ["", f"No trial of {', '.join(waiting)} has run yet."]
     for cls, variants in variants_by_class.items():
         lines += ["", f"## {cls}", "", f"![{cls}]({os.path.basename(pngs[cls])})", ""]
         head = ("| variant | trials run | success | inefficiency | ACE / cycle | overthink ACE > 275 "
@@ -290,8 +295,11 @@ def markdown(campaign, rows, campaign_dir, variants_by_class, with_paper, pngs):
             lines.append(
                 f"| {v} | {agg['trials_run']} of {agg['trials']} | {pct(*m['success'])} | "
                 f"{pct(*m['inefficiency'])} | {num(*m['ace'])} | {pct(*m['overthink_ace'])} | "
-                f"{pct(*m['overthink_time'])} | {num(*m['planning'], digits=2)} s |")
+                f"{pct(*m['overthink_time'])} | {num(*m['planning'], digits=2, unit=' s')} |")
             w = agg["weighted"]
+            if agg["trials_run"] == 0:
+                weighted.append(f"| {v} | 0 |" + " — |" * 5)
+                continue
             lo, hi = w["success_ci95"]
             weighted.append(
                 f"| {v} | {w['effective_trials']:.1f} | {pct(w['success_rate'])} [{100 * lo:.1f}, "
@@ -339,7 +347,12 @@ def main(argv):
               file=sys.stderr)
         return 3
     os.makedirs(out_dir, exist_ok=True)
-    variants_by_class = {cls: list(vs.keys()) for cls, vs in campaign["results"].items()}
+    # A class none of whose trials has run yet (an interrupted campaign) gets no figure.
+    variants_by_class = {cls: list(vs.keys()) for cls, vs in campaign["results"].items()
+                         if any(agg["trials_run"] > 0 for agg in vs.values())}
+    if not variants_by_class:
+        print(f"roverpil report: {campaign_dir}: no trial has run yet", file=sys.stderr)
+        return 2
     pngs = {}
     for cls, variants in variants_by_class.items():
         pngs[cls] = os.path.join(out_dir, f"{cls}.png")
