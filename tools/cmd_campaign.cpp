@@ -99,10 +99,12 @@ std::string scenario_text(const Campaign& c, const Trial& t, const Variant& v) {
 
 // Reads every trial's result and writes trials.csv and campaign.json (each atomically), prints
 // the table. Exit 0 when every trial ran, 3 when some did not (rerun the campaign to resume).
-int collect(const Campaign& c, const std::vector<Trial>& trials, const TrialStore& store,
+int collect(const Campaign& c, const std::vector<Trial>& trials,
+            const std::vector<std::string>& scenarios, const TrialStore& store,
             const std::string& out) {
   std::vector<TrialResult> results;
-  for (const Trial& t : trials) results.push_back(store.read(t.name()));
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    results.push_back(store.read(trials[i].name(), scenarios[i]));
   const auto r = rp::tools::campaign::aggregate(c, trials, results);
   std::fputs(r.table.c_str(), stdout);
   rp::ground::write_atomically(out + "/trials.csv", r.trials_csv);
@@ -178,10 +180,12 @@ int cmd_campaign(int argc, char** argv) {
     // Results of an earlier session must not pass for this one's until it has collected.
     if (!collect_only)
       for (const char* f : {"trials.csv", "campaign.json"}) std::filesystem::remove(out + "/" + f);
-    std::vector<std::string> to_run;
-    for (const Trial& t : trials)
-      if (!store.keep_or_reset(t.name(), scenario_text(c, t, *by_name[t.variant]), !collect_only))
+    std::vector<std::string> to_run, scenarios;
+    for (const Trial& t : trials) {
+      scenarios.push_back(scenario_text(c, t, *by_name[t.variant]));
+      if (!store.keep_or_reset(t.name(), scenarios.back(), !collect_only))
         to_run.push_back(t.name());
+    }
     const int kept = static_cast<int>(trials.size() - to_run.size());
     if (slurm && !to_run.empty()) {
       rp::tools::campaign::SlurmOptions o;
@@ -194,7 +198,7 @@ int cmd_campaign(int argc, char** argv) {
       return rp::tools::campaign::submit_to_slurm(o, to_run);
     }
     if (!collect_only) run_here(c, to_run, kept, store, static_cast<int>(jobs_arg));
-    return collect(c, trials, store, out);
+    return collect(c, trials, scenarios, store, out);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "roverpil campaign: %s\n", e.what.c_str());
     return rp::tools::kBadInput;

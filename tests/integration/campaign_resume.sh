@@ -104,4 +104,11 @@ sed 's/gradient: {heuristic: gradient}/gradient: {heuristic: gradient, min_evalu
   fail "edited campaign exited $?"
 grep -q "2 runs to go, 2 kept" "$work/b3.err" || fail "edited campaign: $(head -1 "$work/b3.err")"
 grep -q "min_evaluations: 0" "$work/b/trials/benign_0_gradient.yaml" || fail "scenario not rewritten"
+# Collected against the original file, the edited trials' results are not its trials': not run.
+set +e
+"$cli" campaign "$work/mini.yaml" --out "$work/b" --collect >/dev/null 2>&1; rc=$?
+set -e
+[ $rc -eq 3 ] || fail "collect against the original file exited $rc"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['trials_not_run'] == 2, j['trials_not_run']" \
+  "$work/b/campaign.json" || fail "stale results counted"
 echo "campaign_resume: 6 checks passed"

@@ -41,7 +41,7 @@ std::string read_all(const std::string& path) {
 
 bool TrialStore::keep_or_reset(const std::string& name, const std::string& text, bool write) const {
   const bool same_scenario = read_all(scenario_path(name)) == text;
-  if (same_scenario && read(name).ran()) return true;
+  if (same_scenario && read_run(name).ran()) return true;
   if (write) {
     std::error_code ec;
     std::filesystem::remove(exit_code_path(name), ec);
@@ -50,7 +50,12 @@ bool TrialStore::keep_or_reset(const std::string& name, const std::string& text,
   return false;
 }
 
-TrialResult TrialStore::read(const std::string& name) const {
+TrialResult TrialStore::read(const std::string& name, const std::string& text) const {
+  // A result of another scenario (the campaign file was edited since) is not this trial's.
+  return read_all(scenario_path(name)) == text ? read_run(name) : TrialResult{};
+}
+
+TrialResult TrialStore::read_run(const std::string& name) const {
   TrialResult r;
   std::istringstream code(read_all(exit_code_path(name)));
   if (!(code >> r.exit_code)) return {};

@@ -20,10 +20,12 @@ class TrialStore {
   // Whether the trial is finished with exactly this scenario. If it is not, and `write` is set,
   // its scenario file is (re)written and a stale exit code removed, so that it runs again.
   bool keep_or_reset(const std::string& name, const std::string& scenario_text, bool write) const;
-  TrialResult read(const std::string& name) const;
+  // The trial's result, if its scenario file holds `scenario_text`; none otherwise.
+  TrialResult read(const std::string& name, const std::string& scenario_text) const;
   void record_exit(const std::string& name, int exit_code) const;
 
  private:
+  TrialResult read_run(const std::string& name) const;
   std::string dir_;
 };
 
