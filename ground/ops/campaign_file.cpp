@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
 #include "ground/ops/strict_yaml.hpp"
@@ -93,19 +92,42 @@ Variant variant(const YamlFile& f, const std::string& name, const std::string& a
   return v;
 }
 
-// Class "a_0_x" with variant "v" and class "a" with variant "x_0_v" would both name trial
-// a_0_x_0_v (trial 0 of each).
+// A whole number as trial_name writes an index below `trials` ("0", "17"; not "07").
+bool is_index(const std::string& s, int trials) {
+  if (s.empty() || s.size() > 9 || (s.size() > 1 && s[0] == '0')) return false;
+  for (char ch : s)
+    if (ch < '0' || ch > '9') return false;
+  return std::stoi(s) < trials;
+}
+
+// Two trials may not share a name: class "a_0_x" with variant "v" and class "a" with variant
+// "x_0_v" both give a_0_x_0_v. An index holds no '_', so within one class names differ; across
+// classes C and C_REST, "C_i_V1" equals "C_REST_j_V2" exactly when REST = "i" or "i_T" and
+// V1 = ["T_"] "j_" V2. Checked that way, without listing trials x classes x variants names.
 void check_trial_names(const YamlFile& f, const YAML::Node& variants, const Campaign& c) {
-  std::map<std::string, std::string> seen;  // trial name -> "class 'C' with variant 'V'"
-  for (const auto& kv : variants)
-    for (const CampaignClass& tc : c.classes)
-      for (int i = 0; i < c.trials; ++i) {
-        const std::string v = kv.first.Scalar(), name = trial_name(tc.name, i, v);
-        const std::string who = "class '" + tc.name + "' with variant '" + v + "'";
-        if (const auto [it, fresh] = seen.emplace(name, who); !fresh)
-          f.fail(kv.first, "variants." + v,
-                 who + " and " + it->second + " both name trial " + name + ": rename one");
-      }
+  for (const CampaignClass& a : c.classes)
+    for (const CampaignClass& b : c.classes) {
+      if (b.name.size() <= a.name.size() + 1 || b.name.compare(0, a.name.size() + 1, a.name + "_"))
+        continue;
+      const std::string rest = b.name.substr(a.name.size() + 1);
+      const std::size_t cut = rest.find('_');
+      const std::string i = rest.substr(0, cut);
+      const std::string prefix = cut == std::string::npos ? "" : rest.substr(cut + 1) + "_";
+      if (!is_index(i, c.trials)) continue;
+      for (const auto& kv : variants)
+        for (const Variant& v2 : c.variants) {
+          const std::string v1 = kv.first.Scalar(), tail = "_" + v2.name;
+          if (v1.size() <= prefix.size() + tail.size() || v1.compare(0, prefix.size(), prefix) ||
+              v1.compare(v1.size() - tail.size(), tail.size(), tail))
+            continue;
+          const std::string j = v1.substr(prefix.size(), v1.size() - prefix.size() - tail.size());
+          if (!is_index(j, c.trials)) continue;
+          f.fail(kv.first, "variants." + v1,
+                 "class '" + a.name + "' with variant '" + v1 + "' and class '" + b.name +
+                     "' with variant '" + v2.name + "' both name trial " +
+                     trial_name(a.name, std::stoi(i), v1) + ": rename one");
+        }
+    }
 }
 
 }  // namespace
