@@ -182,8 +182,11 @@ def figure(campaign, rows, cls, variants, with_paper, path):
     drawn = set()
     for ax, (key, label, scale) in zip(axes.flat, PANELS):
         for x, v in zip(xs, variants):
-            m, _ = metrics(campaign, rows, cls, v)
+            m, agg = metrics(campaign, rows, cls, v)
             val, err = m[key]
+            if agg["trials_run"] == 0:
+                ax.annotate("none ran", (x, 0), textcoords="offset points", xytext=(0, 4),
+                            ha="center", fontsize=7, color="gray", rotation=90)
             if val is not None:
                 yerr = None
                 if err is not None:
