@@ -9,15 +9,11 @@
 // Resumable: rerun into the same folder, only the trials that have not finished run again
 // (tools/campaign/trial_store.hpp), here or as a Slurm job array (tools/campaign/slurm.hpp).
 // Exit 0 when every run ran, 3 if any could not, 2 on a malformed campaign.
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
