@@ -128,6 +128,12 @@ int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names
           " " + quoted((sub / "array.sh").string()),
       rc);
   const int array = job_id(array_out);
+  if (rc == 127) {
+    std::fprintf(stderr,
+                 "roverpil campaign: sbatch not found: run on a Slurm submit host (Debian "
+                 "slurm-client; docs/slurm.md)\n");
+    return kInfrastructure;
+  }
   if (rc != 0 || array < 0) {
     std::fprintf(stderr, "roverpil campaign: sbatch refused the array (exit %d): %s\n", rc,
                  array_out.c_str());
