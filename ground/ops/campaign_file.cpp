@@ -92,7 +92,49 @@ Variant variant(const YamlFile& f, const std::string& name, const std::string& a
   return v;
 }
 
+// A whole number as trial_name writes an index below `trials` ("0", "17"; not "07").
+bool is_index(const std::string& s, int trials) {
+  if (s.empty() || s.size() > 9 || (s.size() > 1 && s[0] == '0')) return false;
+  for (char ch : s)
+    if (ch < '0' || ch > '9') return false;
+  return std::stoi(s) < trials;
+}
+
+// Two trials may not share a name: class "a_0_x" with variant "v" and class "a" with variant
+// "x_0_v" both give a_0_x_0_v. An index holds no '_', so within one class names differ; across
+// classes C and C_REST, "C_i_V1" equals "C_REST_j_V2" exactly when REST = "i" or "i_T" and
+// V1 = ["T_"] "j_" V2. Checked that way, without listing trials x classes x variants names.
+void check_trial_names(const YamlFile& f, const YAML::Node& variants, const Campaign& c) {
+  for (const CampaignClass& a : c.classes)
+    for (const CampaignClass& b : c.classes) {
+      if (b.name.size() <= a.name.size() + 1 || b.name.compare(0, a.name.size() + 1, a.name + "_"))
+        continue;
+      const std::string rest = b.name.substr(a.name.size() + 1);
+      const std::size_t cut = rest.find('_');
+      const std::string i = rest.substr(0, cut);
+      const std::string prefix = cut == std::string::npos ? "" : rest.substr(cut + 1) + "_";
+      if (!is_index(i, c.trials)) continue;
+      for (const auto& kv : variants)
+        for (const Variant& v2 : c.variants) {
+          const std::string v1 = kv.first.Scalar(), tail = "_" + v2.name;
+          if (v1.size() <= prefix.size() + tail.size() || v1.compare(0, prefix.size(), prefix) ||
+              v1.compare(v1.size() - tail.size(), tail.size(), tail))
+            continue;
+          const std::string j = v1.substr(prefix.size(), v1.size() - prefix.size() - tail.size());
+          if (!is_index(j, c.trials)) continue;
+          f.fail(kv.first, "variants." + v1,
+                 "class '" + a.name + "' with variant '" + v1 + "' and class '" + b.name +
+                     "' with variant '" + v2.name + "' both name trial " +
+                     trial_name(a.name, std::stoi(i), v1) + ": rename one");
+        }
+    }
+}
+
 }  // namespace
+
+std::string trial_name(const std::string& cls, int index, const std::string& variant) {
+  return cls + "_" + std::to_string(index) + "_" + variant;
+}
 
 Campaign load_campaign(const std::string& file) {
   const YamlFile f(file);
@@ -132,6 +174,7 @@ Campaign load_campaign(const std::string& file) {
          }}},
        {"version", "terrain_classes", "variants"});
   check_name(f, root, "name", c.name);  // it names the output folder
+  check_trial_names(f, root["variants"], c);
   return c;
 }
 
