@@ -1,8 +1,10 @@
 # The roverpil CLI. Every tools/cmd_*.cpp registers one subcommand (see command.hpp).
 add_library(rp_tools_support STATIC plan_run.cpp figures.cpp scenario_run.cpp self_path.cpp
   cli.cpp run_report.cpp out_lock.cpp
-  domain_lease.cpp run_pool.cpp)
+  domain_lease.cpp run_pool.cpp campaign_trials.cpp dataset.cpp)
 target_include_directories(rp_tools_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rp_tools_support PRIVATE
+  ROVERPIL_MODEL_FILE="${PROJECT_SOURCE_DIR}/flight/learned/model/unet3.rplh")
 target_link_libraries(rp_tools_support PUBLIC rp_flight_app rp_ground rp_link rp_emulator opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 file(GLOB RP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
@@ -14,6 +16,7 @@ foreach(lib rp_tools_support rp_flight rp_flight_app rp_ground rp_link rp_emulat
   endif()
 endforeach()
 target_link_libraries(roverpil-cli PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(roverpil-cli PRIVATE ROVERPIL_LEARN_DIR="${PROJECT_SOURCE_DIR}/tools/learn")
 
 # roverpil-emu: the `emu` command alone, linked with the emulator and the DDS link only, so that
 # starting it loads a handful of shared libraries instead of the CLI's ~150 (OpenCV, SUNDIALS

@@ -21,6 +21,7 @@
 
 #include "ground/ops/campaign_file.hpp"
 #include "ground/ops/scenario.hpp"
+#include "tools/campaign_trials.hpp"
 #include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
@@ -31,69 +32,11 @@ using rp::tools::UsageError;
 
 using rp::ground::Campaign;
 using rp::ground::CampaignClass;
-using rp::ground::in_paper_class;
-using rp::ground::Range;
-using rp::ground::terrain_weight;
 using rp::ground::Variant;
 using rp::ground::wilson95;
-
-// SplitMix64: a fixed, portable sequence (std:: distributions differ between libraries).
-struct Draw {
-  std::uint64_t state;
-  double uniform(const Range& r) {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    return r.lo + (r.hi - r.lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-};
-
-struct Trial {
-  std::string cls, variant;
-  int index = 0;
-  std::string terrain;
-  std::uint64_t seed = 0;
-  double cfa = 0, slope_deg = 0, weight = 1;
-};
-
-// One scenario file per (class, trial, variant); the terrain depends on (class, trial) only, so
-// the variants meet the same ground.
-std::vector<Trial> make_trials(const Campaign& c) {
-  std::vector<Trial> out;
-  Draw draw{c.seed};
-  std::uint64_t terrain_index = 0;
-  for (const CampaignClass& tc : c.classes)
-    for (int i = 0; i < c.trials; ++i) {
-      char spec[160];
-      const std::uint64_t seed = c.seed * 100003u + ++terrain_index;
-      double cfa = 0, slope = 0;
-      do {
-        // Rounded as the terrain spec writes them, so that class and weight are the run's.
-        cfa = std::round(draw.uniform(tc.cfa) * 1e4) / 1e4;
-        slope = std::round(draw.uniform(tc.slope_deg) * 1e2) / 1e2;
-      } while (!in_paper_class(tc, cfa, slope));
-      std::snprintf(spec, sizeof spec, "random:cfa=%.4f,slope=%.2f,aspect=%.1f,seed=%llu,clear=3",
-                    cfa, slope, draw.uniform({0, 360}),
-                    static_cast<unsigned long long>(seed % 1000000007u));
-      const double w = terrain_weight(tc, cfa, slope);
-      for (const Variant& v : c.variants)
-        out.push_back({tc.name, v.name, i, spec, seed, cfa, slope, w});
-    }
-  return out;
-}
-
-std::string scenario_text(const Campaign& c, const Trial& t, const Variant& v) {
-  std::ostringstream o;
-  o << "version: 1\nname: " << t.cls << "_" << t.index << "_" << t.variant << "\nseed: " << t.seed
-    << "\nterrain: \"" << t.terrain << "\"\nflight: " << c.flight
-    << "\nplanner: {heuristic: " << v.heuristic << ", tree: " << v.tree
-    << ", min_evaluations: " << v.min_evaluations
-    << ", first_feasible: " << (v.first_feasible ? "true" : "false")
-    << "}\ntime_limit_s: " << c.time_limit_s << "\nsequence:\n  - autonav_to: {x: " << c.goal_m
-    << ", y: 0, tolerance: 1.0}\n";
-  return o.str();
-}
+using rp::tools::make_trials;
+using rp::tools::scenario_text;
+using rp::tools::Trial;
 
 // Sums for one (class, variant), once with every trial weighing 1 and once with the terrain
 // weights; trials that did not run are counted apart.

@@ -80,7 +80,7 @@ std::vector<std::uint8_t> read_params(const std::string& path) {
 
 int cmd_flight(int argc, char** argv) {
   double domain = 0, ace_s = 0.015, overhead_s = 0.5;
-  std::string path, partition = rp::link::kDefaultPartition;
+  std::string path, model, partition = rp::link::kDefaultPartition;
   rp::tools::Cli cli("flight",
                      "The native flight over DDS. roverpil run starts it; by hand, give it the "
                      "domain and partition of a ground that is waiting for it.");
@@ -89,6 +89,9 @@ int cmd_flight(int argc, char** argv) {
   cli.app()
       .add_option("--params", path, "the planner parameters (a cycle record, .rpcy)")
       ->required()
+      ->type_name("FILE");
+  cli.app()
+      .add_option("--model", model, "the learned heuristic's model file (docs/learned.md)")
       ->type_name("FILE");
   cli.number("--ace-seconds", ace_s, 0, 10, "modelled seconds per ACE evaluation [s]");
   cli.number("--overhead-seconds", overhead_s, 0, 600, "modelled non-ACE planning time [s]");
@@ -100,6 +103,7 @@ int cmd_flight(int argc, char** argv) {
     if (!rp::flight::decode_record(bytes.data(), bytes.size(), record, error))
       throw rp::tools::UsageError{path + ": " + error};
     rp::flight::Planner planner(record.params);
+    if (!rp::flight::load_model_file(planner, model, error)) throw rp::tools::UsageError{error};
     DdsPort port(static_cast<std::uint32_t>(domain), partition, ace_s, overhead_s);
     const int rc = rp::flight::run_flight_loop(planner, port, error);
     if (rc != 0) std::fprintf(stderr, "roverpil flight: %s\n", error.c_str());

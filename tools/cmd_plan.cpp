@@ -20,7 +20,9 @@ int cmd_plan(int argc, char** argv) {
   app.add_option("--terrain", o.terrain, "terrain SPEC")->type_name("SPEC")->capture_default_str();
   cli.pair("--goal", o.goal_x, o.goal_y, -1e4, 1e4, "goal in the rover frame [m]")->required();
   cli.number("--heading", o.heading_deg, -360, 360, "rover heading [deg]");
-  cli.choice("--heuristic", o.heuristic, {"none", "gradient"}, "ranking heuristic");
+  cli.choice("--heuristic", o.heuristic, {"none", "gradient", "learned"}, "ranking heuristic");
+  app.add_option("--model", o.model, "the learned heuristic's model file (default: the shipped one)")
+      ->type_name("FILE");
   cli.choice("--tree", o.tree, {"baseline", "broad", "deep"}, "path tree");
   cli.number("--min-evals", min_evals, 0, 1e6, "the stop rule's M (ACE evaluations)", true)
       ->default_str("250");

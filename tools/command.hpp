@@ -28,6 +28,9 @@ struct Registrar {
 // copies of itself (the flight process, suite members).
 std::string self_executable();
 std::string build_dir();
+// The learned heuristic's model shipped with the source (flight/learned/model/unet3.rplh, its
+// metadata beside it); the flight checks it against its own ACE at boot.
+std::string shipped_model();
 
 // A command-line mistake: reported as "roverpil CMD: what" with exit code kBadInput.
 struct UsageError {

@@ -6,6 +6,7 @@
 
 #include "flight/app/cycle_record.hpp"
 #include "flight/app/cycle_report.hpp"
+#include "flight/app/flight_loop.hpp"
 #include "flight/math/fmath.hpp"
 #include "ground/sensors/truth_scan.hpp"
 #include "ground/terrain/terrain.hpp"
@@ -36,8 +37,10 @@ flight::PlannerParams params_from(const PlanOptions& o) {
     throw UsageError{"--tree: '" + o.tree + "' is not baseline, broad or deep"};
   if (o.heuristic == "gradient")
     p.gradient.enabled = true;
+  else if (o.heuristic == "learned")
+    p.learned.enabled = true;
   else if (o.heuristic != "none")
-    throw UsageError{"--heuristic: '" + o.heuristic + "' is not none or gradient"};
+    throw UsageError{"--heuristic: '" + o.heuristic + "' is not none, gradient or learned"};
   if (o.min_evals >= 0) p.search.min_evaluations = o.min_evals;
   p.search.first_feasible = o.first_feasible;
   return p;
@@ -107,6 +110,9 @@ int run_plan(const PlanOptions& o, const char* cmd) {
   if (!o.record_path.empty() && !write_record(o.record_path, rec, cmd)) return kInfrastructure;
 
   flight::Planner planner(rec.params);
+  std::string model_error;
+  const std::string model = o.model.empty() && o.heuristic == "learned" ? shipped_model() : o.model;
+  if (!flight::load_model_file(planner, model, model_error)) throw UsageError{model_error};
   const flight::CycleInput in = flight::make_input(rec);
   HostClock clock;
   const flight::CycleResult result = planner.plan(in, clock);

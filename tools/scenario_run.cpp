@@ -36,6 +36,7 @@ std::string write_flight_params(const rp::ground::Scenario& sc, const std::strin
     p.map.size_cells = 240;
   }
   p.gradient.enabled = sc.planner.heuristic == "gradient";
+  p.learned.enabled = sc.planner.heuristic == "learned";
   p.search.min_evaluations = sc.planner.min_evaluations;
   p.search.first_feasible = sc.planner.first_feasible;
   p.ranking.drive_speed_mps = sc.timing.drive_speed_mps;
@@ -73,6 +74,15 @@ void merge_emulator_stats(const std::string& dir) {
                                        {"realtime_factor", stats.value("realtime_factor", 0.0)},
                                        {"host_seconds", stats.value("host_seconds", 0.0)}};
   std::ofstream(dir + "/performance.json") << perf.dump(2) << "\n";
+}
+
+// Whether any segment ranks with the learned heuristic: then the flight boots with the model.
+bool uses_learned(const rp::ground::Scenario& sc) {
+  if (sc.planner.heuristic == "learned") return true;
+  for (const auto& step : sc.sequence)
+    if (step.kind == rp::ground::SequenceStep::Kind::kSet && step.planner.heuristic == "learned")
+      return true;
+  return false;
 }
 
 }  // namespace
@@ -122,6 +132,9 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
       std::filesystem::remove(opt.out_dir + "/" + f);
     const std::string params = write_flight_params(sc, opt.out_dir);
     const std::string exe = self_executable();
+    const std::string model = uses_learned(sc) ? shipped_model() : "";
+    if (!model.empty() && access(model.c_str(), R_OK) != 0)
+      throw UsageError{"the learned heuristic's model " + model + " cannot be read"};
     if (sc.flight == "emulated") {
       // flight-nav, the PowerPC build, under the RAD750 emulator with the PIL bridge on fds 3/4.
       const std::string nav = build_dir() + "/ppc/flight/app/flight-nav";
@@ -149,6 +162,12 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
                             "/flight/flight_params.rpcy=" + params,
                             nav,
                             "/flight/flight_params.rpcy"};
+      if (!model.empty()) {
+        // Inserted before the guest program; its argv then names the guest's fixed path.
+        const auto at = opt.flight_command.end() - 2;
+        opt.flight_command.insert(at, {"--file", "/flight/model.rplh=" + model});
+        opt.flight_command.push_back("/flight/model.rplh");
+      }
     } else {
       opt.flight_command = {exe,
                             "flight",
@@ -162,6 +181,7 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
                             rp::ground::plain(sc.timing.ace_seconds),
                             "--overhead-seconds",
                             rp::ground::plain(sc.timing.overhead_seconds)};
+      if (!model.empty()) opt.flight_command.insert(opt.flight_command.end(), {"--model", model});
     }
     const int rc = rp::ground::run_scenario(sc, terrain, opt);
     if (sc.flight == "emulated") merge_emulator_stats(opt.out_dir);

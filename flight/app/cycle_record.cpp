@@ -164,13 +164,14 @@ bool decode_record(const std::uint8_t* data, std::size_t size, CycleRecord& rec,
     return false;
   }
   const std::uint16_t version = r.u16();
-  if (version != kRecordVersion) {
+  if (version != kRecordVersion && version != 2) {
     error = "unsupported record version " + std::to_string(version) + " (this build reads " +
             std::to_string(kRecordVersion) + ")";
     return false;
   }
   rec.params.each([&](const char* name, auto& sub) {
     if (!error.empty()) return;
+    if (version == 2 && std::string(name) == "learned") return;  // added in version 3
     const std::uint8_t len = r.u8();
     std::string got;
     for (int i = 0; i < len; ++i) got.push_back(static_cast<char>(r.u8()));

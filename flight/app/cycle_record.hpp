@@ -12,7 +12,9 @@
 namespace rp::flight {
 
 constexpr char kRecordMagic[4] = {'R', 'P', 'C', 'Y'};
-constexpr std::uint16_t kRecordVersion = 2;  // 2: a keep-in polygon after the keep-out zones
+// 2: a keep-in polygon after the keep-out zones; 3: the "learned" parameter section (version 2
+// records still read, with the learned heuristic's defaults)
+constexpr std::uint16_t kRecordVersion = 3;
 
 struct CycleRecord {
   PlannerParams params;

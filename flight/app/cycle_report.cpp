@@ -1,6 +1,8 @@
 #include "flight/app/cycle_report.hpp"
 
 #include "flight/math/fmath.hpp"
+#include "interfaces/codec/codec.hpp"
+#include "interfaces/codec/messages.hpp"
 
 namespace rp::flight {
 
@@ -92,11 +94,24 @@ void write_cycle_json(std::FILE* out, const Planner& planner, const CycleInput& 
   std::fprintf(out, "\"dijkstra_expanded\": %d},\n", s.dijkstra_expanded);
   std::fprintf(
       out, "  \"heuristic\": \"%s\",\n  \"tree\": {\"turns\": %d, \"arcs\": %d, \"depth\": %d},\n",
-      planner.params().gradient.enabled ? "gradient" : "none", planner.tree().turns(),
+      planner.params().learned.enabled    ? "learned"
+      : planner.params().gradient.enabled ? "gradient"
+                                          : "none",
+      planner.tree().turns(),
       planner.tree().arcs(), planner.tree().depth());
   std::fprintf(out, "  \"min_evaluations\": %d,\n  \"first_feasible\": %s,\n",
                planner.params().search.min_evaluations,
                planner.params().search.first_feasible ? "true" : "false");
+  if (planner.params().learned.enabled && planner.learned().loaded()) {
+    // The logits' bits, big-endian: equal CRCs on both targets mean bit-identical inference.
+    const LearnedLayer& l = planner.learned();
+    codec::Writer w;
+    const int n = l.grid() * l.grid() * kLearnedHeadings;
+    for (int i = 0; i < n; ++i) w.f32(l.logits()[i]);
+    std::fprintf(out, "  \"learned\": {\"logits_crc32\": \"%08x\", \"multiply_adds\": %lld},\n",
+                 static_cast<unsigned>(msg::crc32(w.bytes().data(), w.bytes().size())),
+                 l.multiply_adds());
+  }
   std::fprintf(out, "  \"clock\": \"%s\"", opt.clock);
   if (opt.phase_times) {
     std::fputs(",\n  \"phase_seconds\": {", out);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "flight/app/posix_io.hpp"
 #include "flight/math/fmath.hpp"
 #include "flight/paths/path_tree.hpp"
 
@@ -78,9 +79,26 @@ void snapshot(const Costmap& costmap, msg::CostmapSnapshot& out) {
     }
 }
 
+bool load_model_file(Planner& planner, const std::string& path, std::string& error) {
+  if (path.empty()) {
+    if (!planner.params().learned.enabled) return true;
+    error = "the learned heuristic is on but no model file was given";
+    return false;
+  }
+  std::vector<std::uint8_t> bytes;
+  if (!read_file(path.c_str(), bytes)) {
+    error = "model file '" + path + "': cannot be read";
+    return false;
+  }
+  if (planner.load_model(bytes.data(), bytes.size(), error)) return true;
+  error = "model file '" + path + "': " + error;
+  return false;
+}
+
 bool configure_from(Planner& planner, const msg::Goal& g, std::string& error) {
   OperatorSettings s;
   s.gradient = g.heuristic == 1;
+  s.learned = g.heuristic == 2;
   s.min_evaluations = g.min_evaluations;
   s.first_feasible = g.first_feasible;
   ParamError pe;

@@ -32,6 +32,10 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error);
 // exceed what the flight holds.
 bool input_from(const msg::SensorFrame& frame, const std::vector<Point3f>& points, CycleInput& in,
                 std::string& error);
+// Boot: reads the learned heuristic's model file into the planner (allocates; before the first
+// cycle). An empty path loads nothing; then a planner whose parameters switch the learned
+// heuristic on is refused too. False with what and where in `error`: the flight must not start.
+bool load_model_file(Planner& planner, const std::string& path, std::string& error);
 // Applies the frame's planner settings (the sequence's `set` steps); false when invalid.
 bool configure_from(Planner& planner, const msg::Goal& goal, std::string& error);
 // The costmap as the ground draws it (codes in interfaces/codec/messages.hpp).

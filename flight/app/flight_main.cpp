@@ -1,9 +1,11 @@
 // flight-nav: the flight software's main program, for the host and the PowerPC 750.
-//   flight-nav RECORD_PARAMS_FILE
+//   flight-nav RECORD_PARAMS_FILE [MODEL_FILE]
 // Frames arrive on fd 3 and commands + reports leave on fd 4, as framed messages
 // (interfaces/codec/messages.hpp). Under `roverpil emu` the PIL bridge connects those descriptors
 // to DDS and keeps the emulated clock; CLOCK_MONOTONIC is then emulated time. The planner's
-// parameters come from a cycle record (docs/record-format.md) whose input section is ignored.
+// parameters come from a cycle record (docs/record-format.md) whose input section is ignored; the
+// learned heuristic's weights, when given, from a model file (docs/learned.md), read at boot and
+// refused (exit 2) if it does not match this flight.
 #include <unistd.h>
 
 #include <cerrno>
@@ -106,8 +108,9 @@ class FdPort final : public rp::flight::FlightPort {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: flight-nav PARAMS_RECORD   (frames on fd 3, commands on fd 4)\n");
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr,
+                 "usage: flight-nav PARAMS_RECORD [MODEL]   (frames on fd 3, commands on fd 4)\n");
     return 2;
   }
   std::vector<std::uint8_t> bytes;
@@ -122,6 +125,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   rp::flight::Planner planner(record.params);
+  if (!rp::flight::load_model_file(planner, argc == 3 ? argv[2] : "", error)) {
+    std::fprintf(stderr, "flight-nav: %s\n", error.c_str());
+    return 2;
+  }
   FdPort port;
   const int rc = rp::flight::run_flight_loop(planner, port, error);
   if (rc != 0) std::fprintf(stderr, "flight-nav: %s\n", error.c_str());

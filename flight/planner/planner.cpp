@@ -1,6 +1,7 @@
 #include "flight/planner/planner.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "flight/math/fmath.hpp"
@@ -30,7 +31,8 @@ const char* to_string(CycleOutcome o) {
 }
 
 const char* phase_name(int phase) {
-  static const char* const kNames[kPhaseCount] = {"map", "terrain_analysis", "ranking", "ace"};
+  static const char* const kNames[kPhaseCount] = {"map", "terrain_analysis", "ranking", "ace",
+                                                      "heuristic"};
   return kNames[phase];
 }
 
@@ -38,6 +40,7 @@ Planner::Planner(const PlannerParams& params)
     : p_(params),
       map_(params.map),
       gradient_(params.gradient, params.rover, params.map),
+      learned_(params.learned, params.map),
       costmap_(params.terrain),
       ctg_(params.terrain.size_cells),
       tree_(params.tree, params.ace.step_m, params.ace.turn_step_deg, params.ranking.sample_m),
@@ -55,8 +58,25 @@ bool Planner::configure(const OperatorSettings& settings, ParamError& error) {
   search.min_evaluations = settings.min_evaluations;
   search.first_feasible = settings.first_feasible;
   if (!validate_params("search", search, error)) return false;
+  if (settings.learned && !learned_.loaded()) {
+    std::snprintf(error.message, sizeof error.message,
+                  "heuristic learned: no model was loaded at boot");
+    error.failed = true;
+    return false;
+  }
   p_.search = search;
   p_.gradient.enabled = settings.gradient;
+  p_.learned.enabled = settings.learned;
+  learned_.set_params(p_.learned);
+  return true;
+}
+
+bool Planner::load_model(const std::uint8_t* bytes, std::size_t size, std::string& error) {
+  LearnedModel model;
+  if (!parse_model(bytes, size, ace_params_hash(p_), p_.map.cell_m, p_.map.size_cells, model,
+                   error))
+    return false;
+  learned_.load(std::move(model));
   return true;
 }
 
@@ -187,13 +207,18 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
   st.map = map_.fold(in.points, in.point_count, in.pose);
   lap(kPhaseMap);
 
+  // The app refuses to boot with the learned heuristic on and no model (load_model_file).
+  const LearnedLayer* learned = p_.learned.enabled && learned_.loaded() ? &learned_ : nullptr;
+  if (learned) learned_.infer(map_);
+  lap(kPhaseHeuristic);
+
   costmap_.recentre(start.x, start.y);
   const GradientLayer* gradient = nullptr;
   if (p_.gradient.enabled) {
     gradient_.compute_gsq(map_);
     gradient = &gradient_;
   }
-  st.costmap = costmap_.update(map_, gradient, in.keep_out);
+  st.costmap = costmap_.update(map_, gradient, learned, in.keep_out);
   lap(kPhaseTerrain);
 
   const double dx = in.goal.x - start.x, dy = in.goal.y - start.y;
@@ -202,7 +227,7 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
     return out;
   }
   st.dijkstra_expanded = ctg_.compute(costmap_, in.goal, p_.ranking.base_s_per_m());
-  st.ranking = ranking_.rank(costmap_, ctg_, start, in.current_curvature, in.goal);
+  st.ranking = ranking_.rank(costmap_, ctg_, learned, start, in.current_curvature, in.goal);
   lap(kPhaseRanking);
 
   reset_memo();

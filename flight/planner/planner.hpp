@@ -10,6 +10,7 @@
 #include "flight/core/params.hpp"
 #include "flight/core/rover_geometry.hpp"
 #include "flight/core/types.hpp"
+#include "flight/learned/learned.hpp"
 #include "flight/map/heightmap.hpp"
 #include "flight/paths/path_tree.hpp"
 #include "flight/ranking/cost_to_go.hpp"
@@ -49,6 +50,7 @@ struct PlannerParams {
   AceParams ace;
   SearchParams search;
   RoverGeometry rover;
+  LearnedParams learned;
 
   // Visits every subsystem struct with its name (validation, codec, JSON, scenario loading).
   template <class F>
@@ -61,6 +63,7 @@ struct PlannerParams {
     f("ace", ace);
     f("search", search);
     f("rover", rover);
+    f("learned", learned);
   }
 };
 
@@ -69,7 +72,9 @@ bool validate(PlannerParams& params, ParamError& error);
 enum class CycleOutcome : std::uint8_t { kPathFound = 0, kNoFeasiblePath, kGoalReached };
 const char* to_string(CycleOutcome o);
 
-enum Phase { kPhaseMap = 0, kPhaseTerrain, kPhaseRanking, kPhaseAce, kPhaseCount };
+// Indices are those of the cycle report (interfaces/codec/messages.hpp); the learned
+// heuristic's inference came later, so it is last although it runs right after the map.
+enum Phase { kPhaseMap = 0, kPhaseTerrain, kPhaseRanking, kPhaseAce, kPhaseHeuristic, kPhaseCount };
 const char* phase_name(int phase);
 
 constexpr int kVerdictCount = 8;
@@ -109,6 +114,7 @@ struct CycleInput {
 // no new buffers. The map, the path tree and ACE's geometry are fixed at boot.
 struct OperatorSettings {
   bool gradient = false;      // the gradient-convolution heuristic layer
+  bool learned = false;       // the learned heuristic (needs a model loaded at boot)
   int min_evaluations = 250;  // the stop rule's M (FACTS §1)
   bool first_feasible = false;
 };
@@ -120,11 +126,15 @@ class Planner {
   // Applies the settings for the cycles that follow; on invalid settings returns false, keeps the
   // previous ones and says why in `error`.
   bool configure(const OperatorSettings& settings, ParamError& error);
+  // Boot only (allocates): the learned heuristic's model file, checked against this planner's
+  // ACE, map and architecture; false with the reason on any mismatch (the model stays unloaded).
+  bool load_model(const std::uint8_t* bytes, std::size_t size, std::string& error);
 
   const PlannerParams& params() const { return p_; }
   const Heightmap& heightmap() const { return map_; }
   const Costmap& costmap() const { return costmap_; }
   const GradientLayer& gradient() const { return gradient_; }
+  const LearnedLayer& learned() const { return learned_; }
   const PathTree& tree() const { return tree_; }
   const Ranking& ranking() const { return ranking_; }
   const CostToGo& cost_to_go() const { return ctg_; }
@@ -147,6 +157,7 @@ class Planner {
   PlannerParams p_;
   Heightmap map_;
   GradientLayer gradient_;
+  LearnedLayer learned_;
   Costmap costmap_;
   CostToGo ctg_;
   PathTree tree_;

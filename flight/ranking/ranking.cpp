@@ -26,7 +26,7 @@ Ranking::Ranking(const RankingParams& params, const PathTree& tree) : p_(params)
 
 Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvature,
                                    bool prev_is_turn, const Costmap& costmap,
-                                   const Goal& goal) const {
+                                   const LearnedLayer* learned, const Goal& goal) const {
   Pose2 samples[kMaxArcSteps];
   const int n = tree_.arc_poses(a, start, 1, samples);
   const bool steer = prev_is_turn || tree_.curvature(a) != prev_curvature;
@@ -34,8 +34,13 @@ Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvat
   const double tol2 = goal.tolerance_m * goal.tolerance_m;
   ArcCost out{kInf, kInf};
   double map_cost = 0.0;
+  // The learned prediction counts as terrain cost [s/m] at each sample, like the costmap's.
+  const double learned_weight = learned ? learned->params().path_cost_s_per_m : 0.0;
   for (int k = 0; k < n; ++k) {
     map_cost += costmap.cost_at(samples[k].x, samples[k].y);
+    if (learned)
+      map_cost += learned_weight *
+                  learned->probability(samples[k].x, samples[k].y, samples[k].heading);
     const double dx = samples[k].x - goal.x, dy = samples[k].y - goal.y;
     if (std::isinf(out.to_goal) && dx * dx + dy * dy <= tol2 && !std::isinf(map_cost))
       out.to_goal = fixed + (k + 1) * ds / p_.drive_speed_mps + p_.costmap_weight * map_cost * ds;
@@ -45,7 +50,18 @@ Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvat
   return out;
 }
 
-RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Pose2& start,
+// A turn in place sweeps the rover's footprint through every heading between: its learned cost is
+// the prediction at each of ACE's poses along it, each weighted as one ranking sample of an arc.
+double Ranking::turn_learned_cost(int t, const Pose2& start, const LearnedLayer& learned) const {
+  Pose2 poses[kMaxArcSteps > 64 ? kMaxArcSteps : 64];
+  const int n = tree_.turn_ace_poses(t, start, poses);
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) sum += learned.probability(poses[k].x, poses[k].y, poses[k].heading);
+  return p_.costmap_weight * learned.params().path_cost_s_per_m * sum * tree_.step_m(1);
+}
+
+RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg,
+                           const LearnedLayer* learned, const Pose2& start,
                            double initial_curvature, const Goal& goal) {
   const int T = tree_.turns(), A = tree_.arcs();
   const double base = p_.base_s_per_m();
@@ -63,18 +79,19 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
     const double turn = tree_.turn_rad(t);
     const bool turned = turn != 0.0;
     const double turn_cost =
-        turned ? std::fabs(fm::rad2deg(turn)) / p_.turn_rate_deg_s + p_.steer_time_s : 0.0;
+        (turned ? std::fabs(fm::rad2deg(turn)) / p_.turn_rate_deg_s + p_.steer_time_s : 0.0) +
+        (turned && learned ? turn_learned_cost(t, start, *learned) : 0.0);
     const Pose2 after_turn = tree_.turn_end(t, start);
     for (int a1 = 0; a1 < A; ++a1) {
       const int id1 = t * A + a1;
-      const ArcCost c1 = arc_cost(a1, after_turn, initial_curvature, turned, costmap, goal);
+      const ArcCost c1 = arc_cost(a1, after_turn, initial_curvature, turned, costmap, learned, goal);
       level1_cost_[id1] = turn_cost + c1.full;
       level1_goal_[id1] = turn_cost + c1.to_goal;
       level1_end_[id1] = tree_.arc_end(a1, after_turn);
       for (int a2 = 0; a2 < A; ++a2) {
         const int id2 = id1 * A + a2;
         const ArcCost c2 =
-            arc_cost(a2, level1_end_[id1], tree_.curvature(a1), false, costmap, goal);
+            arc_cost(a2, level1_end_[id1], tree_.curvature(a1), false, costmap, learned, goal);
         level2_cost_[id2] = level1_cost_[id1] + c2.full;
         level2_goal_[id2] = std::fmin(level1_goal_[id1], level1_cost_[id1] + c2.to_goal);
         level2_end_[id2] = tree_.arc_end(a2, level1_end_[id1]);
@@ -101,7 +118,7 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const Po
       const int id2 = id1 * A + best;
       for (int a3 = 0; a3 < A; ++a3) {
         const ArcCost c3 =
-            arc_cost(a3, level2_end_[id2], tree_.curvature(best), false, costmap, goal);
+            arc_cost(a3, level2_end_[id2], tree_.curvature(best), false, costmap, learned, goal);
         const double to_goal = std::fmin(level2_goal_[id2], level2_cost_[id2] + c3.to_goal);
         sorted_[count_++] = {total(to_goal, level2_cost_[id2] + c3.full,
                                    end_cost(tree_.arc_end(a3, level2_end_[id2]))),

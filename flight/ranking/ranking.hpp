@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "flight/learned/learned.hpp"
 #include "flight/paths/path_tree.hpp"
 #include "flight/ranking/cost_to_go.hpp"
 #include "flight/terrain/costmap.hpp"
@@ -49,8 +50,10 @@ class Ranking {
  public:
   Ranking(const RankingParams& params, const PathTree& tree);
 
-  RankingStats rank(const Costmap& costmap, const CostToGo& ctg, const Pose2& start,
-                    double initial_curvature, const Goal& goal);
+  // `learned` (null when off): its probability map is sampled along every path (paper,
+  // "Integration"), at the ranking's spacing along arcs and at ACE's along turns in place.
+  RankingStats rank(const Costmap& costmap, const CostToGo& ctg, const LearnedLayer* learned,
+                    const Pose2& start, double initial_curvature, const Goal& goal);
   int count() const { return count_; }
   const RankedPath& at(int rank) const { return sorted_[rank]; }
   PathId path(std::int32_t index) const;
@@ -61,7 +64,9 @@ class Ranking {
     double to_goal;  // up to its first sample inside the goal circle; +inf if none
   };
   ArcCost arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
-                   const Costmap& costmap, const Goal& goal) const;
+                   const Costmap& costmap, const LearnedLayer* learned,
+                   const Goal& goal) const;
+  double turn_learned_cost(int t, const Pose2& start, const LearnedLayer& learned) const;
   RankingParams p_;
   const PathTree& tree_;
   int count_ = 0;

@@ -109,7 +109,7 @@ bool cell_kept_out(const KeepOutZones& z, double cx, double cy, double half) {
 }  // namespace
 
 CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient,
-                             const KeepOutZones& keep_out) {
+                             const LearnedLayer* learned, const KeepOutZones& keep_out) {
   CostmapStats stats;
   const double lo_x = map.min_x(), lo_y = map.min_y();
   const double hi_x = lo_x + map.size() * map.cell_m(), hi_y = lo_y + map.size() * map.cell_m();
@@ -134,6 +134,15 @@ CostmapStats Costmap::update(const Heightmap& map, const GradientLayer* gradient
         if (!std::isnan(g)) {
           out.gradient = static_cast<float>(g);
           out.cost += out.gradient;
+        }
+      }
+      if (out.state == CellState::kKnown && learned) {
+        // Paper, "Integration": the map's mean value enters the costmap, and so Dijkstra.
+        const double h = 0.5 * params_.cell_m;
+        const double m = learned->mean_probability(cx - h, cy - h, cx + h, cy + h);
+        if (!std::isnan(m)) {
+          out.learned = static_cast<float>(learned->params().costmap_cost_s_per_m * m);
+          out.cost += out.learned;
         }
       }
       if (out.state == CellState::kKnown) ++stats.cells_known;

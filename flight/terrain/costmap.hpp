@@ -2,7 +2,7 @@
 // Step 2 of the cycle: terrain analysis into the 1 m costmap (paper, "Analyze Terrain"; FACTS §1).
 // Per cell: a least-squares plane over the heightmap within 2 m gives tilt and roughness (mean
 // squared residual); cost [s/m] = weighted tilt + weighted roughness (+ the gradient-convolution
-// layer when enabled). Lethal (infinite) for extreme tilt, a failed fit, or a keep-out zone;
+// layer and the learned layer's mean probability when enabled). Lethal (infinite) for extreme tilt, a failed fit, or a keep-out zone;
 // cells not yet imaged carry a finite unknown cost above that of known flat terrain.
 // The minimum traverse time is added where the cost is used (ranking, cost-to-go).
 #include <cstdint>
@@ -10,6 +10,7 @@
 
 #include "flight/core/rolling_grid.hpp"
 #include "flight/core/types.hpp"
+#include "flight/learned/learned.hpp"
 #include "flight/map/heightmap.hpp"
 #include "flight/terrain/gradient.hpp"
 
@@ -52,6 +53,7 @@ struct CostCell {
   float tilt_deg = 0;
   float roughness_m2 = 0;
   float gradient = 0;  // G_c contribution [s/m] (0 when off or undefined)
+  float learned = 0;   // learned-heuristic contribution [s/m] (0 when off or undefined)
   // The 2 m fit z = plane_z + slope_x·(x − cx) + slope_y·(y − cy) about the cell centre: ACE's
   // reference plane (level, through z = 0, when the fit failed or the cell is unknown).
   float plane_z_m = 0, slope_x = 0, slope_y = 0;
@@ -70,8 +72,9 @@ class Costmap : public RollingGrid<CostCell> {
 
   void recentre(double x_m, double y_m) { RollingGrid::recentre(x_m, y_m, params_.recentre_m); }
   // Re-analyses every cell whose centre lies on the heightmap; others keep what they had.
+  // `gradient` and `learned` (either may be null) add their layers to known cells.
   CostmapStats update(const Heightmap& map, const GradientLayer* gradient,
-                      const KeepOutZones& keep_out);
+                      const LearnedLayer* learned, const KeepOutZones& keep_out);
   // Terrain cost at a world point: unknown cost outside the map.
   float cost_at(double x_m, double y_m) const;
   // The local terrain plane at a world point: the fit of the cell holding it (level outside).

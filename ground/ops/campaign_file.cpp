@@ -76,7 +76,7 @@ Variant variant(const YamlFile& f, const std::string& name, const std::string& a
   walk(f, n, at,
        {{"heuristic",
          [&](const YAML::Node& x) {
-           v.heuristic = text(f, x, at + ".heuristic", {"none", "gradient"});
+           v.heuristic = text(f, x, at + ".heuristic", {"none", "gradient", "learned"});
          }},
         {"tree",
          [&](const YAML::Node& x) {

@@ -30,7 +30,7 @@ namespace rp::ground {
 namespace {
 
 void set_planner(msg::Goal& g, const PlannerConfig& p) {
-  g.heuristic = p.heuristic == "gradient" ? 1 : 0;
+  g.heuristic = p.heuristic == "gradient" ? 1 : p.heuristic == "learned" ? 2 : 0;
   g.min_evaluations = p.min_evaluations;
   g.first_feasible = p.first_feasible;
 }

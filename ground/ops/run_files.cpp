@@ -25,7 +25,7 @@ std::string cycles_csv(const RunRecord& r) {
        "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,"
        "curvature_1pm,"
        "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s,step,estimate_x_m,"
-       "estimate_y_m,estimate_heading_deg\n";
+       "estimate_y_m,estimate_heading_deg,heuristic_s\n";
   static const char* kKinds[] = {"none", "turn", "arc"};
   static const char* kOutcomes[] = {"path_found", "no_feasible_path", "goal_reached"};
   for (const auto& c : r.cycles) {
@@ -36,9 +36,10 @@ std::string cycles_csv(const RunRecord& r) {
       << kOutcomes[c.command.outcome] << ',' << kKinds[c.command.kind] << ','
       << c.command.turn_rad / kDeg << ',' << c.command.curvature << ',' << c.command.length_m << ','
       << c.at_capture.x << ',' << c.at_capture.y << ',' << c.at_capture.h / kDeg;
-    for (double p : c.report.phase_s) o << ',' << p;
+    for (int p = 0; p < 4; ++p) o << ',' << c.report.phase_s[p];
+    // The learned heuristic's inference phase came later: appended, so columns keep their place.
     o << ',' << c.step << ',' << c.estimate.x << ',' << c.estimate.y << ',' << c.estimate.h / kDeg
-      << '\n';
+      << ',' << c.report.phase_s[4] << '\n';
   }
   return o.str();
 }

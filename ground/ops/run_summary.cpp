@@ -19,12 +19,12 @@ nlohmann::ordered_json summary(const RunRecord& r, double straight_line, bool ex
   std::vector<double> planning, ace;
   int over_ace = 0, over_time = 0, counted = 0;
   double budget_min = INFINITY;
-  std::vector<double> budgets, phase_mean(4, 0.0);
+  std::vector<double> budgets, phase_mean(5, 0.0);
   for (const auto& c : r.cycles) {
     planning.push_back(c.planning);
     ace.push_back(c.report.ace_evaluations);
     over_ace += c.report.ace_evaluations > kOverthinkAce;
-    for (int p = 0; p < 4; ++p) phase_mean[p] += c.report.phase_s[p] / r.cycles.size();
+    for (int p = 0; p < 5; ++p) phase_mean[p] += c.report.phase_s[p] / r.cycles.size();
     if (!c.counted) continue;
     ++counted;
     over_time += c.stopped > 0.0;
@@ -78,7 +78,8 @@ nlohmann::ordered_json summary(const RunRecord& r, double straight_line, bool ex
   j["phase_time_s"] = {{"map", phase_mean[0]},
                        {"terrain_analysis", phase_mean[1]},
                        {"ranking", phase_mean[2]},
-                       {"ace", phase_mean[3]}};
+                       {"ace", phase_mean[3]},
+                       {"heuristic", phase_mean[4]}};
   j["budget_s"] = {{"p50", percentile(budgets, 0.5)}, {"min", budgets.empty() ? 0.0 : budget_min}};
   const SafetySummary& safety = r.safety;
   nlohmann::ordered_json violations = nlohmann::json::array();

@@ -14,7 +14,7 @@ Handlers planner_keys(const YamlFile& c, PlannerConfig& p, const std::string& at
   return {
       {"heuristic",
        [&, at](const YAML::Node& v) {
-         p.heuristic = text(c, v, at + ".heuristic", {"none", "gradient"});
+         p.heuristic = text(c, v, at + ".heuristic", {"none", "gradient", "learned"});
        }},
       {"tree",
        [&, at, in_set](const YAML::Node& v) {

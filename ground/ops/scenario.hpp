@@ -19,7 +19,7 @@ class ScenarioError : public std::runtime_error {
 // The planner settings a scenario chooses; `heuristic`, `min_evaluations` and `first_feasible`
 // may change between segments (`set` steps), the tree is fixed at boot.
 struct PlannerConfig {
-  std::string heuristic = "none";  // none | gradient
+  std::string heuristic = "none";  // none | gradient | learned
   std::string tree = "baseline";   // baseline | broad | deep
   int min_evaluations = 250;       // FACTS §1 [A]
   bool first_feasible = false;

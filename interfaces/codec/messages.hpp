@@ -13,7 +13,8 @@
 
 namespace rp::msg {
 
-constexpr std::uint16_t kVersion = 2;  // 2: the sequence state (Goal) and the costmap snapshot
+// 2: the sequence state (Goal) and the costmap snapshot; 3: the heuristic phase, heuristic 2
+constexpr std::uint16_t kVersion = 3;
 constexpr std::uint32_t kMaxPayload = 64u << 20;  // 64 MiB: ~5.6 M points
 
 enum class Type : std::uint8_t {
@@ -41,7 +42,7 @@ using Zone = std::vector<Vertex>;
 struct Goal {
   std::uint32_t step = 0;  // 1-based index of the sequence step being executed
   double x_m = 0, y_m = 0, tolerance_m = 1;
-  std::uint8_t heuristic = 0;  // 0 none, 1 gradient convolution
+  std::uint8_t heuristic = 0;  // 0 none, 1 gradient convolution, 2 learned
   bool first_feasible = false;
   std::int32_t min_evaluations = 250;  // the stop rule's M (FACTS §1)
   std::vector<Zone> keep_out;
@@ -86,7 +87,7 @@ struct CostmapSnapshot {
 struct CycleReport {
   std::uint32_t cycle = 0;
   double t_start_s = 0, t_issue_s = 0;
-  double phase_s[4] = {0, 0, 0, 0};  // map, terrain_analysis, ranking, ace
+  double phase_s[5] = {0, 0, 0, 0, 0};  // map, terrain_analysis, ranking, ace, heuristic
   std::int32_t ace_evaluations = 0, paths_ranked = 0, paths_evaluated = 0, paths_feasible = 0;
   CostmapSnapshot costmap;
 };

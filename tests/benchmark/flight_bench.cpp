@@ -59,7 +59,7 @@ void BM_TerrainAnalysis(benchmark::State& state) {
   const KeepOutZones none;
   for (auto _ : state) {
     if (p.gradient.enabled) gradient.compute_gsq(map);
-    benchmark::DoNotOptimize(costmap.update(map, p.gradient.enabled ? &gradient : nullptr, none));
+    benchmark::DoNotOptimize(costmap.update(map, p.gradient.enabled ? &gradient : nullptr, nullptr, none));
   }
 }
 BENCHMARK(BM_TerrainAnalysis)->Arg(0)->Arg(1)->ArgName("gradient")->Unit(benchmark::kMillisecond);
@@ -75,7 +75,7 @@ void BM_Ranking1694(benchmark::State& state) {
   for (auto _ : state) {
     ctg.compute(planner.costmap(), scene().input().goal, p.ranking.base_s_per_m());
     benchmark::DoNotOptimize(
-        ranking.rank(planner.costmap(), ctg, Pose2{}, 0.0, scene().input().goal));
+        ranking.rank(planner.costmap(), ctg, nullptr, Pose2{}, 0.0, scene().input().goal));
   }
   state.counters["paths"] = ranking.count();
 }
@@ -89,7 +89,7 @@ void BM_AcePose(benchmark::State& state) {
   const Ace ace(p.ace, p.rover);
   Costmap costmap(p.terrain);
   costmap.recentre(0, 0);
-  costmap.update(map, nullptr, KeepOutZones{});
+  costmap.update(map, nullptr, nullptr, KeepOutZones{});
   // Cycle through poses along a few arcs ahead so the result is not one cached case.
   std::vector<Pose2> poses;
   for (int k = 0; k < 64; ++k)

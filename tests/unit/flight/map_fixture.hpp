@@ -35,7 +35,7 @@ inline std::vector<Point3f> cloud(const HeightFn& h, double range_m = 7.9, doubl
 inline Costmap costmap_of(const Heightmap& map, double cx = 0.0, double cy = 0.0) {
   Costmap costmap{TerrainParams{}};
   costmap.recentre(cx, cy);
-  costmap.update(map, nullptr, KeepOutZones{});
+  costmap.update(map, nullptr, nullptr, KeepOutZones{});
   return costmap;
 }
 

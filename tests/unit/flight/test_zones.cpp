@@ -44,7 +44,7 @@ Costmap flat_costmap(const KeepOutZones& zones) {
   tp.size_cells = 24;
   Costmap cm(tp);
   cm.recentre(0.0, 0.0);
-  cm.update(map, nullptr, zones);
+  cm.update(map, nullptr, nullptr, zones);
   return cm;
 }
 

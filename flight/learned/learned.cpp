@@ -1,0 +1,268 @@
+#include "flight/learned/learned.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "flight/math/fmath.hpp"
+#include "flight/planner/planner.hpp"
+#include "interfaces/codec/codec.hpp"
+#include "interfaces/codec/messages.hpp"
+
+namespace rp::flight {
+
+namespace {
+
+// Serialises visited fields (name, then the value's bits) for the hash.
+struct HashWriter {
+  codec::Writer& w;
+  void name(const char* n) {
+    const std::size_t len = std::strlen(n);
+    w.u8(static_cast<std::uint8_t>(len));
+    w.raw(n, len);
+  }
+  void operator()(const char* n, double& v, const char*, double, double) {
+    name(n);
+    w.f64(v);
+  }
+  void operator()(const char* n, int& v, const char*, double, double) {
+    name(n);
+    w.i32(v);
+  }
+  void operator()(const char* n, bool& v) {
+    name(n);
+    w.u8(v ? 1 : 0);
+  }
+  void list(const char* n, double* values, int& count, int, const char*, double, double) {
+    name(n);
+    w.i32(count);
+    for (int i = 0; i < count; ++i) w.f64(values[i]);
+  }
+};
+
+// 1 / (1 + e^-x) from IEEE +, -, *, / and floor only, so both targets give the same bits (libm's
+// expf differs between glibc's x86_64 FMA variant and the PowerPC's). Relative error < 1e-15.
+float sigmoid(float logit) {
+  double x = -double(logit);
+  if (x > 40.0) return 0.f;
+  if (x < -40.0) return 1.f;
+  const double k = std::floor(x * 1.4426950408889634 + 0.5);
+  const double r = (x - k * 0.693145751953125) - k * 1.4286068203094172e-06;  // ln 2, split
+  double p = 1.0, term = 1.0;
+  for (int i = 1; i <= 13; ++i) {
+    term = term * r / i;
+    p += term;
+  }
+  for (int i = 0; i < static_cast<int>(k); ++i) p *= 2.0;
+  for (int i = 0; i > static_cast<int>(k); --i) p *= 0.5;
+  return static_cast<float>(1.0 / (1.0 + p));
+}
+
+}  // namespace
+
+std::uint32_t ace_params_hash(const PlannerParams& params) {
+  PlannerParams p = params;
+  codec::Writer w;
+  HashWriter h{w};
+  h.name("map");
+  h("cell_m", p.map.cell_m, "", 0, 0);
+  h("size_cells", p.map.size_cells, "", 0, 0);
+  h.name("terrain");
+  h("cell_m", p.terrain.cell_m, "", 0, 0);
+  h("fit_radius_m", p.terrain.fit_radius_m, "", 0, 0);
+  h("min_known_fraction", p.terrain.min_known_fraction, "", 0, 0);
+  h.name("ace");
+  p.ace.visit(h);
+  h.name("rover");
+  p.rover.visit(h);
+  return msg::crc32(w.bytes().data(), w.bytes().size());
+}
+
+bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expected_ace_hash,
+                 double cell_m, int map_cells, LearnedModel& out, std::string& error) {
+  if (size < 10 || std::memcmp(data, kModelMagic, 4) != 0) {
+    error = "not a roverpil model file (bad magic)";
+    return false;
+  }
+  codec::Reader crc_reader(data + size - 4, 4);
+  const std::uint32_t stored_crc = crc_reader.u32();
+  if (msg::crc32(data, size - 4) != stored_crc) {
+    error = "model file CRC mismatch (damaged or truncated)";
+    return false;
+  }
+  codec::Reader r(data + 4, size - 8);
+  const std::uint16_t version = r.u16();
+  if (version != kModelVersion) {
+    error = "model file version " + std::to_string(version) + " (this flight reads " +
+            std::to_string(kModelVersion) + ")";
+    return false;
+  }
+  std::string arch;
+  for (int i = 0, n = r.u8(); i < n; ++i) arch.push_back(static_cast<char>(r.u8()));
+  if (arch != kModelArchitecture) {
+    error = "model architecture '" + arch + "' (this flight runs '" + kModelArchitecture + "')";
+    return false;
+  }
+  LearnedModel m;
+  m.shape.grid = r.u16();
+  for (int& w : m.shape.widths) w = r.u16();
+  m.shape.height_scale_m = r.f32();
+  m.cell_m = r.f64();
+  m.map_cells = r.u16();
+  m.ace_hash = r.u32();
+  const std::uint32_t count = r.u32();
+  if (!r.ok()) {
+    error = "model file header truncated";
+    return false;
+  }
+  char what[200];
+  if (m.cell_m != cell_m || m.map_cells != map_cells || m.shape.grid * 2 != map_cells) {
+    std::snprintf(what, sizeof what,
+                  "model trained on a %d-cell heightmap of %g m cells (grid %d); this flight maps "
+                  "%d cells of %g m",
+                  m.map_cells, m.cell_m, m.shape.grid, map_cells, cell_m);
+    error = what;
+    return false;
+  }
+  if (m.ace_hash != expected_ace_hash) {
+    std::snprintf(what, sizeof what,
+                  "model trained for ACE parameters %08x; this flight's ACE is %08x (retrain: "
+                  "roverpil dataset, roverpil train)",
+                  m.ace_hash, expected_ace_hash);
+    error = what;
+    return false;
+  }
+  bool shape_ok = m.shape.grid % 4 == 0 && m.shape.grid >= 8 && m.shape.height_scale_m > 0;
+  for (int w : m.shape.widths) shape_ok = shape_ok && w >= 2 && w <= 256 && w % 2 == 0;
+  ConvSpec specs[kUnetConvs];
+  unet_conv_specs(m.shape, specs);
+  if (!shape_ok || count != 2 * kUnetConvs) {
+    error = "model shape or tensor count does not describe a " + std::string(kModelArchitecture);
+    return false;
+  }
+  std::size_t total = 0;
+  for (const ConvSpec& s : specs) total += std::size_t(s.cout) * s.cin * s.k * s.k + s.cout;
+  m.storage.resize(total);
+  std::size_t at = 0;
+  for (int i = 0; i < kUnetConvs; ++i) {
+    for (int part = 0; part < 2; ++part) {  // weight, then bias
+      const std::string want = std::string(specs[i].name) + (part == 0 ? ".weight" : ".bias");
+      std::string name;
+      for (int c = 0, n = r.u8(); c < n; ++c) name.push_back(static_cast<char>(r.u8()));
+      const std::uint32_t n = r.u32();
+      const std::size_t expect =
+          part == 0 ? std::size_t(specs[i].cout) * specs[i].cin * specs[i].k * specs[i].k
+                    : std::size_t(specs[i].cout);
+      if (!r.ok() || name != want || n != expect) {
+        error = "model tensor " + std::to_string(2 * i + part) + ": expected '" + want + "' of " +
+                std::to_string(expect) + " floats, found '" + name + "' of " + std::to_string(n);
+        return false;
+      }
+      (part == 0 ? m.tensors[i].weight : m.tensors[i].bias) = m.storage.data() + at;
+      for (std::size_t k = 0; k < n; ++k) m.storage[at++] = r.f32();
+    }
+    m.tensors[i].cin = specs[i].cin;
+    m.tensors[i].cout = specs[i].cout;
+    m.tensors[i].k = specs[i].k;
+  }
+  if (!r.ok() || r.remaining() != 0) {
+    error = r.ok() ? std::to_string(r.remaining()) + " unexpected bytes after the tensors"
+                   : "model tensors truncated";
+    return false;
+  }
+  out = std::move(m);
+  return true;
+}
+
+LearnedLayer::LearnedLayer(const LearnedParams& params, const MapParams& map)
+    : params_(params), cell_(map.cell_m), grid_(map.size_cells / 2) {}
+
+void LearnedLayer::load(LearnedModel&& model) {
+  model_ = std::move(model);  // the tensors point into storage, which moves with its heap block
+  unet_.init(model_.shape, model_.tensors);
+  const std::size_t plane = static_cast<std::size_t>(grid_) * grid_;
+  input_.assign(plane * kLearnedInputChannels, 0.f);
+  logits_.assign(plane * kLearnedHeadings, 0.f);
+  prob_.assign(plane * kLearnedHeadings, 0.f);
+  known_.assign(plane, 0);
+}
+
+void LearnedLayer::prepare_input(const Heightmap& map, float* in) const {
+  const int n = map.size(), g = n / 2;
+  double sum = 0.0;
+  int known = 0;
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix)
+      if (map.known(ix, iy)) {
+        sum += map.height(ix, iy);
+        ++known;
+      }
+  const float mean = known > 0 ? static_cast<float>(sum / known) : 0.f;
+  const float scale = model_.shape.height_scale_m;
+  const std::size_t plane = static_cast<std::size_t>(g) * g;
+  for (int jy = 0; jy < g; ++jy)
+    for (int jx = 0; jx < g; ++jx)
+      for (int s = 0; s < 4; ++s) {
+        const float z = map.height(2 * jx + (s & 1), 2 * jy + (s >> 1));
+        const bool k = !std::isnan(z);
+        in[s * plane + jy * g + jx] = k ? (z - mean) / scale : 0.f;
+        in[(4 + s) * plane + jy * g + jx] = k ? 1.f : 0.f;
+      }
+}
+
+void LearnedLayer::infer(const Heightmap& map) {
+  prepare_input(map, input_.data());
+  unet_.forward(input_.data(), logits_.data());
+  const std::size_t plane = static_cast<std::size_t>(grid_) * grid_;
+  for (std::size_t i = 0; i < plane; ++i) {
+    const float* in = input_.data() + 4 * plane + i;
+    known_[i] = (in[0] + in[plane] + in[2 * plane] + in[3 * plane]) > 0.f;
+  }
+  for (std::size_t i = 0; i < prob_.size(); ++i) prob_[i] = sigmoid(logits_[i]);
+  x0_ = map.min_x();
+  y0_ = map.min_y();
+}
+
+float LearnedLayer::probability(double x_m, double y_m, double heading_rad) const {
+  const double cell = 2 * cell_;
+  const int jx = static_cast<int>(std::floor((x_m - x0_) / cell));
+  const int jy = static_cast<int>(std::floor((y_m - y0_) / cell));
+  if (jx < 0 || jy < 0 || jx >= grid_ || jy >= grid_) return 0.f;
+  const int i = jx + jy * grid_;
+  if (!known_[i]) return 0.f;
+  double h = heading_rad / (0.25 * fm::kPi);
+  h -= 8.0 * std::floor(h / 8.0);  // [0, 8)
+  int k0 = static_cast<int>(h);
+  if (k0 > 7) k0 = 7;
+  const double f = h - k0;
+  const int k1 = (k0 + 1) & 7;
+  const std::size_t plane = static_cast<std::size_t>(grid_) * grid_;
+  return static_cast<float>((1.0 - f) * prob_[k0 * plane + i] + f * prob_[k1 * plane + i]);
+}
+
+double LearnedLayer::mean_probability(double x0, double y0, double x1, double y1) const {
+  const double cell = 2 * cell_;
+  const std::size_t plane = static_cast<std::size_t>(grid_) * grid_;
+  double sum = 0.0;
+  int n = 0;
+  // Candidate rows and columns (one cell of slack each side; the centre test decides).
+  auto first = [&](double lo, double origin) {
+    return greater(0, static_cast<int>(std::floor((lo - origin) / cell - 0.5)));
+  };
+  auto last = [&](double hi, double origin) {
+    return lesser(grid_ - 1, static_cast<int>(std::floor((hi - origin) / cell + 0.5)));
+  };
+  for (int jy = first(y0, y0_); jy <= last(y1, y0_); ++jy) {
+    const double cy = y0_ + (jy + 0.5) * cell;
+    if (cy < y0 || cy >= y1) continue;
+    for (int jx = first(x0, x0_); jx <= last(x1, x0_); ++jx) {
+      const double cx = x0_ + (jx + 0.5) * cell;
+      const int i = jx + jy * grid_;
+      if (cx < x0 || cx >= x1 || !known_[i]) continue;
+      for (int k = 0; k < kLearnedHeadings; ++k) sum += prob_[k * plane + i];
+      n += kLearnedHeadings;
+    }
+  }
+  return n > 0 ? sum / n : std::nan("");
+}
+
+}  // namespace rp::flight

@@ -1,0 +1,182 @@
+#include "flight/learned/unet.hpp"
+
+#include <cmath>
+
+namespace rp::flight {
+
+void unet_conv_specs(const UnetShape& s, ConvSpec out[kUnetConvs]) {
+  const int w0 = s.widths[0], w1 = s.widths[1], w2 = s.widths[2];
+  const ConvSpec specs[kUnetConvs] = {
+      {"enc1.a", kLearnedInputChannels, w0, 3}, {"enc1.b", w0, w0, 3},
+      {"enc2.a", w0, w1, 3},                    {"enc2.b", w1, w1, 3},
+      {"mid.a", w1, w2, 3},                     {"mid.b", w2, w2, 3},
+      {"dec2.a", w2 + w1, w1, 3},               {"dec2.b", w1, w1, 3},
+      {"dec1.a", w1 + w0, w0, 3},               {"dec1.b", w0, w0, 3},
+      {"head", w0, kLearnedHeadings, 1}};
+  for (int i = 0; i < kUnetConvs; ++i) out[i] = specs[i];
+}
+
+void Unet::alloc(Buf& b, int ch, int n) {
+  b.ch = ch;
+  b.n = n;
+  b.v.assign(static_cast<std::size_t>(ch) * (n + 2) * (n + 2), 0.f);  // borders stay zero
+}
+
+void Unet::init(const UnetShape& shape, const ConvTensor tensors[kUnetConvs]) {
+  shape_ = shape;
+  for (int i = 0; i < kUnetConvs; ++i) t_[i] = tensors[i];
+  const int n = shape.grid, w0 = shape.widths[0], w1 = shape.widths[1], w2 = shape.widths[2];
+  alloc(in_, kLearnedInputChannels, n);
+  alloc(tmp1_, w0, n);
+  alloc(cat1_, w1 + w0, n);
+  alloc(pool1_, w0, n / 2);
+  alloc(tmp2_, w1, n / 2);
+  alloc(cat2_, w2 + w1, n / 2);
+  alloc(pool2_, w1, n / 4);
+  alloc(tmp3_, w2, n / 4);
+  alloc(mid_, w2, n / 4);
+  alloc(dec2_, w1, n / 2);
+  alloc(dec1_, w0, n);
+  ready_ = true;
+}
+
+long long Unet::multiply_adds() const {
+  long long total = 0;
+  const int n = shape_.grid;
+  const int side[kUnetConvs] = {n, n, n / 2, n / 2, n / 4, n / 4, n / 2, n / 2, n, n, n};
+  for (int i = 0; i < kUnetConvs; ++i)
+    total += 1LL * side[i] * side[i] * t_[i].cin * t_[i].cout * t_[i].k * t_[i].k;
+  return total;
+}
+
+// 3 x 3 convolution with zero padding and ReLU, input channels [c0, c0 + cin) of `in` into
+// output channels [o0, o0 + cout) of `out`. Register-tiled for the 750's 32 FPRs: two output
+// channels x four pixels in flight, each weight and input loaded once per tile (FACTS §9: about
+// 1.3 cycles a multiply-add against 8.9 for naive loops). Each output's sum is still bias, then
+// ci, ky, kx in order, so the tiling does not change a bit.
+void Unet::conv3(Buf& in, int c0, int cin, const ConvTensor& t, Buf& out, int o0) {
+  const int n = in.n, stride = n + 2;
+  for (int co = 0; co < t.cout; co += 2) {
+    float* dst0 = out.plane(o0 + co);
+    float* dst1 = out.plane(o0 + co + 1);
+    const float b0 = t.bias[co], b1 = t.bias[co + 1];
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; x += 4) {
+        float a0 = b0, a1 = b0, a2 = b0, a3 = b0;
+        float c0a = b1, c1a = b1, c2a = b1, c3a = b1;
+        for (int ci = 0; ci < cin; ++ci) {
+          const float* w0 = t.weight + (static_cast<std::size_t>(co) * cin + ci) * 9;
+          const float* w1 = w0 + static_cast<std::size_t>(cin) * 9;
+          const float* src = in.plane(c0 + ci) + y * stride + x;
+          for (int ky = 0; ky < 3; ++ky) {
+            const float* r = src + ky * stride;
+            const float r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3], r4 = r[4], r5 = r[5];
+            const float u0 = w0[3 * ky], u1 = w0[3 * ky + 1], u2 = w0[3 * ky + 2];
+            const float v0 = w1[3 * ky], v1 = w1[3 * ky + 1], v2 = w1[3 * ky + 2];
+            a0 = std::fmaf(u0, r0, a0);
+            a1 = std::fmaf(u0, r1, a1);
+            a2 = std::fmaf(u0, r2, a2);
+            a3 = std::fmaf(u0, r3, a3);
+            c0a = std::fmaf(v0, r0, c0a);
+            c1a = std::fmaf(v0, r1, c1a);
+            c2a = std::fmaf(v0, r2, c2a);
+            c3a = std::fmaf(v0, r3, c3a);
+            a0 = std::fmaf(u1, r1, a0);
+            a1 = std::fmaf(u1, r2, a1);
+            a2 = std::fmaf(u1, r3, a2);
+            a3 = std::fmaf(u1, r4, a3);
+            c0a = std::fmaf(v1, r1, c0a);
+            c1a = std::fmaf(v1, r2, c1a);
+            c2a = std::fmaf(v1, r3, c2a);
+            c3a = std::fmaf(v1, r4, c3a);
+            a0 = std::fmaf(u2, r2, a0);
+            a1 = std::fmaf(u2, r3, a1);
+            a2 = std::fmaf(u2, r4, a2);
+            a3 = std::fmaf(u2, r5, a3);
+            c0a = std::fmaf(v2, r2, c0a);
+            c1a = std::fmaf(v2, r3, c1a);
+            c2a = std::fmaf(v2, r4, c2a);
+            c3a = std::fmaf(v2, r5, c3a);
+          }
+        }
+        float* d0 = dst0 + (y + 1) * stride + x + 1;
+        float* d1 = dst1 + (y + 1) * stride + x + 1;
+        d0[0] = a0 > 0.f ? a0 : 0.f;
+        d0[1] = a1 > 0.f ? a1 : 0.f;
+        d0[2] = a2 > 0.f ? a2 : 0.f;
+        d0[3] = a3 > 0.f ? a3 : 0.f;
+        d1[0] = c0a > 0.f ? c0a : 0.f;
+        d1[1] = c1a > 0.f ? c1a : 0.f;
+        d1[2] = c2a > 0.f ? c2a : 0.f;
+        d1[3] = c3a > 0.f ? c3a : 0.f;
+      }
+    }
+  }
+}
+
+void Unet::pool(Buf& in, int c0, int ch, Buf& out) {
+  const int n = out.n, si = in.n + 2, so = n + 2;
+  for (int c = 0; c < ch; ++c) {
+    const float* s = in.plane(c0 + c);
+    float* d = out.plane(c);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const float* p = s + (2 * y + 1) * si + 2 * x + 1;
+        float m = p[0];
+        m = p[1] > m ? p[1] : m;
+        m = p[si] > m ? p[si] : m;
+        m = p[si + 1] > m ? p[si + 1] : m;
+        d[(y + 1) * so + x + 1] = m;
+      }
+  }
+}
+
+// Nearest-neighbour x2 into channels [0, ch) of `out`.
+void Unet::upsample(Buf& in, int ch, Buf& out) {
+  const int n = out.n, si = in.n + 2, so = n + 2;
+  for (int c = 0; c < ch; ++c) {
+    const float* s = in.plane(c);
+    float* d = out.plane(c);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) d[(y + 1) * so + x + 1] = s[(y / 2 + 1) * si + x / 2 + 1];
+  }
+}
+
+void Unet::forward(const float* input, float* logits) {
+  const int n = shape_.grid, stride = n + 2;
+  const int w0 = shape_.widths[0], w1 = shape_.widths[1], w2 = shape_.widths[2];
+  for (int c = 0; c < kLearnedInputChannels; ++c) {
+    float* d = in_.plane(c);
+    const float* s = input + static_cast<std::size_t>(c) * n * n;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) d[(y + 1) * stride + x + 1] = s[y * n + x];
+  }
+  conv3(in_, 0, kLearnedInputChannels, t_[0], tmp1_, 0);
+  conv3(tmp1_, 0, w0, t_[1], cat1_, w1);  // enc1, kept for the skip into dec1
+  pool(cat1_, w1, w0, pool1_);
+  conv3(pool1_, 0, w0, t_[2], tmp2_, 0);
+  conv3(tmp2_, 0, w1, t_[3], cat2_, w2);  // enc2, kept for the skip into dec2
+  pool(cat2_, w2, w1, pool2_);
+  conv3(pool2_, 0, w1, t_[4], tmp3_, 0);
+  conv3(tmp3_, 0, w2, t_[5], mid_, 0);
+  upsample(mid_, w2, cat2_);
+  conv3(cat2_, 0, w2 + w1, t_[6], tmp2_, 0);
+  conv3(tmp2_, 0, w1, t_[7], dec2_, 0);
+  upsample(dec2_, w1, cat1_);
+  conv3(cat1_, 0, w1 + w0, t_[8], tmp1_, 0);
+  conv3(tmp1_, 0, w0, t_[9], dec1_, 0);
+  // The 1 x 1 head: logits, no ReLU.
+  const ConvTensor& h = t_[10];
+  for (int co = 0; co < h.cout; ++co) {
+    float* d = logits + static_cast<std::size_t>(co) * n * n;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        float a = h.bias[co];
+        for (int ci = 0; ci < h.cin; ++ci)
+          a = std::fmaf(h.weight[co * h.cin + ci], dec1_.plane(ci)[(y + 1) * stride + x + 1], a);
+        d[y * n + x] = a;
+      }
+  }
+}
+
+}  // namespace rp::flight

@@ -1,0 +1,155 @@
+"""Readers and writers of the learned heuristic's files (docs/learned.md).
+
+Dataset terrain files (.rpds, written by `roverpil dataset`), model files (.rplh, read by the
+flight at boot) and golden files (.rpgl, read by the flight's ctest golden check). Every format is
+big-endian with a trailing CRC-32 (IEEE, zlib.crc32) over everything before it.
+"""
+import struct
+import zlib
+
+import numpy as np
+
+DATASET_MAGIC = b"RPDS"
+DATASET_VERSION = 1
+MODEL_MAGIC = b"RPLH"
+MODEL_VERSION = 1
+MODEL_ARCHITECTURE = "unet3"
+GOLDEN_MAGIC = b"RPGL"
+GOLDEN_VERSION = 1
+HEADINGS = 8
+VERDICT_SAFE = 0
+VERDICT_UNKNOWN = 1  # too little of a wheel box or of the belly is mapped: masked in training
+
+
+class FormatError(Exception):
+    pass
+
+
+class _Reader:
+    def __init__(self, data, path):
+        self.data, self.pos, self.path = data, 0, path
+
+    def take(self, n):
+        if self.pos + n > len(self.data):
+            raise FormatError(f"{self.path}: truncated at byte {self.pos}")
+        b = self.data[self.pos:self.pos + n]
+        self.pos += n
+        return b
+
+    def unpack(self, fmt):
+        return struct.unpack(">" + fmt, self.take(struct.calcsize(">" + fmt)))
+
+    def string(self):
+        (n,) = self.unpack("B")
+        return self.take(n).decode("ascii")
+
+    def array(self, dtype, count):
+        return np.frombuffer(self.take(np.dtype(dtype).itemsize * count), dtype=dtype, count=count)
+
+
+def _check_crc(data, path):
+    if len(data) < 8:
+        raise FormatError(f"{path}: too short")
+    (stored,) = struct.unpack(">I", data[-4:])
+    if zlib.crc32(data[:-4]) & 0xFFFFFFFF != stored:
+        raise FormatError(f"{path}: CRC mismatch (damaged or truncated)")
+
+
+def read_terrain(path):
+    """One terrain's samples: dict with its header and lists of heights / verdicts arrays."""
+    with open(path, "rb") as f:
+        data = f.read()
+    _check_crc(data, path)
+    r = _Reader(data[:-4], path)
+    if r.take(4) != DATASET_MAGIC:
+        raise FormatError(f"{path}: not a dataset terrain file (bad magic)")
+    (version,) = r.unpack("H")
+    if version != DATASET_VERSION:
+        raise FormatError(f"{path}: version {version}, this reader reads {DATASET_VERSION}")
+    t = {"path": path}
+    (t["ace_hash"],) = r.unpack("I")
+    t["name"], t["class"], t["terrain"] = r.string(), r.string(), r.string()
+    t["seed"], t["cfa"], t["slope_deg"], split = r.unpack("QddB")
+    t["validation"] = split == 1
+    t["map_cells"], t["cell_m"], t["grid"], headings, t["run_cycles"], count = r.unpack("HdHBIH")
+    if headings != HEADINGS or t["map_cells"] != 2 * t["grid"]:
+        raise FormatError(f"{path}: {headings} headings, map {t['map_cells']}, grid {t['grid']}")
+    n, g = t["map_cells"], t["grid"]
+    t["samples"] = []
+    for _ in range(count):
+        s = {}
+        s["cycle"], x, y, h, s["map_min_x"], s["map_min_y"] = r.unpack("Iddddd")
+        s["plan_from"] = (x, y, h)
+        s["heights"] = r.array(">f4", n * n).astype(np.float32).reshape(n, n)
+        s["verdicts"] = r.array("u1", HEADINGS * g * g).reshape(HEADINGS, g, g).copy()
+        t["samples"].append(s)
+    if r.pos != len(r.data):
+        raise FormatError(f"{path}: {len(r.data) - r.pos} unexpected bytes after the samples")
+    return t
+
+
+def prepare_input(heights, height_scale_m):
+    """The network input, exactly as flight/learned/learned.cpp prepare_input builds it.
+
+    heights: (n, n) float32, row-major from the south-west (rows +y), NaN unknown.
+    Returns (8, n/2, n/2) float32: 4 sub-cell heights (z - mean known z) / scale, 0 unknown,
+    then 4 known masks; sub-cell s = 2 * (row parity) + (column parity).
+    """
+    n = heights.shape[0]
+    g = n // 2
+    known = ~np.isnan(heights)
+    # The flight sums in double, row by row; float64 here agrees to far below a float's ulp.
+    total = float(np.sum(heights[known], dtype=np.float64))
+    mean = np.float32(total / known.sum()) if known.any() else np.float32(0.0)
+    scale = np.float32(height_scale_m)
+    z = np.where(known, (heights - mean) / scale, np.float32(0.0)).astype(np.float32)
+    blocks = z.reshape(g, 2, g, 2).transpose(1, 3, 0, 2).reshape(4, g, g)
+    masks = known.reshape(g, 2, g, 2).transpose(1, 3, 0, 2).reshape(4, g, g).astype(np.float32)
+    return np.concatenate([blocks, masks], axis=0)
+
+
+def labels_of(verdicts):
+    """(target, mask): target 1 where ACE found the pose infeasible; unknown terrain masked."""
+    target = ((verdicts != VERDICT_SAFE) & (verdicts != VERDICT_UNKNOWN)).astype(np.float32)
+    mask = (verdicts != VERDICT_UNKNOWN).astype(np.float32)
+    return target, mask
+
+
+def _put_string(out, s):
+    b = s.encode("ascii")
+    out += struct.pack(">B", len(b)) + b
+
+
+def write_model(path, tensors, grid, widths, height_scale_m, cell_m, map_cells, ace_hash):
+    """tensors: list of (name, float32 array) in the flight's order (unet.py TENSOR_ORDER)."""
+    out = bytearray(MODEL_MAGIC)
+    out += struct.pack(">H", MODEL_VERSION)
+    _put_string(out, MODEL_ARCHITECTURE)
+    out += struct.pack(">HHHHfdHII", grid, *widths, height_scale_m, cell_m, map_cells, ace_hash,
+                       len(tensors))
+    for name, a in tensors:
+        _put_string(out, name)
+        flat = np.ascontiguousarray(a, dtype=np.float32).reshape(-1)
+        out += struct.pack(">I", flat.size) + flat.astype(">f4").tobytes()
+    out += struct.pack(">I", zlib.crc32(bytes(out)) & 0xFFFFFFFF)
+    _write_atomically(path, bytes(out))
+
+
+def write_golden(path, heights, logits):
+    """A raw heightmap and PyTorch's logits for it: flight/learned's ctest golden check."""
+    n = heights.shape[0]
+    out = bytearray(GOLDEN_MAGIC)
+    out += struct.pack(">HHH", GOLDEN_VERSION, n, logits.shape[-1])
+    out += np.ascontiguousarray(heights, dtype=">f4").tobytes()
+    out += np.ascontiguousarray(logits, dtype=">f4").tobytes()
+    out += struct.pack(">I", zlib.crc32(bytes(out)) & 0xFFFFFFFF)
+    _write_atomically(path, bytes(out))
+
+
+def _write_atomically(path, data):
+    tmp = path + ".partial"
+    with open(tmp, "wb") as f:
+        f.write(data)
+    import os
+
+    os.replace(tmp, path)
