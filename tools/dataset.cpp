@@ -142,37 +142,31 @@ std::vector<msg::SensorFrame> read_frames(const std::string& path) {
   return frames;
 }
 
-// The flight's own loop over recorded frames: each cycle's ACE count must be the run's, and the
-// sampled cycles are labelled on the planner's state right after they planned.
+// The flight's own loop over recorded frames. With `ace` given, each cycle's ACE count must be
+// the recorded run's; `heuristic` >= 0 overrides the frames' setting (0 none, 1 gradient,
+// 2 learned); `on_cycle` sees the planner right after each cycle planned.
 class ReplayPort final : public flight::FlightPort {
  public:
   ReplayPort(flight::Planner& planner, std::vector<msg::SensorFrame>& frames,
-             const std::map<std::uint32_t, int>& ace, const std::vector<std::uint32_t>& sampled,
-             DatasetTerrain& out)
-      : planner_(planner), frames_(frames), ace_(ace), sampled_(sampled), out_(out) {}
+             const std::map<std::uint32_t, int>* ace, int heuristic, const CycleHook& on_cycle)
+      : planner_(planner), frames_(frames), ace_(ace), heuristic_(heuristic), on_cycle_(on_cycle) {}
 
   bool receive(msg::SensorFrame& frame, std::string&) override {
     if (next_ >= frames_.size()) return false;
     frame = std::move(frames_[next_++]);
-    last_ = frame.cycle;
+    if (heuristic_ >= 0) frame.goal.heuristic = static_cast<std::uint8_t>(heuristic_);
     plan_from_ = {frame.x_m, frame.y_m, frame.heading_rad};
     return true;
   }
-  bool send(const msg::DriveCommand&, const msg::CycleReport& r, std::string& error) override {
-    const auto it = ace_.find(r.cycle);
-    if (it != ace_.end() && it->second != r.ace_evaluations) {
+  bool send(const msg::DriveCommand& c, const msg::CycleReport& r, std::string& error) override {
+    const auto it = ace_ ? ace_->find(r.cycle) : std::map<std::uint32_t, int>::const_iterator{};
+    if (ace_ && it != ace_->end() && it->second != r.ace_evaluations) {
       error = "replay of cycle " + std::to_string(r.cycle) + " spent " +
               std::to_string(r.ace_evaluations) + " ACE evaluations; the flight spent " +
               std::to_string(it->second);
       return false;
     }
-    if (std::binary_search(sampled_.begin(), sampled_.end(), next_ - 1)) {
-      DatasetSample s;
-      s.cycle = last_;
-      s.plan_from = plan_from_;
-      label_cycle(planner_, s);
-      out_.samples.push_back(std::move(s));
-    }
+    if (on_cycle_) on_cycle_(static_cast<std::uint32_t>(next_ - 1), planner_, plan_from_, c, r);
     return true;
   }
   flight::Clock& clock() override { return clock_; }
@@ -181,27 +175,45 @@ class ReplayPort final : public flight::FlightPort {
  private:
   flight::Planner& planner_;
   std::vector<msg::SensorFrame>& frames_;
-  const std::map<std::uint32_t, int>& ace_;
-  const std::vector<std::uint32_t>& sampled_;
-  DatasetTerrain& out_;
+  const std::map<std::uint32_t, int>* ace_;
+  int heuristic_;
+  const CycleHook& on_cycle_;
   flight::NullClock clock_;
   std::size_t next_ = 0;
-  std::uint32_t last_ = 0;
   flight::Pose2 plan_from_;
 };
 
-}  // namespace
-
-void replay_and_label(const std::string& run_dir, const std::string& frames_file, int maps,
-                      std::uint64_t seed, DatasetTerrain& out) {
+flight::CycleRecord read_params(const std::string& params) {
   std::vector<std::uint8_t> bytes;
-  const std::string params = run_dir + "/flight_params.rpcy";
   if (!flight::read_file(params.c_str(), bytes))
     throw std::runtime_error(params + ": cannot be read");
   flight::CycleRecord rec;
   std::string error;
   if (!flight::decode_record(bytes.data(), bytes.size(), rec, error))
     throw std::runtime_error(params + ": " + error);
+  return rec;
+}
+
+}  // namespace
+
+void replay_frames(const std::string& params_file, const std::string& frames_file, int heuristic,
+                   const std::string& model, const CycleHook& on_cycle) {
+  flight::CycleRecord rec = read_params(params_file);
+  std::vector<msg::SensorFrame> frames = read_frames(frames_file);
+  flight::Planner planner(rec.params);
+  std::string error;
+  if (!model.empty() && !flight::load_model_file(planner, model, error))
+    throw std::runtime_error(error);
+  ReplayPort port(planner, frames, nullptr, heuristic, on_cycle);
+  if (flight::run_flight_loop(planner, port, error) != 0)
+    throw std::runtime_error(frames_file + ": " + error);
+}
+
+void replay_and_label(const std::string& run_dir, const std::string& frames_file, int maps,
+                      std::uint64_t seed, DatasetTerrain& out) {
+  const std::string params = run_dir + "/flight_params.rpcy";
+  flight::CycleRecord rec = read_params(params);
+  std::string error;
   if (rec.params.learned.enabled || rec.params.gradient.enabled)
     throw std::runtime_error(params + ": the dataset comes from baseline runs (heuristic none)");
   std::vector<msg::SensorFrame> frames = read_frames(frames_file);
@@ -213,7 +225,17 @@ void replay_and_label(const std::string& run_dir, const std::string& frames_file
   out.grid = out.map_cells / 2;
   out.cell_m = rec.params.map.cell_m;
   out.run_cycles = static_cast<std::uint32_t>(frames.size());
-  ReplayPort port(planner, frames, ace, sampled, out);
+  const CycleHook label = [&](std::uint32_t index, const flight::Planner& p,
+                              const flight::Pose2& plan_from, const msg::DriveCommand&,
+                              const msg::CycleReport& r) {
+    if (!std::binary_search(sampled.begin(), sampled.end(), index)) return;
+    DatasetSample s;
+    s.cycle = r.cycle;
+    s.plan_from = plan_from;
+    label_cycle(p, s);
+    out.samples.push_back(std::move(s));
+  };
+  ReplayPort port(planner, frames, &ace, -1, label);
   if (flight::run_flight_loop(planner, port, error) != 0)
     throw std::runtime_error(run_dir + ": " + error);
 }

@@ -3,10 +3,12 @@
 // flight built them in a closed-loop run, replayed from the run's recorded SensorFrames through
 // the same planner, and at each sampled cycle ACE's own verdict at every label cell x 8 headings.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "flight/planner/planner.hpp"
+#include "interfaces/codec/messages.hpp"
 
 namespace rp::tools {
 
@@ -42,6 +44,17 @@ std::vector<std::uint8_t> encode_terrain(const DatasetTerrain& t);
 // Which of `count` cycles to sample: `n` distinct ones (all if fewer), drawn from `seed`,
 // returned in increasing order.
 std::vector<std::uint32_t> sample_cycles(std::uint32_t count, int n, std::uint64_t seed);
+
+// Called after each replayed cycle with its index in the recording, the planner, where it planned
+// from, and what it sent.
+using CycleHook = std::function<void(std::uint32_t index, const flight::Planner&, const flight::Pose2&,
+                                     const msg::DriveCommand&, const msg::CycleReport&)>;
+
+// Replays recorded frames through the flight's loop with the planner of `params_file`, every
+// frame's heuristic set to `heuristic` (0 none, 1 gradient, 2 learned; -1 keeps the frames'),
+// `model` loaded at boot when not empty. Throws std::runtime_error with what and where.
+void replay_frames(const std::string& params_file, const std::string& frames_file, int heuristic,
+                   const std::string& model, const CycleHook& on_cycle);
 
 // Replays a run's recorded frames (`frames_file`) through a planner built from the run's
 // flight_params.rpcy, checks each cycle's ACE count against the run's cycles.csv (the replay

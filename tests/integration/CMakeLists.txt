@@ -11,7 +11,8 @@ set(RP_RECORDED_TERRAINS
   "random:cfa=0.10,slope=5,seed=3|20,0|baseline|none"
   "random:cfa=0.15,slope=12,seed=11|15,10|baseline|gradient"
   "rock:1.0@3,0|20,0|broad|none"
-  "step:0.3@2.5|10,-5|deep|gradient")
+  "step:0.3@2.5|10,-5|deep|gradient"
+  "random:cfa=0.15,slope=12,seed=11|15,10|baseline|learned")
 set(i 0)
 foreach(case_arg IN LISTS RP_RECORDED_TERRAINS)
   add_test(NAME integration.targets_agree_${i}
@@ -21,6 +22,7 @@ foreach(case_arg IN LISTS RP_RECORDED_TERRAINS)
              -DPPC_CYCLE=${ROVERPIL_PPC_DIR}/flight/app/flight-cycle
              -DQEMU=${QEMU_PPC}
              -DCASE=${case_arg}
+             -DMODEL=${PROJECT_SOURCE_DIR}/flight/learned/model/unet3.rplh
              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/targets_agree_${i}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/targets_agree.cmake)
   math(EXPR i "${i} + 1")
@@ -60,6 +62,18 @@ add_test(NAME integration.campaign
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli.sh $<TARGET_FILE:roverpil-cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
+
+# The learned heuristic: the dataset generator on one short run, and a one-epoch training on the
+# repository's fixture round-tripped through the flight (docs/learned.md).
+add_test(NAME integration.dataset_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset_cli.sh $<TARGET_FILE:roverpil-cli>
+                 ${PROJECT_SOURCE_DIR}/tools/learn ${CMAKE_CURRENT_BINARY_DIR}/dataset_cli)
+set_tests_properties(integration.dataset_cli PROPERTIES TIMEOUT 300)
+add_test(NAME integration.learned_smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learned_smoke.sh $<TARGET_FILE:roverpil-cli>
+                 $<TARGET_FILE:flight-cycle> $<TARGET_FILE:learned_golden>
+                 ${PROJECT_SOURCE_DIR}/tests/fixtures/learned ${CMAKE_CURRENT_BINARY_DIR}/learned_smoke)
+set_tests_properties(integration.learned_smoke PROPERTIES TIMEOUT 300)
 
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
