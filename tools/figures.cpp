@@ -203,6 +203,27 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
                   {{"not imaged (unknown)", cv::Scalar(90, 90, 90)},
                    {"lethal", cv::Scalar(0, 0, 0)},
                    {"rover", cv::Scalar(0, 0, 255), ground::LegendEntry::Mark::kCircle}}));
+  if (p.params().learned.enabled && p.learned().loaded()) {
+    // The learned layer as ranking saw it: P(ACE infeasible), mean of the 8 headings, on the
+    // heightmap's cells (each 0.2 m label cell covers 2 x 2), grey where the cell is unmapped.
+    const flight::LearnedLayer& l = p.learned();
+    const int g = l.grid();
+    std::vector<float> mean(static_cast<std::size_t>(n) * n);
+    for (int iy = 0; iy < n; ++iy)
+      for (int ix = 0; ix < n; ++ix) {
+        double sum = 0;
+        for (int k = 0; k < flight::kLearnedHeadings; ++k)
+          sum += l.probabilities()[(k * g + iy / 2) * g + ix / 2];
+        mean[ix + iy * n] =
+            hm.known(ix, iy) ? static_cast<float>(sum / flight::kLearnedHeadings) : NAN;
+      }
+    img = colour_grid(mean.data(), n, kScale, cv::COLORMAP_INFERNO, &lo, &hi);
+    draw_paths(img, p, start, result, top_paths);
+    out("learned_map.png",
+        framed_grid(p, img, lo, hi, cv::COLORMAP_INFERNO,
+                    "learned heuristic: P(ACE infeasible), mean of 8 headings, top paths",
+                    "probability", {unmapped}));
+  }
   return err;
 }
 

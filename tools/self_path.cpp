@@ -22,6 +22,4 @@ std::string build_dir() {
   return tools.substr(0, tools.rfind('/'));
 }
 
-std::string shipped_model() { return ROVERPIL_MODEL_FILE; }
-
 }  // namespace rp::tools

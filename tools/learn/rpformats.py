@@ -153,3 +153,26 @@ def _write_atomically(path, data):
     import os
 
     os.replace(tmp, path)
+
+
+def read_model(path):
+    """The weight file back: (header dict, list of (name, float32 array))."""
+    with open(path, "rb") as f:
+        data = f.read()
+    _check_crc(data, path)
+    r = _Reader(data[:-4], path)
+    if r.take(4) != MODEL_MAGIC:
+        raise FormatError(f"{path}: not a model file (bad magic)")
+    (version,) = r.unpack("H")
+    if version != MODEL_VERSION:
+        raise FormatError(f"{path}: version {version}, this reader reads {MODEL_VERSION}")
+    h = {"architecture": r.string()}
+    grid, w0, w1, w2, h["height_scale_m"], h["cell_m"], h["map_cells"], h["ace_hash"], count = \
+        r.unpack("HHHHfdHII")
+    h["grid"], h["widths"] = grid, (w0, w1, w2)
+    tensors = []
+    for _ in range(count):
+        name = r.string()
+        (n,) = r.unpack("I")
+        tensors.append((name, r.array(">f4", n).astype(np.float32)))
+    return h, tensors

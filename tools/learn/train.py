@@ -146,11 +146,13 @@ def main():
     ap.add_argument("--out", required=True, help="the model file to write (.rplh)")
     ap.add_argument("--epochs", type=int, default=30)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--batch", type=int, default=16)
+    ap.add_argument("--batch", type=int, default=8)
     ap.add_argument("--lr", type=float, default=2e-3)
     ap.add_argument("--widths", default="8,16,32")
     ap.add_argument("--height-scale", type=float, default=0.25, help="input normalisation [m]")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--crops-per-map", type=int, default=4,
+                    help="windows drawn from each training map per epoch")
     ap.add_argument("--crop", type=int, default=40,
                     help="train on CROP x CROP label-cell windows (multiple of 4; 0: whole maps)")
     ap.add_argument("--max-terrains", type=int, default=0, help="use only the first N terrains")
@@ -173,6 +175,13 @@ def main():
     torch.set_num_threads(a.threads)
     torch.use_deterministic_algorithms(True)
     model = UNet3(widths)
+    # Start the head at the training split's prior, so that the first steps learn where rather
+    # than how often (an all-safe start is already ~90 % accurate on this data).
+    target, mask = rpformats.labels_of(train["v"])
+    prior = float((target * mask).sum() / max(1.0, mask.sum()))
+    prior = min(max(prior, 1e-4), 1 - 1e-4)
+    with torch.no_grad():
+        model.head.bias.fill_(float(np.log(prior / (1 - prior))))
     opt = torch.optim.Adam(model.parameters(), lr=a.lr)
     milestones = [max(1, int(0.6 * a.epochs)), max(1, int(0.85 * a.epochs))]
     sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=milestones, gamma=0.3)
@@ -180,10 +189,11 @@ def main():
     curve = []
     t0 = time.time()
     for epoch in range(1, a.epochs + 1):
-        order = rng.permutation(len(train["x"]))
+        reps = a.crops_per_map if a.crop else 1
+        order = rng.permutation(np.repeat(np.arange(len(train["x"])), reps))
         loss_sum, batches = 0.0, 0
         for i in range(0, len(order), a.batch):
-            idx = np.sort(order[i:i + a.batch])
+            idx = order[i:i + a.batch]
             xb, vb = crop_batch(train["x"][idx], train["v"][idx], a.crop, rng)
             target, mask = rpformats.labels_of(vb)
             loss = masked_bce(model(torch.from_numpy(xb)), torch.from_numpy(target),
@@ -228,7 +238,7 @@ def main():
         "parameters": sum(p.numel() for p in model.parameters()),
         "multiply_adds": macs,
         "seed": a.seed, "epochs": a.epochs, "batch": a.batch, "lr": a.lr, "threads": a.threads,
-        "crop": a.crop,
+        "crop": a.crop, "crops_per_map": a.crops_per_map,
         "torch": torch.__version__,
         "dataset": {"terrains_train": train["terrains"], "terrains_validation": val["terrains"],
                     "samples_train": len(train["x"]), "samples_validation": len(val["x"]),

@@ -59,8 +59,8 @@ TEST(Messages, BigEndianOnTheWire) {
   const auto f = encode(d);
   EXPECT_EQ(f[kHeaderSize + 0], 1);
   EXPECT_EQ(f[kHeaderSize + 3], 4);
-  EXPECT_EQ(f[4], 0);  // version 2, high byte first
-  EXPECT_EQ(f[5], 2);
+  EXPECT_EQ(f[4], 0);  // version 3, high byte first
+  EXPECT_EQ(f[5], 3);
 }
 
 TEST(Messages, CommandAndReportRoundTrip) {

@@ -1,0 +1,14 @@
+# The learned heuristic's cost on the emulated RAD750 (docs/validation.md, "Learned heuristic"):
+# the terrain of scenarios/benign.yaml, a 10 m leg, the flight on the emulator (rad750-200), ranking
+# with heuristic learned. The four files differ only in class and heuristic.
+version: 1
+name: benign_learned
+seed: 11
+flight: emulated
+emulator_profile: rad750-200
+terrain: "random:cfa=0.05,slope=8,aspect=90,seed=11,clear=3"
+planner: {heuristic: learned, tree: baseline, min_evaluations: 250}
+timing: {watchdog_s: 900}
+time_limit_s: 3600
+sequence:
+  - autonav_to: {x: 10, y: 0, tolerance: 1.0}
