@@ -49,7 +49,8 @@ void unet_conv_specs(const UnetShape& shape, ConvSpec out[kUnetConvs]);
 
 class Unet {
  public:
-  // Sizes every buffer for the shape; `tensors` must point at storage that outlives the Unet.
+  // Sizes every buffer for the shape (grid a multiple of 16: each level's side a multiple of 4);
+  // `tensors` must point at storage that outlives the Unet.
   void init(const UnetShape& shape, const ConvTensor tensors[kUnetConvs]);
   bool ready() const { return ready_; }
   const UnetShape& shape() const { return shape_; }

@@ -119,10 +119,10 @@ void reference_conv3(const std::vector<float>& in, int cin, int n, const ConvTen
 }
 
 TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
-  // A small network (grid 8, widths 2-4-6) with random weights: the tiled forward pass against
+  // A small network (grid 16, widths 2-4-6) with random weights: the tiled forward pass against
   // plain loops summing in the same order, bit for bit, and run twice.
   UnetShape shape;
-  shape.grid = 8;
+  shape.grid = 16;
   shape.widths[0] = 2;
   shape.widths[1] = 4;
   shape.widths[2] = 6;
@@ -139,13 +139,14 @@ TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
     for (auto& v : store[2 * i + 1]) v = u(rng);
     t[i] = {specs[i].cin, specs[i].cout, specs[i].k, store[2 * i].data(), store[2 * i + 1].data()};
   }
-  std::vector<float> input(std::size_t(kLearnedInputChannels) * 64);
+  constexpr int n = 16, h = n / 2, q = n / 4, px = n * n;
+  std::vector<float> input(std::size_t(kLearnedInputChannels) * px);
   for (auto& v : input) v = u(rng);
 
   // The reference pass, piece by piece.
   std::vector<float> e1a, e1;
-  reference_conv3(input, kLearnedInputChannels, 8, t[0], e1a);
-  reference_conv3(e1a, 2, 8, t[1], e1);
+  reference_conv3(input, kLearnedInputChannels, n, t[0], e1a);
+  reference_conv3(e1a, 2, n, t[1], e1);
   auto pool = [](const std::vector<float>& in, int ch, int n) {
     std::vector<float> out(std::size_t(ch) * (n / 2) * (n / 2));
     for (int c = 0; c < ch; ++c)
@@ -168,20 +169,20 @@ TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
     return out;
   };
   std::vector<float> a, e2, m, d2, d1;
-  reference_conv3(pool(e1, 2, 8), 2, 4, t[2], a);
-  reference_conv3(a, 4, 4, t[3], e2);
-  reference_conv3(pool(e2, 4, 4), 4, 2, t[4], a);
-  reference_conv3(a, 6, 2, t[5], m);
-  reference_conv3(upcat(m, 6, e2, 4, 4), 10, 4, t[6], a);
-  reference_conv3(a, 4, 4, t[7], d2);
-  reference_conv3(upcat(d2, 4, e1, 2, 8), 6, 8, t[8], a);
-  reference_conv3(a, 2, 8, t[9], d1);
-  std::vector<float> ref(std::size_t(kLearnedHeadings) * 64);
+  reference_conv3(pool(e1, 2, n), 2, h, t[2], a);
+  reference_conv3(a, 4, h, t[3], e2);
+  reference_conv3(pool(e2, 4, h), 4, q, t[4], a);
+  reference_conv3(a, 6, q, t[5], m);
+  reference_conv3(upcat(m, 6, e2, 4, h), 10, h, t[6], a);
+  reference_conv3(a, 4, h, t[7], d2);
+  reference_conv3(upcat(d2, 4, e1, 2, n), 6, n, t[8], a);
+  reference_conv3(a, 2, n, t[9], d1);
+  std::vector<float> ref(std::size_t(kLearnedHeadings) * px);
   for (int co = 0; co < kLearnedHeadings; ++co)
-    for (int i = 0; i < 64; ++i) {
+    for (int i = 0; i < px; ++i) {
       float acc = t[10].bias[co];
-      for (int ci = 0; ci < 2; ++ci) acc = std::fmaf(t[10].weight[co * 2 + ci], d1[ci * 64 + i], acc);
-      ref[co * 64 + i] = acc;
+      for (int ci = 0; ci < 2; ++ci) acc = std::fmaf(t[10].weight[co * 2 + ci], d1[ci * px + i], acc);
+      ref[co * px + i] = acc;
     }
   Unet net;
   net.init(shape, t);
