@@ -99,7 +99,7 @@ void get_goal(codec::Reader& r, Goal& g) {
   const std::uint8_t first = r.u8();
   g.first_feasible = first == 1;
   g.min_evaluations = r.i32();
-  if (g.heuristic > 1 || first > 1 || g.min_evaluations < 0)
+  if (g.heuristic > 2 || first > 1 || g.min_evaluations < 0)
     return r.fail("goal settings out of range");
   const std::uint32_t zones = r.u32();
   if (zones > kMaxZones) return r.fail("more than 8 keep-out zones");
