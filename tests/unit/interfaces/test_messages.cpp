@@ -115,7 +115,10 @@ TEST(Messages, ZonesOutsideTheProtocolLimitsAreRejected) {
   m.goal.keep_in.clear();
   auto f = encode(m);
   // cycle u32 + 6 f64 + step u32 + 3 f64: the heuristic byte.
-  f[kHeaderSize + 4 + 48 + 4 + 24] = 7;
+  f[kHeaderSize + 4 + 48 + 4 + 24] = 2;  // learned: the highest heuristic code
+  EXPECT_TRUE(roundtrip(reframed(f), out, err)) << err;
+  EXPECT_EQ(out.goal.heuristic, 2);
+  f[kHeaderSize + 4 + 48 + 4 + 24] = 3;
   EXPECT_FALSE(roundtrip(reframed(f), out, err));
   EXPECT_NE(err.find("goal settings out of range"), std::string::npos) << err;
 }
