@@ -4,8 +4,8 @@
 // sampled per run, each labelled with the flight's own ACE verdict at every label cell x 8
 // headings. One file per terrain (DIR/terrains/NAME.rpds, written atomically); a terrain whose
 // file exists is skipped, so an interrupted generation resumes where it stopped. Split by terrain:
-// every fifth trial of a class (index % 5 == 0) is validation. Exit 0 all terrains done, 2 bad input, 3 a run or
-// replay failed (the others are kept).
+// every fifth trial of a class (index % 5 == 0) is validation. Exit 0 all terrains done, 2 bad
+// input, 3 a run or replay failed (the others are kept).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -37,8 +37,9 @@ std::vector<Trial> dataset_trials(const rp::ground::Campaign& c, const rp::groun
   const auto it = std::find_if(c.variants.begin(), c.variants.end(),
                                [](const rp::ground::Variant& x) { return x.heuristic == "none"; });
   if (it == c.variants.end())
-    throw UsageError{"the dataset comes from baseline runs: the campaign needs a variant with "
-                     "heuristic none"};
+    throw UsageError{
+        "the dataset comes from baseline runs: the campaign needs a variant with "
+        "heuristic none"};
   *v = &*it;
   std::vector<Trial> out;
   for (const Trial& t : rp::tools::make_trials(c))
@@ -69,8 +70,8 @@ nlohmann::ordered_json manifest(const rp::ground::Campaign& c, const std::string
   j["terrains"] = terrains;
   j["split"] = "by terrain: trial index % 5 == 0 of each class is validation";
   j["headings_deg"] = {0, 45, 90, 135, 180, 225, 270, 315};
-  j["verdicts"] = {"safe",   "unknown_terrain", "geometry", "wheel_drop",
-                   "bogie",  "rocker",          "tilt",     "clearance"};
+  j["verdicts"] = {"safe",  "unknown_terrain", "geometry", "wheel_drop",
+                   "bogie", "rocker",          "tilt",     "clearance"};
   return j;
 }
 
@@ -120,7 +121,8 @@ int cmd_dataset(int argc, char** argv) {
     const int maps = static_cast<int>(maps_arg), jobs = static_cast<int>(jobs_arg);
     const rp::ground::Variant* variant = nullptr;
     std::vector<Trial> trials = dataset_trials(c, &variant);
-    if (limit_arg > 0 && trials.size() > limit_arg) trials.resize(static_cast<std::size_t>(limit_arg));
+    if (limit_arg > 0 && trials.size() > limit_arg)
+      trials.resize(static_cast<std::size_t>(limit_arg));
     fs::create_directories(out + "/terrains");
     fs::create_directories(out + "/runs");
     const auto want = manifest(c, campaign_text, maps, trials.size());
@@ -128,8 +130,8 @@ int cmd_dataset(int argc, char** argv) {
       auto have = nlohmann::ordered_json::parse(file_text(out + "/dataset.json"), nullptr, false);
       for (const char* k : {"version", "campaign_crc32", "maps_per_terrain"})
         if (have.is_discarded() || have[k] != want[k])
-          throw UsageError{out + "/dataset.json: made from another campaign or --maps (key '" +
-                           k + "'); use a new --out"};
+          throw UsageError{out + "/dataset.json: made from another campaign or --maps (key '" + k +
+                           "'); use a new --out"};
     }
     rp::ground::write_atomically(out + "/dataset.json", want.dump(2) + "\n");
     std::vector<Job> todo;
@@ -163,7 +165,8 @@ int cmd_dataset(int argc, char** argv) {
       }
       rp::tools::run_all(runs, "native", jobs);
       std::vector<std::thread> threads;
-      for (std::size_t i = at; i < end; ++i) threads.emplace_back(label_job, std::ref(todo[i]), maps);
+      for (std::size_t i = at; i < end; ++i)
+        threads.emplace_back(label_job, std::ref(todo[i]), maps);
       for (auto& t : threads) t.join();
       for (std::size_t i = at; i < end; ++i)
         if (!todo[i].error.empty()) {

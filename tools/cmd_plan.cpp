@@ -21,7 +21,8 @@ int cmd_plan(int argc, char** argv) {
   cli.pair("--goal", o.goal_x, o.goal_y, -1e4, 1e4, "goal in the rover frame [m]")->required();
   cli.number("--heading", o.heading_deg, -360, 360, "rover heading [deg]");
   cli.choice("--heuristic", o.heuristic, {"none", "gradient", "learned"}, "ranking heuristic");
-  app.add_option("--model", o.model, "the learned heuristic's model file (default: the shipped one)")
+  app.add_option("--model", o.model,
+                 "the learned heuristic's model file (default: the shipped one)")
       ->type_name("FILE");
   cli.choice("--tree", o.tree, {"baseline", "broad", "deep"}, "path tree");
   cli.number("--min-evals", min_evals, 0, 1e6, "the stop rule's M (ACE evaluations)", true)

@@ -20,9 +20,12 @@ int cmd_replay(int argc, char** argv) {
                      "Replays a run's recorded frames open loop through the flight with a chosen "
                      "heuristic; one CSV row per cycle (ACE evaluations, paths, outcome).");
   cli.app().add_option("run", run_dir, "the run's output folder")->required()->type_name("DIR");
-  cli.app().add_option("--frames", frames, "the recording (default RUN/frames.rpfr)")->type_name("FILE");
+  cli.app()
+      .add_option("--frames", frames, "the recording (default RUN/frames.rpfr)")
+      ->type_name("FILE");
   cli.choice("--heuristic", heuristic, {"none", "gradient", "learned"}, "ranking heuristic");
-  cli.app().add_option("--model", model, "model file (learned; default: the shipped one)")
+  cli.app()
+      .add_option("--model", model, "model file (learned; default: the shipped one)")
       ->type_name("FILE");
   cli.app().add_option("--out", out, "CSV to write (default: stdout)")->type_name("FILE");
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
@@ -32,18 +35,17 @@ int cmd_replay(int argc, char** argv) {
   std::string csv = "cycle,ace_evaluations,paths_evaluated,paths_feasible,outcome\n";
   long long total = 0, over = 0, n = 0;
   try {
-    rp::tools::replay_frames(run_dir + "/flight_params.rpcy", frames, h, model,
-                             [&](std::uint32_t, const rp::flight::Planner&, const rp::flight::Pose2&,
-                                 const rp::msg::DriveCommand& c, const rp::msg::CycleReport& r) {
-                               csv += std::to_string(r.cycle) + ',' +
-                                      std::to_string(r.ace_evaluations) + ',' +
-                                      std::to_string(r.paths_evaluated) + ',' +
-                                      std::to_string(r.paths_feasible) + ',' +
-                                      std::to_string(int(c.outcome)) + '\n';
-                               total += r.ace_evaluations;
-                               over += r.ace_evaluations > 275;
-                               ++n;
-                             });
+    rp::tools::replay_frames(
+        run_dir + "/flight_params.rpcy", frames, h, model,
+        [&](std::uint32_t, const rp::flight::Planner&, const rp::flight::Pose2&,
+            const rp::msg::DriveCommand& c, const rp::msg::CycleReport& r) {
+          csv += std::to_string(r.cycle) + ',' + std::to_string(r.ace_evaluations) + ',' +
+                 std::to_string(r.paths_evaluated) + ',' + std::to_string(r.paths_feasible) + ',' +
+                 std::to_string(int(c.outcome)) + '\n';
+          total += r.ace_evaluations;
+          over += r.ace_evaluations > 275;
+          ++n;
+        });
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "roverpil replay: %s\n", e.what());
     return rp::tools::kBadInput;

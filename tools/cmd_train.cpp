@@ -26,7 +26,8 @@ int cmd_train(int argc, char** argv) {
   cli.app().add_option("--out", out, "the model file to write")->required()->type_name("MODEL");
   cli.number("--epochs", epochs, 1, 10000, "passes over the training split", true);
   cli.number("--seed", seed, 0, 2147483647, "seeds the weights and the batch order", true);
-  cli.number("--max-terrains", max_terrains, 0, 1e7, "use only the first K terrains (0: all)", true);
+  cli.number("--max-terrains", max_terrains, 0, 1e7, "use only the first K terrains (0: all)",
+             true);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   const std::string script = ROVERPIL_LEARN_DIR "/train.py";
   if (access("/usr/bin/python3", X_OK) != 0) {

@@ -17,7 +17,7 @@ constexpr std::uint16_t kDatasetVersion = 1;
 
 struct DatasetSample {
   std::uint32_t cycle = 0;
-  flight::Pose2 plan_from;     // where the cycle planned from (the heightmap follows it)
+  flight::Pose2 plan_from;              // where the cycle planned from (the heightmap follows it)
   double map_min_x = 0, map_min_y = 0;  // world position of the heightmap's south-west corner
   std::vector<float> heights;           // map_cells^2, row-major from the south-west; NaN unknown
   std::vector<std::uint8_t> verdicts;   // headings x grid^2: flight::AceVerdict codes
@@ -47,8 +47,9 @@ std::vector<std::uint32_t> sample_cycles(std::uint32_t count, int n, std::uint64
 
 // Called after each replayed cycle with its index in the recording, the planner, where it planned
 // from, and what it sent.
-using CycleHook = std::function<void(std::uint32_t index, const flight::Planner&, const flight::Pose2&,
-                                     const msg::DriveCommand&, const msg::CycleReport&)>;
+using CycleHook =
+    std::function<void(std::uint32_t index, const flight::Planner&, const flight::Pose2&,
+                       const msg::DriveCommand&, const msg::CycleReport&)>;
 
 // Replays recorded frames through the flight's loop with the planner of `params_file`, every
 // frame's heuristic set to `heuristic` (0 none, 1 gradient, 2 learned; -1 keeps the frames'),

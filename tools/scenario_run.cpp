@@ -87,7 +87,9 @@ bool uses_learned(const rp::ground::Scenario& sc) {
 
 }  // namespace
 
-std::string shipped_model() { return ROVERPIL_MODEL_FILE; }
+std::string shipped_model() {
+  return ROVERPIL_MODEL_FILE;
+}
 
 int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, const char* cmd,
                       std::string* out_dir) {

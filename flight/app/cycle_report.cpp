@@ -97,8 +97,7 @@ void write_cycle_json(std::FILE* out, const Planner& planner, const CycleInput& 
       planner.params().learned.enabled    ? "learned"
       : planner.params().gradient.enabled ? "gradient"
                                           : "none",
-      planner.tree().turns(),
-      planner.tree().arcs(), planner.tree().depth());
+      planner.tree().turns(), planner.tree().arcs(), planner.tree().depth());
   std::fprintf(out, "  \"min_evaluations\": %d,\n  \"first_feasible\": %s,\n",
                planner.params().search.min_evaluations,
                planner.params().search.first_feasible ? "true" : "false");

@@ -23,7 +23,7 @@ struct PlannerParams;
 
 struct LearnedParams {
   bool enabled = false;
-  double path_cost_s_per_m = 100.0;  // [s/m] added per metre of path at P = 1 (assumption)
+  double path_cost_s_per_m = 100.0;    // [s/m] added per metre of path at P = 1 (assumption)
   double costmap_cost_s_per_m = 20.0;  // [s/m] added to a costmap cell at mean P = 1 (assumption)
 
   template <class V>
@@ -48,8 +48,8 @@ std::uint32_t ace_params_hash(const PlannerParams& params);
 // The model file's header and tensors, parsed and checked.
 struct LearnedModel {
   UnetShape shape;
-  double cell_m = 0.10;     // heightmap cell the model was trained on
-  int map_cells = 160;      // heightmap side
+  double cell_m = 0.10;  // heightmap cell the model was trained on
+  int map_cells = 160;   // heightmap side
   std::uint32_t ace_hash = 0;
   std::vector<float> storage;  // every tensor, in file order
   ConvTensor tensors[kUnetConvs];

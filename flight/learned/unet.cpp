@@ -6,13 +6,17 @@ namespace rp::flight {
 
 void unet_conv_specs(const UnetShape& s, ConvSpec out[kUnetConvs]) {
   const int w0 = s.widths[0], w1 = s.widths[1], w2 = s.widths[2];
-  const ConvSpec specs[kUnetConvs] = {
-      {"enc1.a", kLearnedInputChannels, w0, 3}, {"enc1.b", w0, w0, 3},
-      {"enc2.a", w0, w1, 3},                    {"enc2.b", w1, w1, 3},
-      {"mid.a", w1, w2, 3},                     {"mid.b", w2, w2, 3},
-      {"dec2.a", w2 + w1, w1, 3},               {"dec2.b", w1, w1, 3},
-      {"dec1.a", w1 + w0, w0, 3},               {"dec1.b", w0, w0, 3},
-      {"head", w0, kLearnedHeadings, 1}};
+  const ConvSpec specs[kUnetConvs] = {{"enc1.a", kLearnedInputChannels, w0, 3},
+                                      {"enc1.b", w0, w0, 3},
+                                      {"enc2.a", w0, w1, 3},
+                                      {"enc2.b", w1, w1, 3},
+                                      {"mid.a", w1, w2, 3},
+                                      {"mid.b", w2, w2, 3},
+                                      {"dec2.a", w2 + w1, w1, 3},
+                                      {"dec2.b", w1, w1, 3},
+                                      {"dec1.a", w1 + w0, w0, 3},
+                                      {"dec1.b", w0, w0, 3},
+                                      {"head", w0, kLearnedHeadings, 1}};
   for (int i = 0; i < kUnetConvs; ++i) out[i] = specs[i];
 }
 

@@ -10,9 +10,9 @@
 //   enc1 = conv3(conv3(in))           W0 @ N        (conv3: 3 x 3, zero padding, ReLU)
 //   enc2 = conv3(conv3(pool(enc1)))   W1 @ N/2      (pool: 2 x 2 max)
 //   mid  = conv3(conv3(pool(enc2)))   W2 @ N/4
-//   dec2 = conv3(conv3([up(mid), enc2]))  W1 @ N/2  (up: nearest, x2; [a, b]: channels of a, then b)
-//   dec1 = conv3(conv3([up(dec2), enc1])) W0 @ N
-//   out  = conv1(dec1)                8 @ N         (1 x 1, no ReLU: logits)
+//   dec2 = conv3(conv3([up(mid), enc2]))  W1 @ N/2  (up: nearest, x2; [a, b]: channels of a, then
+//   b) dec1 = conv3(conv3([up(dec2), enc1])) W0 @ N out  = conv1(dec1)                8 @ N (1 x 1,
+//   no ReLU: logits)
 // The same network in PyTorch: tools/learn/unet.py. Every sum is a chain of fmaf in a fixed order
 // (bias, then input channel, kernel row, kernel column), so the host and the PowerPC 750 give the
 // same bits (both fuse in hardware). No heap after load().
@@ -27,9 +27,9 @@ constexpr int kLearnedInputChannels = 8;
 constexpr int kLearnedLevels = 3;
 
 struct UnetShape {
-  int grid = 80;                   // label cells per side (the heightmap's side / 2)
+  int grid = 80;  // label cells per side (the heightmap's side / 2)
   int widths[kLearnedLevels] = {8, 16, 32};
-  float height_scale_m = 0.25f;    // input normalisation
+  float height_scale_m = 0.25f;  // input normalisation
 };
 
 // One convolution's tensors, PyTorch layout: weight [cout][cin][k][k], bias [cout].

@@ -32,7 +32,7 @@ const char* to_string(CycleOutcome o) {
 
 const char* phase_name(int phase) {
   static const char* const kNames[kPhaseCount] = {"map", "terrain_analysis", "ranking", "ace",
-                                                      "heuristic"};
+                                                  "heuristic"};
   return kNames[phase];
 }
 

@@ -39,8 +39,8 @@ Ranking::ArcCost Ranking::arc_cost(int a, const Pose2& start, double prev_curvat
   for (int k = 0; k < n; ++k) {
     map_cost += costmap.cost_at(samples[k].x, samples[k].y);
     if (learned)
-      map_cost += learned_weight *
-                  learned->probability(samples[k].x, samples[k].y, samples[k].heading);
+      map_cost +=
+          learned_weight * learned->probability(samples[k].x, samples[k].y, samples[k].heading);
     const double dx = samples[k].x - goal.x, dy = samples[k].y - goal.y;
     if (std::isinf(out.to_goal) && dx * dx + dy * dy <= tol2 && !std::isinf(map_cost))
       out.to_goal = fixed + (k + 1) * ds / p_.drive_speed_mps + p_.costmap_weight * map_cost * ds;
@@ -60,9 +60,8 @@ double Ranking::turn_learned_cost(int t, const Pose2& start, const LearnedLayer&
   return p_.costmap_weight * learned.params().path_cost_s_per_m * sum * tree_.step_m(1);
 }
 
-RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg,
-                           const LearnedLayer* learned, const Pose2& start,
-                           double initial_curvature, const Goal& goal) {
+RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg, const LearnedLayer* learned,
+                           const Pose2& start, double initial_curvature, const Goal& goal) {
   const int T = tree_.turns(), A = tree_.arcs();
   const double base = p_.base_s_per_m();
   auto end_cost = [&](const Pose2& end) {
@@ -84,7 +83,8 @@ RankingStats Ranking::rank(const Costmap& costmap, const CostToGo& ctg,
     const Pose2 after_turn = tree_.turn_end(t, start);
     for (int a1 = 0; a1 < A; ++a1) {
       const int id1 = t * A + a1;
-      const ArcCost c1 = arc_cost(a1, after_turn, initial_curvature, turned, costmap, learned, goal);
+      const ArcCost c1 =
+          arc_cost(a1, after_turn, initial_curvature, turned, costmap, learned, goal);
       level1_cost_[id1] = turn_cost + c1.full;
       level1_goal_[id1] = turn_cost + c1.to_goal;
       level1_end_[id1] = tree_.arc_end(a1, after_turn);

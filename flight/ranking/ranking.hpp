@@ -64,8 +64,7 @@ class Ranking {
     double to_goal;  // up to its first sample inside the goal circle; +inf if none
   };
   ArcCost arc_cost(int a, const Pose2& start, double prev_curvature, bool prev_is_turn,
-                   const Costmap& costmap, const LearnedLayer* learned,
-                   const Goal& goal) const;
+                   const Costmap& costmap, const LearnedLayer* learned, const Goal& goal) const;
   double turn_learned_cost(int t, const Pose2& start, const LearnedLayer& learned) const;
   RankingParams p_;
   const PathTree& tree_;

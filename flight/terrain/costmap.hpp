@@ -2,9 +2,10 @@
 // Step 2 of the cycle: terrain analysis into the 1 m costmap (paper, "Analyze Terrain"; FACTS §1).
 // Per cell: a least-squares plane over the heightmap within 2 m gives tilt and roughness (mean
 // squared residual); cost [s/m] = weighted tilt + weighted roughness (+ the gradient-convolution
-// layer and the learned layer's mean probability when enabled). Lethal (infinite) for extreme tilt, a failed fit, or a keep-out zone;
-// cells not yet imaged carry a finite unknown cost above that of known flat terrain.
-// The minimum traverse time is added where the cost is used (ranking, cost-to-go).
+// layer and the learned layer's mean probability when enabled). Lethal (infinite) for extreme tilt,
+// a failed fit, or a keep-out zone; cells not yet imaged carry a finite unknown cost above that of
+// known flat terrain. The minimum traverse time is added where the cost is used (ranking,
+// cost-to-go).
 #include <cstdint>
 #include <vector>
 

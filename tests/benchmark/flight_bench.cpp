@@ -59,7 +59,8 @@ void BM_TerrainAnalysis(benchmark::State& state) {
   const KeepOutZones none;
   for (auto _ : state) {
     if (p.gradient.enabled) gradient.compute_gsq(map);
-    benchmark::DoNotOptimize(costmap.update(map, p.gradient.enabled ? &gradient : nullptr, nullptr, none));
+    benchmark::DoNotOptimize(
+        costmap.update(map, p.gradient.enabled ? &gradient : nullptr, nullptr, none));
   }
 }
 BENCHMARK(BM_TerrainAnalysis)->Arg(0)->Arg(1)->ArgName("gradient")->Unit(benchmark::kMillisecond);

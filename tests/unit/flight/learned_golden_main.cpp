@@ -1,5 +1,6 @@
-// learned_golden MODEL GOLDEN: the flight's inference against PyTorch's logits (learned_golden.hpp);
-// exit 0 within |dlogit| <= 1e-4 (1 + |logit|) everywhere, 1 outside it, 2 unreadable input.
+// learned_golden MODEL GOLDEN: the flight's inference against PyTorch's logits
+// (learned_golden.hpp); exit 0 within |dlogit| <= 1e-4 (1 + |logit|) everywhere, 1 outside it, 2
+// unreadable input.
 #include <cstdio>
 
 #include "learned_golden.hpp"

@@ -3,8 +3,8 @@
 // Built for the host and the PowerPC 750 (qemu-ppc): both must meet the same golden file.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -16,8 +16,7 @@ namespace rp::flight {
 namespace {
 
 const std::string kModel = std::string(ROVERPIL_SOURCE_DIR) + "/flight/learned/model/unet3.rplh";
-const std::string kGolden =
-    std::string(ROVERPIL_SOURCE_DIR) + "/flight/learned/model/unet3.golden";
+const std::string kGolden = std::string(ROVERPIL_SOURCE_DIR) + "/flight/learned/model/unet3.golden";
 
 std::vector<std::uint8_t> model_bytes() {
   std::vector<std::uint8_t> b;
@@ -111,7 +110,8 @@ void reference_conv3(const std::vector<float>& in, int cin, int n, const ConvTen
           for (int ky = 0; ky < 3; ++ky)
             for (int kx = 0; kx < 3; ++kx) {
               const int yy = y + ky - 1, xx = x + kx - 1;
-              const float v = yy < 0 || xx < 0 || yy >= n || xx >= n ? 0.f : in[(ci * n + yy) * n + xx];
+              const float v =
+                  yy < 0 || xx < 0 || yy >= n || xx >= n ? 0.f : in[(ci * n + yy) * n + xx];
               a = std::fmaf(t.weight[((co * cin + ci) * 3 + ky) * 3 + kx], v, a);
             }
         out[(co * n + y) * n + x] = a > 0.f ? a : 0.f;
@@ -181,7 +181,8 @@ TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
   for (int co = 0; co < kLearnedHeadings; ++co)
     for (int i = 0; i < px; ++i) {
       float acc = t[10].bias[co];
-      for (int ci = 0; ci < 2; ++ci) acc = std::fmaf(t[10].weight[co * 2 + ci], d1[ci * px + i], acc);
+      for (int ci = 0; ci < 2; ++ci)
+        acc = std::fmaf(t[10].weight[co * 2 + ci], d1[ci * px + i], acc);
       ref[co * px + i] = acc;
     }
   Unet net;
@@ -214,7 +215,8 @@ TEST(Learned, ProbabilityBlendsTheTwoNearestHeadings) {
     const float l = layer.logits()[k * plane + jy * 80 + jx];
     EXPECT_NEAR(layer.probability(x, y, k * fm::kPi / 4), 1.0 / (1.0 + std::exp(-double(l))), 1e-6);
   }
-  const float p0 = layer.probabilities()[jy * 80 + jx], p1 = layer.probabilities()[plane + jy * 80 + jx];
+  const float p0 = layer.probabilities()[jy * 80 + jx],
+              p1 = layer.probabilities()[plane + jy * 80 + jx];
   EXPECT_NEAR(layer.probability(x, y, fm::kPi / 8), 0.5 * (p0 + p1), 1e-6);
   EXPECT_NEAR(layer.probability(x, y, -fm::kPi / 4 + 2 * fm::kPi),
               layer.probabilities()[7 * plane + jy * 80 + jx], 1e-6);
