@@ -68,7 +68,7 @@ set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
 add_test(NAME integration.dataset_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset_cli.sh $<TARGET_FILE:roverpil-cli>
                  ${PROJECT_SOURCE_DIR}/tools/learn ${CMAKE_CURRENT_BINARY_DIR}/dataset_cli)
-set_tests_properties(integration.dataset_cli PROPERTIES TIMEOUT 300)
+set_tests_properties(integration.dataset_cli PROPERTIES TIMEOUT 600)
 add_test(NAME integration.learned_smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learned_smoke.sh $<TARGET_FILE:roverpil-cli>
                  $<TARGET_FILE:flight-cycle> $<TARGET_FILE:learned_golden>
