@@ -59,8 +59,8 @@ TEST(Messages, BigEndianOnTheWire) {
   const auto f = encode(d);
   EXPECT_EQ(f[kHeaderSize + 0], 1);
   EXPECT_EQ(f[kHeaderSize + 3], 4);
-  EXPECT_EQ(f[4], 0);  // version 2, high byte first
-  EXPECT_EQ(f[5], 2);
+  EXPECT_EQ(f[4], 0);  // version 3, high byte first
+  EXPECT_EQ(f[5], 3);
 }
 
 TEST(Messages, CommandAndReportRoundTrip) {
@@ -115,7 +115,10 @@ TEST(Messages, ZonesOutsideTheProtocolLimitsAreRejected) {
   m.goal.keep_in.clear();
   auto f = encode(m);
   // cycle u32 + 6 f64 + step u32 + 3 f64: the heuristic byte.
-  f[kHeaderSize + 4 + 48 + 4 + 24] = 7;
+  f[kHeaderSize + 4 + 48 + 4 + 24] = 2;  // learned: the highest heuristic code
+  EXPECT_TRUE(roundtrip(reframed(f), out, err)) << err;
+  EXPECT_EQ(out.goal.heuristic, 2);
+  f[kHeaderSize + 4 + 48 + 4 + 24] = 3;
   EXPECT_FALSE(roundtrip(reframed(f), out, err));
   EXPECT_NE(err.find("goal settings out of range"), std::string::npos) << err;
 }
