@@ -1,8 +1,11 @@
 # The roverpil CLI. Every tools/cmd_*.cpp registers one subcommand (see command.hpp).
 add_library(rp_tools_support STATIC plan_run.cpp figures.cpp scenario_run.cpp self_path.cpp
   cli.cpp run_report.cpp out_lock.cpp
-  domain_lease.cpp run_pool.cpp)
+  domain_lease.cpp run_pool.cpp budget/report.cpp budget/sweep.cpp)
 target_include_directories(rp_tools_support PUBLIC ${PROJECT_SOURCE_DIR})
+# The figure scripts (matplotlib, /usr/bin/python3) the report commands run; ROVERPIL_REPORT_DIR
+# overrides.
+target_compile_definitions(rp_tools_support PRIVATE RP_REPORT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/report")
 target_link_libraries(rp_tools_support PUBLIC rp_flight_app rp_ground rp_link rp_emulator opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 file(GLOB RP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)

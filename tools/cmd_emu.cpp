@@ -47,6 +47,7 @@ struct EmuArgs {
   std::string pil_partition = rp::link::kDefaultPartition;
   double pil_domain = -1;
   double pil_watchdog_s = 120.0;
+  double clock_hz = 0;  // > 0: replaces the profile's clock (every latency is in core cycles)
 };
 
 // Returns -1 to run, else the exit code (help printed, or a mistake reported).
@@ -57,6 +58,9 @@ int parse(int argc, char** argv, EmuArgs& a) {
                  "timing profile: a name in emulator/timing/profiles or "
                  "a .json path")
       ->capture_default_str();
+  cli.number("--clock-hz", a.clock_hz, 1e6, 1e10,
+             "core clock, replacing the profile's (its latencies stay in core cycles) [Hz]")
+      ->default_str("the profile's");
   std::string timing = "rad750";
   cli.choice("--timing", timing, {"rad750", "off"}, "timing model, or off (functional only)");
   app.add_option("--stats", a.stats_path, "write run statistics (JSON) to FILE")->type_name("FILE");
@@ -152,6 +156,7 @@ static int cmd_emu(int argc, char** argv) {
   if (const int rc = parse(argc, argv, args); rc >= 0) return rc;
   try {
     args.options.profile = rp::emu::timing::load_profile(args.profile);
+    if (args.clock_hz > 0) args.options.profile.clock_hz = args.clock_hz;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "roverpil emu: %s\n", e.what());
     return rp::tools::kBadInput;

@@ -30,6 +30,12 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "output folder")->type_name("DIR")->default_str("out/NAME");
   cli.number("--domain", domain, 1, 100, "DDS domain id", true)->default_str("first free");
   app.add_flag("--quiet", o.quiet, "no progress lines on stderr");
+  cli.number("--clock-hz", o.clock_hz, 1e6, 1e10,
+             "emulated core clock, replacing the timing profile's [Hz]")
+      ->default_str("the profile's");
+  cli.number("--nav-cpu-share", o.nav_cpu_share, 0.01, 1,
+             "share of the CPU given to navigation, for the whole run (set steps included)")
+      ->default_str("the scenario's");
   app.add_option("--record-frames", o.record_frames,
                  "also write every SensorFrame sent, framed, to FILE (for replays)")
       ->type_name("FILE");

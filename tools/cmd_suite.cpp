@@ -13,6 +13,7 @@
 
 #include "ground/ops/scenario.hpp"
 #include "ground/ops/suite_file.hpp"
+#include "tools/budget/report.hpp"
 #include "tools/cli.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
@@ -58,8 +59,12 @@ void write_junit(const std::string& path, const std::string& suite, const std::v
     << "\" tests=\"" << all.size() << "\" failures=\"" << failures << "\" errors=\"" << errors
     << "\">\n";
   for (const auto& e : all) {
+    // time: the run's emulated (natively: modelled) seconds, not host time, so the file is
+    // deterministic; the budgets as properties (tools/budget/report.hpp).
     f << "  <testcase classname=\"" << xml_escape(suite) << "\" name=\"" << xml_escape(e.name)
-      << "\">";
+      << "\"";
+    if (e.summary.is_object()) f << " time=\"" << e.summary.value("elapsed_s", 0.0) << "\"";
+    f << ">" << rp::tools::budget::junit_properties(e.summary);
     const std::string outcome = e.summary.is_object() ? e.summary.value("outcome", "") : "";
     if (e.exit_code == 1) {
       std::string why;

@@ -19,6 +19,7 @@ pid_t start(const PoolRun& e, const std::string& flight) {
   const std::string exe = self_executable();
   std::vector<std::string> args = {exe, "run", e.scenario, "--out", e.out, "--quiet"};
   if (!flight.empty()) args.insert(args.end(), {"--flight", flight});
+  args.insert(args.end(), e.args.begin(), e.args.end());
   std::vector<char*> argv;  // built before fork: only async-signal-safe calls after it
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

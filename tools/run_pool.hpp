@@ -11,6 +11,7 @@ namespace rp::tools {
 
 struct PoolRun {
   std::string scenario, name, out;  // scenario file, row name, output folder
+  std::vector<std::string> args;    // more `roverpil run` options (the sweep's --clock-hz, ...)
   int exit_code = -1;               // the run's exit code (3 when it died on a signal)
   nlohmann::json summary;           // its summary.json (discarded value when there is none)
 };

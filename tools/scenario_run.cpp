@@ -65,6 +65,7 @@ void merge_emulator_stats(const std::string& dir) {
                          {"cycles", stats.value("cycles", std::uint64_t{0})},
                          {"busy_emulated_seconds", stats.value("emulated_seconds", 0.0)},
                          {"profile", stats.value("profile", "")},
+                         {"clock_hz", stats.value("clock_hz", 0.0)},
                          {"host_figures", "performance.json"}};
   std::ofstream(dir + "/summary.json.partial") << summary.dump(2) << "\n";
   std::filesystem::rename(dir + "/summary.json.partial", dir + "/summary.json");
@@ -85,6 +86,19 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
     if (sc.flight != "native" && sc.flight != "emulated")
       throw UsageError{"--flight: native or emulated"};
     if (o.seed >= 0) sc.seed = static_cast<std::uint64_t>(o.seed);
+    if (o.clock_hz > 0 && sc.flight != "emulated")
+      throw UsageError{"--clock-hz: only the emulated flight has a core clock"};
+    if (o.nav_cpu_share > 0) {
+      sc.timing.nav_cpu_share = o.nav_cpu_share;
+      for (auto& step : sc.sequence) step.timing.nav_cpu_share = o.nav_cpu_share;
+    }
+    // A budget the flight's clock cannot measure is refused before the run, not after it.
+    for (const auto& b : sc.expect.budgets.budgets)
+      if (const std::string why =
+              rp::ground::clock_refusal(b, sc.expect.budgets, sc.flight == "emulated");
+          !why.empty())
+        throw UsageError{sc.path + ":" + std::to_string(b.line) + ": key '" + b.key() +
+                         "': " + why};
     // Everything the user gave is checked before anything starts: the timing profile, the
     // terrain (a DEM's problems are the scenario's, at its terrain line), the output folder.
     const std::string terrain_at =
@@ -149,6 +163,9 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
                             "/flight/flight_params.rpcy=" + params,
                             nav,
                             "/flight/flight_params.rpcy"};
+      if (o.clock_hz > 0)  // before PROGRAM: what follows it is the guest's
+        opt.flight_command.insert(opt.flight_command.begin() + 2,
+                                  {"--clock-hz", rp::ground::plain(o.clock_hz)});
     } else {
       opt.flight_command = {exe,
                             "flight",

@@ -13,6 +13,10 @@ struct ScenarioRunOptions {
   long long domain = -1;  // < 0 = the first free one (tools/domain_lease.hpp)
   bool quiet = false;
   std::string record_frames;  // every SensorFrame, framed, to this file (for replays)
+  // What `roverpil budget --sweep` varies (<= 0: the scenario's own): the emulated core clock,
+  // and the navigation's CPU share, which then holds for the whole run (`set` steps included).
+  double clock_hz = 0;
+  double nav_cpu_share = 0;
 };
 
 // Returns a tools::Exit code; errors are reported on stderr as "roverpil CMD: ...".

@@ -28,9 +28,11 @@ bool is_branch(Insn id) {
   return id == Insn::b || id == Insn::bc || id == Insn::bclr || id == Insn::bcctr;
 }
 
+// The time base and the performance counters (UPMC1, UPMC2): reading them ends a block.
 bool reads_time_base(const DecodedOp& op) {
   const uint32_t spr = op.w.spr();
-  return (op.id == Insn::mftb || op.id == Insn::mfspr) && (spr == 268 || spr == 269);
+  return (op.id == Insn::mftb || op.id == Insn::mfspr) &&
+         (spr == 268 || spr == 269 || spr == 937 || spr == 938);
 }
 
 }  // namespace
@@ -119,6 +121,8 @@ class Emulator::Impl final : public CpuEnvironment {
   uint64_t time_base() override {
     return cycles_now() / options_.profile.cycles_per_timebase_tick();
   }
+  uint64_t cycles_counted() override { return cycles_now(); }
+  uint64_t instructions_completed() override { return instructions_; }
   void trap(uint32_t pc) override {
     stop_with(StopReason::Trap, pc, memory_.read32(pc), "trap (tw/twi condition true: SIGTRAP)");
   }

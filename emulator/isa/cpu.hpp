@@ -14,6 +14,10 @@ class CpuEnvironment {
   virtual ~CpuEnvironment() = default;
   virtual void system_call() = 0;
   virtual uint64_t time_base() = 0;
+  // The performance monitor's events (mfspr UPMC1/UPMC2): processor cycles and instructions
+  // completed since the program started, both counting the reading instruction.
+  virtual uint64_t cycles_counted() = 0;
+  virtual uint64_t instructions_completed() = 0;
   virtual void trap(uint32_t pc) = 0;
   virtual void unimplemented(uint32_t pc, uint32_t word) = 0;
 };

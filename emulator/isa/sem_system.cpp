@@ -8,6 +8,13 @@ using namespace sem;
 namespace {
 constexpr uint32_t kSprXer = 1, kSprLr = 8, kSprCtr = 9, kSprTbl = 268, kSprTbu = 269,
                    kSprPvr = 287;
+// The user-level read-only copies of the performance monitor (750 user's manual, chapter 11):
+// UMMCR0/1, UPMC1..4, USIA. The emulated kernel leaves MMCR0 with PMC1 counting processor cycles
+// (PMC1SELECT = 1, bits 19-25) and PMC2 instructions completed (PMC2SELECT = 2, bits 26-31), as a
+// profiler would set it; PMC3/4, MMCR1 and SIA stay 0. The counters are 32 bits wide and wrap.
+constexpr uint32_t kSprUmmcr0 = 936, kSprUpmc1 = 937, kSprUpmc2 = 938, kSprUsia = 939,
+                   kSprUmmcr1 = 940, kSprUpmc3 = 941, kSprUpmc4 = 942;
+constexpr uint32_t kMmcr0CyclesAndInstructions = (1u << 6) | 2u;
 // PVR of a PowerPC 750 (version 0x0008), revision 2.2: what mfpvr returns. User-mode mfpvr traps
 // on real hardware and Linux emulates it (FACTS.md section 7); we answer it directly.
 constexpr uint32_t kPvr750 = 0x00080202;
@@ -32,6 +39,21 @@ void exec_mfspr(Cpu& c, const DecodedOp& op) {
       return;
     case kSprTbu:
       rt(c, op) = static_cast<uint32_t>(c.env->time_base() >> 32);
+      return;
+    case kSprUmmcr0:
+      rt(c, op) = kMmcr0CyclesAndInstructions;
+      return;
+    case kSprUpmc1:
+      rt(c, op) = static_cast<uint32_t>(c.env->cycles_counted());
+      return;
+    case kSprUpmc2:
+      rt(c, op) = static_cast<uint32_t>(c.env->instructions_completed());
+      return;
+    case kSprUsia:
+    case kSprUmmcr1:
+    case kSprUpmc3:
+    case kSprUpmc4:
+      rt(c, op) = 0;
       return;
     default:
       c.env->unimplemented(op.pc, op.w.raw);

@@ -122,7 +122,11 @@ int run_flight_loop(Planner& planner, FlightPort& port, std::string& error) {
     rep.cycle = frame.cycle;
     rep.t_start_s = t_start;
     rep.t_issue_s = cmd.t_issue_s;
-    for (int p = 0; p < kPhaseCount; ++p) rep.phase_s[p] = r.stats.phase_s[p];
+    for (int p = 0; p < kPhaseCount; ++p) {
+      rep.phase_s[p] = r.stats.phase_s[p];
+      rep.phase_cycles[p] = r.stats.phase_cycles[p];
+      rep.phase_instructions[p] = r.stats.phase_instructions[p];
+    }
     rep.ace_evaluations = r.stats.ace_evaluations;
     rep.paths_ranked = r.stats.ranking.paths_ranked;
     rep.paths_evaluated = r.stats.paths_evaluated;

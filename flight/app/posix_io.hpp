@@ -17,6 +17,15 @@ class MonotonicClock final : public Clock {
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
   }
+#if defined(__powerpc__)
+  // UPMC1 and UPMC2, the user-level copies of the 750's performance counters: under the RAD750
+  // emulator processor cycles and instructions completed (docs/emulator.md); qemu-ppc reads 0.
+  bool counters(std::uint32_t& cycles, std::uint32_t& instructions) override {
+    asm volatile("mfspr %0, 937" : "=r"(cycles));
+    asm volatile("mfspr %0, 938" : "=r"(instructions));
+    return true;
+  }
+#endif
 };
 
 inline bool read_file(const char* path, std::vector<std::uint8_t>& bytes) {

@@ -64,6 +64,12 @@ class Clock {
  public:
   virtual ~Clock() = default;
   virtual double now_s() = 0;
+  // The processor's event counters where it has them (the 750's performance monitor: processor
+  // cycles and instructions completed; 32 bits, wrapping). False: none on this clock.
+  virtual bool counters(std::uint32_t& cycles, std::uint32_t& instructions) {
+    cycles = instructions = 0;
+    return false;
+  }
 };
 
 class NullClock final : public Clock {

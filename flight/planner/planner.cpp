@@ -176,10 +176,18 @@ CycleResult Planner::plan(const CycleInput& in, Clock& clock) {
   CycleResult out;
   CycleStats& st = out.stats;
   double t0 = clock.now_s();
+  std::uint32_t cycles0 = 0, instructions0 = 0;
+  const bool counting = clock.counters(cycles0, instructions0);
   auto lap = [&](int phase) {
     const double t = clock.now_s();
     st.phase_s[phase] = t - t0;
     t0 = t;
+    std::uint32_t cycles = 0, instructions = 0;
+    if (!counting || !clock.counters(cycles, instructions)) return;
+    st.phase_cycles[phase] = cycles - cycles0;  // modulo 2^32, as the counters wrap
+    st.phase_instructions[phase] = instructions - instructions0;
+    cycles0 = cycles;
+    instructions0 = instructions;
   };
 
   const Pose2& start = in.plan_from;

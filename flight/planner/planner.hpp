@@ -84,6 +84,11 @@ struct CycleStats {
   int ace_evaluations = 0;            // ACE poses evaluated (shared prefixes evaluated once)
   int verdicts[kVerdictCount] = {0};  // per AceVerdict, over all evaluated poses
   double phase_s[kPhaseCount] = {0};  // per-phase time on the cycle's clock
+  // Per phase, from the clock's event counters (0 without them): processor cycles and
+  // instructions completed from the counter read that ended the previous phase to the one that
+  // ends this one (docs/flight.md, "Phase counters").
+  std::uint32_t phase_cycles[kPhaseCount] = {0};
+  std::uint32_t phase_instructions[kPhaseCount] = {0};
 };
 
 struct CycleResult {

@@ -16,6 +16,7 @@
 #include "ground/ops/run_files.hpp"
 #include "ground/ops/run_record.hpp"
 #include "ground/ops/run_summary.hpp"
+#include "ground/ops/run_timing.hpp"
 #include "ground/rover/settle.hpp"
 #include "ground/sensors/pose_estimate.hpp"
 #include "ground/sensors/stereo.hpp"
@@ -222,7 +223,8 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     }
     remember_costmap(r, row.report.costmap);
     // The CPU share given to navigation stretches planning time.
-    row.t_issue = row.t_ready + (row.command.t_issue_s - row.t_ready) / r.timing.nav_cpu_share;
+    row.cpu_share = r.timing.nav_cpu_share;
+    row.t_issue = row.t_ready + (row.command.t_issue_s - row.t_ready) / row.cpu_share;
     row.planning = row.t_issue - row.t_ready;
     row.counted = !first;
     ground::Maneuver m;  // maneuver k, with slip: it may end after t_end
@@ -386,11 +388,14 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   r.final_estimate = estimator.estimate();
   r.safety = referee.summary();
   auto j = summary(r, straight, true, {});
-  const double p95 = j["planning_time_s"]["p95"], over = j["overthink_rate_time"];
-  if (sc.expect.max_planning_p95_s >= 0 && p95 > sc.expect.max_planning_p95_s)
-    failed.push_back("planning p95 over budget");
-  if (sc.expect.max_overthink_rate >= 0 && over > sc.expect.max_overthink_rate)
-    failed.push_back("overthink rate over bound");
+  const TimingSeries series = timing_series(r);
+  const auto budgets = check_budgets(sc.expect.budgets, series);
+  bool refused = false;
+  for (const BudgetResult& b : budgets) {
+    refused |= b.clock_refused;
+    if (!b.met) failed.push_back(b.measured ? b.why : "budget " + b.spec.name() + ": " + b.why);
+  }
+  j["budgets"] = budgets_json(sc.expect.budgets, series, budgets);
   j["expectations_met"] = failed.empty();
   j["expectations_failed"] = failed;
   write_atomically(opt.out_dir + "/cycles.csv", cycles_csv(r));
@@ -399,6 +404,8 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   write_atomically(opt.out_dir + "/summary.json", j.dump(2) + "\n");
   if (!r.complete)
     code = 3;
+  else if (refused)
+    code = 2;
   else if (!failed.empty())
     code = 1;
   return code;

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ground/ops/budget.hpp"
+
 namespace rp::ground {
 
 // Writes `text` to path via a temporary file, so a half-written file never carries the name.
@@ -25,7 +27,10 @@ std::string cycles_csv(const RunRecord& r) {
        "ace_evaluations,paths_ranked,paths_evaluated,paths_feasible,outcome,maneuver,turn_deg,"
        "curvature_1pm,"
        "length_m,x_m,y_m,heading_deg,map_s,terrain_analysis_s,ranking_s,ace_s,step,estimate_x_m,"
-       "estimate_y_m,estimate_heading_deg\n";
+       "estimate_y_m,estimate_heading_deg,nav_cpu_share";
+  // The emulator's performance counters per phase (0 natively): docs/link.md, "Outputs".
+  for (const char* p : kPhaseNames) o << ',' << p << "_cycles," << p << "_instructions";
+  o << '\n';
   static const char* kKinds[] = {"none", "turn", "arc"};
   static const char* kOutcomes[] = {"path_found", "no_feasible_path", "goal_reached"};
   for (const auto& c : r.cycles) {
@@ -38,7 +43,10 @@ std::string cycles_csv(const RunRecord& r) {
       << c.at_capture.x << ',' << c.at_capture.y << ',' << c.at_capture.h / kDeg;
     for (double p : c.report.phase_s) o << ',' << p;
     o << ',' << c.step << ',' << c.estimate.x << ',' << c.estimate.y << ',' << c.estimate.h / kDeg
-      << '\n';
+      << ',' << c.cpu_share;
+    for (int p = 0; p < kPhases; ++p)
+      o << ',' << c.report.phase_cycles[p] << ',' << c.report.phase_instructions[p];
+    o << '\n';
   }
   return o.str();
 }

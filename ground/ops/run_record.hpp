@@ -33,7 +33,8 @@ struct TrajectoryRow {
 struct CycleRow {
   std::uint32_t cycle, step;  // step: the sequence step (1-based) the cycle served
   double t_capture, t_ready, t_issue, planning, budget, stopped;
-  bool counted;  // false for the first cycle of a segment: the rover was standing anyway
+  double cpu_share;  // timing.nav_cpu_share in force: planning = flight's time / share
+  bool counted;      // false for the first cycle of a segment: the rover was standing anyway
   msg::CycleReport report;
   msg::DriveCommand command;
   Pose at_capture;  // the truth

@@ -229,13 +229,7 @@ Scenario load_scenario(const std::string& path) {
                              {"reached_goal", "no_feasible_path", "timeout", "distance_limit",
                               "safety_violation", "flight_unresponsive"});
                   }},
-                 {"max_planning_p95_s",
-                  [&](const YAML::Node& v) {
-                    s.expect.max_planning_p95_s = number(c, v, "expect.max_planning_p95_s", 0, 1e6);
-                  }},
-                 {"max_overthink_rate", [&](const YAML::Node& v) {
-                    s.expect.max_overthink_rate = number(c, v, "expect.max_overthink_rate", 0, 1);
-                  }}});
+                 {"budgets", [&](const YAML::Node& v) { parse_budgets(c, v, s.expect.budgets); }}});
          }}},
        {"version", "terrain", "sequence"});
   // The steps are read last: `set` steps start from the planner and timing sections wherever

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ground/dynamics/maneuver.hpp"
+#include "ground/ops/budget.hpp"
 
 namespace rp::ground {
 
@@ -71,9 +72,8 @@ struct Scenario {
   double time_limit_s = 7200.0;
   std::vector<SequenceStep> sequence;
   struct Expect {
-    std::string outcome;             // "" = any
-    double max_planning_p95_s = -1;  // < 0 = unchecked
-    double max_overthink_rate = -1;
+    std::string outcome;  // "" = any
+    BudgetSet budgets;    // timing budgets (ground/ops/budget.hpp)
   } expect;
 };
 

@@ -140,6 +140,8 @@ std::vector<std::uint8_t> encode(const CycleReport& m) {
   w.f64(m.t_start_s);
   w.f64(m.t_issue_s);
   for (double v : m.phase_s) w.f64(v);
+  for (std::uint32_t v : m.phase_cycles) w.u32(v);
+  for (std::uint32_t v : m.phase_instructions) w.u32(v);
   for (std::int32_t v : {m.ace_evaluations, m.paths_ranked, m.paths_evaluated, m.paths_feasible})
     w.i32(v);
   const CostmapSnapshot& c = m.costmap;
@@ -209,6 +211,8 @@ bool decode(const std::uint8_t* body, std::size_t size, CycleReport& m, std::str
     m.t_start_s = r.f64();
     m.t_issue_s = r.f64();
     for (double& v : m.phase_s) v = r.f64();
+    for (std::uint32_t& v : m.phase_cycles) v = r.u32();
+    for (std::uint32_t& v : m.phase_instructions) v = r.u32();
     for (std::int32_t* v :
          {&m.ace_evaluations, &m.paths_ranked, &m.paths_evaluated, &m.paths_feasible})
       *v = r.i32();

@@ -13,7 +13,8 @@
 
 namespace rp::msg {
 
-constexpr std::uint16_t kVersion = 2;  // 2: the sequence state (Goal) and the costmap snapshot
+// 2: the sequence state (Goal) and the costmap snapshot; 3: per-phase cycles and instructions.
+constexpr std::uint16_t kVersion = 3;
 constexpr std::uint32_t kMaxPayload = 64u << 20;  // 64 MiB: ~5.6 M points
 
 enum class Type : std::uint8_t {
@@ -87,6 +88,10 @@ struct CycleReport {
   std::uint32_t cycle = 0;
   double t_start_s = 0, t_issue_s = 0;
   double phase_s[4] = {0, 0, 0, 0};  // map, terrain_analysis, ranking, ace
+  // Per phase, from the processor's performance counters (0 without them, as natively): cycles
+  // and instructions completed, 32-bit differences of the counters.
+  std::uint32_t phase_cycles[4] = {0, 0, 0, 0};
+  std::uint32_t phase_instructions[4] = {0, 0, 0, 0};
   std::int32_t ace_evaluations = 0, paths_ranked = 0, paths_evaluated = 0, paths_feasible = 0;
   CostmapSnapshot costmap;
 };

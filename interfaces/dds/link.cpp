@@ -216,6 +216,8 @@ void Writer::write(const msg::CycleReport& m) {
   s.t_start_s = m.t_start_s;
   s.t_issue_s = m.t_issue_s;
   std::memcpy(s.phase_s, m.phase_s, sizeof s.phase_s);
+  std::memcpy(s.phase_cycles, m.phase_cycles, sizeof s.phase_cycles);
+  std::memcpy(s.phase_instructions, m.phase_instructions, sizeof s.phase_instructions);
   s.ace_evaluations = m.ace_evaluations;
   s.paths_ranked = m.paths_ranked;
   s.paths_evaluated = m.paths_evaluated;
@@ -314,6 +316,8 @@ bool Reader::take(msg::CycleReport& m, double timeout_s) {
     m.t_start_s = s.t_start_s;
     m.t_issue_s = s.t_issue_s;
     std::memcpy(m.phase_s, s.phase_s, sizeof m.phase_s);
+    std::memcpy(m.phase_cycles, s.phase_cycles, sizeof m.phase_cycles);
+    std::memcpy(m.phase_instructions, s.phase_instructions, sizeof m.phase_instructions);
     m.ace_evaluations = s.ace_evaluations;
     m.paths_ranked = s.paths_ranked;
     m.paths_evaluated = s.paths_evaluated;

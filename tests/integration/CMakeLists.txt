@@ -61,6 +61,13 @@ add_test(NAME integration.campaign
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
 
+# Timing budgets with the native flight's ACE-count clock: a tight budget fails naming phase,
+# value, limit and cycle; roverpil budget re-checks stored runs; JUnit time and properties.
+add_test(NAME integration.budget_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/budget_cli.sh $<TARGET_FILE:roverpil-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/budget_cli)
+set_tests_properties(integration.budget_cli PROPERTIES TIMEOUT 300)
+
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml
                  --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regression

@@ -59,8 +59,8 @@ TEST(Messages, BigEndianOnTheWire) {
   const auto f = encode(d);
   EXPECT_EQ(f[kHeaderSize + 0], 1);
   EXPECT_EQ(f[kHeaderSize + 3], 4);
-  EXPECT_EQ(f[4], 0);  // version 2, high byte first
-  EXPECT_EQ(f[5], 2);
+  EXPECT_EQ(f[4], 0);  // version 3, high byte first
+  EXPECT_EQ(f[5], 3);
 }
 
 TEST(Messages, CommandAndReportRoundTrip) {
@@ -73,6 +73,8 @@ TEST(Messages, CommandAndReportRoundTrip) {
   CycleReport r;
   r.cycle = 3;
   r.phase_s[3] = 2.5;
+  r.phase_cycles[0] = 0xfedcba98u;  // all 32 bits survive
+  r.phase_instructions[3] = 123456789u;
   r.ace_evaluations = 275;
   r.costmap.x0_m = -32;
   r.costmap.cell_m = 1;
@@ -81,6 +83,9 @@ TEST(Messages, CommandAndReportRoundTrip) {
   CycleReport r2;
   ASSERT_TRUE(roundtrip(encode(r), r2, err)) << err;
   EXPECT_EQ(r2.phase_s[3], 2.5);
+  EXPECT_EQ(r2.phase_cycles[0], 0xfedcba98u);
+  EXPECT_EQ(r2.phase_instructions[3], 123456789u);
+  EXPECT_EQ(r2.phase_cycles[3], 0u);
   EXPECT_EQ(r2.ace_evaluations, 275);
   EXPECT_EQ(r2.costmap.x0_m, -32);
   EXPECT_EQ(r2.costmap.size, 3);

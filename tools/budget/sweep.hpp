@@ -1,0 +1,23 @@
+#pragma once
+// `roverpil budget --sweep SCENARIO`: the minimum processor. Reruns the scenario under the
+// emulator through the run pool, bisecting the core clock (at the scenario's CPU share) and the
+// navigation's CPU share (at the profile's clock) for the lowest value that still meets every
+// expectation, and checks that the flight's decisions stay those of the scenario's own setting.
+#include <string>
+
+namespace rp::tools::budget {
+
+struct SweepOptions {
+  std::string scenario;
+  std::string out;                                  // "" = out/sweep/NAME
+  double clock_lo_hz = 100e6, clock_hi_hz = 200e6;  // the clock range bisected
+  double clock_resolution_hz = 5e6;                 // bisection stops at this bracket
+  double share_lo = 0.05, share_hi = 1.0, share_resolution = 0.02;
+  int jobs = 2;
+};
+
+// Returns the exit code: 0 the sweep ran and decisions stayed identical, 1 the scenario fails at
+// its own setting or its decisions changed with the timing, 2 bad input, 3 a run could not run.
+int sweep(const SweepOptions& options);
+
+}  // namespace rp::tools::budget
