@@ -369,13 +369,15 @@ uint32_t precomputed_immediate(Insn id, InsnWord w, uint32_t pc) {
   }
 }
 
-// mfspr/mtspr/mftb reach only the user SPRs we model (XER, LR, CTR, time base, PVR); any other
-// SPR number is decoded as unimplemented so that the stop is precise.
+// mfspr/mtspr/mftb reach only the user SPRs we model (XER, LR, CTR, time base, PVR, the
+// performance monitor's read-only user copies 936-942); any other SPR number is decoded as
+// unimplemented so that the stop is precise.
 bool spr_supported(Insn id, InsnWord w) {
   const uint32_t n = w.spr();
   switch (id) {
     case Insn::mfspr:
-      return n == 1 || n == 8 || n == 9 || n == 268 || n == 269 || n == 287;
+      return n == 1 || n == 8 || n == 9 || n == 268 || n == 269 || n == 287 ||
+             (n >= 936 && n <= 942);
     case Insn::mtspr:
       return n == 1 || n == 8 || n == 9;
     case Insn::mftb:

@@ -87,15 +87,19 @@ struct Measure {
 };
 
 Measure statistic_of(std::vector<std::pair<double, std::uint32_t>> v, const std::string& stat) {
-  std::stable_sort(v.begin(), v.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
+  if (stat == "max" || stat == "min") {  // ties: the earliest cycle
+    const auto m = stat == "max" ? std::max_element(v.begin(), v.end(), by_value)
+                                 : std::min_element(v.begin(), v.end(), by_value);
+    return {m->first, m->second};
+  }
+  std::stable_sort(v.begin(), v.end(), by_value);
   std::vector<double> values;
-  for (const auto& [x, c] : v) values.push_back(x);
-  if (stat == "max") return {v.back().first, v.back().second};
-  if (stat == "min") return {v.front().first, v.front().second};
+  for (const auto& x : v) values.push_back(x.first);
   const double q = stat == "p50" ? 0.5 : stat == "p95" ? 0.95 : 0.05;
   const double pos = q * (v.size() - 1);
-  const std::size_t rank = static_cast<std::size_t>(q > 0.5 ? std::ceil(pos) : std::floor(pos));
+  const bool upper = stat != "p5";  // p50 and p95 are upper limits, p5 a lower one
+  const std::size_t rank = static_cast<std::size_t>(upper ? std::ceil(pos) : std::floor(pos));
   return {percentile(values, q), v[rank].second};
 }
 

@@ -1,4 +1,5 @@
-# The benign traverse on a 133 MHz RAD750 (FACTS §6: clock a parameter): same budget checks.
+# The benign traverse on a 133 MHz RAD750 (FACTS §6: clock a parameter), held to the same budgets
+# as demo_budget: a requirement does not relax with a slower processor.
 version: 1
 name: benign_133mhz
 seed: 11
@@ -10,4 +11,11 @@ sequence:
   - autonav_to: {x: 30, y: 0, tolerance: 1.0}
 expect:
   outcome: reached_goal
-  max_planning_p95_s: 13.8
+  budgets:
+    map: {p95_s: 0.5, max_s: 13.8}
+    terrain_analysis: {p95_s: 1.0, max_s: 13.8}
+    ranking: {p95_s: 0.5, max_s: 13.8}
+    ace: {p50_s: 4.125, p95_s: 11.8, max_s: 13.8}
+    planning: {p95_s: 13.8, max_s: 13.8}
+    overthink_rate_time: 0.10
+    stopped_time_s: 60

@@ -1,6 +1,9 @@
 # Timing budget check: the demo traverse with the flight on the emulated RAD750 (rad750-200).
-# The budget of a 1 m step is 23.8 s of driving minus 10 s of stereo latency = 13.8 s; the
-# planning-time p95 must stay inside it and the rover must not stop for more than 10 % of cycles.
+# The budget of a 1 m step is 23.8 s of driving minus 10 s of stereo latency = 13.8 s. The phases'
+# share of it is an allocation [A] (docs/validation.md, "Timing budgets"): map 0.5 s, terrain
+# analysis 1.0 s, ranking 0.5 s as p95, ACE the remaining 11.8 s, each at most the whole step
+# budget; ACE's p50 within 275 evaluations at 15 ms (FACTS §1: the paper's overthink threshold).
+# The rover must not stop in more than 10 % of its cycles.
 version: 1
 name: demo_budget
 seed: 10
@@ -12,5 +15,11 @@ sequence:
   - autonav_to: {x: 20, y: 0, tolerance: 1.0}
 expect:
   outcome: reached_goal
-  max_planning_p95_s: 13.8
-  max_overthink_rate: 0.10
+  budgets:
+    map: {p95_s: 0.5, max_s: 13.8}
+    terrain_analysis: {p95_s: 1.0, max_s: 13.8}
+    ranking: {p95_s: 0.5, max_s: 13.8}
+    ace: {p50_s: 4.125, p95_s: 11.8, max_s: 13.8}
+    planning: {p95_s: 13.8, max_s: 13.8}
+    overthink_rate_time: 0.10
+    stopped_time_s: 60

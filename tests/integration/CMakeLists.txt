@@ -67,6 +67,11 @@ add_test(NAME integration.budget_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/budget_cli.sh $<TARGET_FILE:roverpil-cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/budget_cli)
 set_tests_properties(integration.budget_cli PROPERTIES TIMEOUT 300)
+# Under the emulator: per-phase counters, --clock-hz, and a coarse --sweep on a 3 m drive.
+add_test(NAME integration.budget_emulated
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/budget_emulated.sh $<TARGET_FILE:roverpil-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/budget_emulated)
+set_tests_properties(integration.budget_emulated PROPERTIES TIMEOUT 600)
 
 add_test(NAME regression.suite
          COMMAND $<TARGET_FILE:roverpil-cli> suite ${PROJECT_SOURCE_DIR}/scenarios/suites/regression.yaml

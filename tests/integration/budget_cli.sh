@@ -47,7 +47,7 @@ assert all(r["ace_cycles"] == "0" for r in rows.values()), "native runs have no 
 PY
 
 # 2. Budgets the clock cannot measure: exit 2 with file, line and key, and no run.
-for case in "unallowed:needs emulated time" "phase:the ACE-count clock has no map phase"; do
+for case in "unallowed:needs emulated time" "phase:needs emulated time: the ACE-count clock has no map phase"; do
   name=${case%%:*} why=${case#*:}
   set +e
   "$cli" run "$work/$name.yaml" --out "$work/$name" --quiet > "$work/$name.txt" 2>&1

@@ -35,21 +35,13 @@ struct Point {
   std::string difference;  // the first decision that differs from the reference run
 };
 
-std::string label(const std::string& axis, double v) {
+// "150 MHz" / "share 0.5", or as a folder name: "clock_150MHz" / "share_0.5".
+std::string label(const std::string& axis, double v, bool folder = false) {
   char buf[64];
   if (axis == "clock")
-    std::snprintf(buf, sizeof buf, "%.4g MHz", v / 1e6);
+    std::snprintf(buf, sizeof buf, folder ? "clock_%.4gMHz" : "%.4g MHz", v / 1e6);
   else
-    std::snprintf(buf, sizeof buf, "share %.4g", v);
-  return buf;
-}
-
-std::string folder_name(const std::string& axis, double v) {
-  char buf[64];
-  if (axis == "clock")
-    std::snprintf(buf, sizeof buf, "clock_%.4gMHz", v / 1e6);
-  else
-    std::snprintf(buf, sizeof buf, "share_%.4g", v);
+    std::snprintf(buf, sizeof buf, folder ? "share_%.4g" : "share %.4g", v);
   return buf;
 }
 
@@ -184,7 +176,7 @@ Point point(const std::string& axis, double v) {
   Point p;
   p.axis = axis;
   p.value = v;
-  p.name = axis == "reference" ? "reference" : folder_name(axis, v);
+  p.name = axis == "reference" ? "reference" : label(axis, v, true);
   return p;
 }
 

@@ -61,12 +61,16 @@ def main():
     bc = [c for c, k in zip(cycle, counted) if k]
     bb = [b for b, k in zip(budget, counted) if k]
     ax1.step(bc, bb, where="mid", color="0.35", lw=1.5, label="budget of the cycle (maneuver end − t_ready)")
-    ok = [(c, p) for c, p, s in zip(cycle, planning, stopped) if not s]
-    late = [(c, p) for c, p, s in zip(cycle, planning, stopped) if s]
+    ok = [(c, p) for c, p, s, k in zip(cycle, planning, stopped, counted) if k and not s]
+    late = [(c, p) for c, p, s, k in zip(cycle, planning, stopped, counted) if k and s]
+    first = [(c, p) for c, p, k in zip(cycle, planning, counted) if not k]
     if ok:
         ax1.plot(*zip(*ok), "o", color="#4c72b0", ms=5, label="planning time")
     if late:
         ax1.plot(*zip(*late), "o", color="#d62728", ms=6, label="planning time, rover stopped")
+    if first:
+        ax1.plot(*zip(*first), "o", mfc="none", color="#4c72b0", ms=6,
+                 label="planning time, first cycle of a segment (rover standing: no budget)")
     for quantity, stat, value in limits:
         if quantity == "planning":
             ax1.axhline(value, ls="--", lw=1, color="#d62728" if stat == "max" else "#ff7f0e",
