@@ -38,7 +38,8 @@ b = list(csv.DictReader(open(sys.argv[2] + "/cycles.csv")))
 assert a and len(a) == len(b), (len(a), len(b))
 assert json.load(open(sys.argv[2] + "/summary.json"))["emulator"]["clock_hz"] == 100e6
 for r, s in zip(a, b):
-    for p in phases:
+    # The cycle that finds the goal reached stops after terrain analysis: no ranking, no ACE.
+    for p in phases if r["outcome"] == "path_found" else phases[:2]:
         cyc, ins, sec = int(r[p + "_cycles"]), int(r[p + "_instructions"]), float(r[p + "_s"])
         assert cyc > 0 and 0 < ins <= 2 * cyc, (r["cycle"], p, cyc, ins)  # 2-wide dispatch
         # The same boundaries on the emulated clock, give or take the clock and counter reads.

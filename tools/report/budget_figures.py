@@ -6,7 +6,7 @@ seconds on the run's clock, phases stretched by the CPU share):
   1. planning time per cycle against the cycle's budget (the time until the maneuver being driven
      ends), cycles where the rover stopped in red, and the planning limits as lines;
   2. the planning time of each cycle stacked by phase (map, terrain analysis, ranking, ACE, and
-     the rest of the cycle: selection, the costmap snapshot, the report);
+     the rest of the cycle: taking in the frame, selection, the costmap snapshot, the report);
   3. the histogram of slack (budget - planning) over the cycles the rover drove through, with the
      slack limits and zero marked.
 Usage: budget_figures.py TIMING.csv OUT.png [--title T] [--limit QUANTITY:STAT:VALUE]...
@@ -53,14 +53,14 @@ def main():
     counted = [r["counted"] == "1" for r in rows]
     stopped = [float(r["stopped_s"]) > 0 for r in rows]
 
-    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(10, 11), dpi=110,
+    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(13, 11), dpi=110,
                                         gridspec_kw={"height_ratios": [3, 3, 2]})
     fig.suptitle(a.title or a.timing_csv)
 
     # 1. Planning time against the cycle's budget.
     bc = [c for c, k in zip(cycle, counted) if k]
     bb = [b for b, k in zip(budget, counted) if k]
-    ax1.step(bc, bb, where="mid", color="0.35", lw=1.5, label="budget of the cycle (maneuver end − t_ready)")
+    ax1.step(bc, bb, where="mid", color="0.35", lw=1.5, label="budget of the cycle\n(maneuver end − t_ready)")
     ok = [(c, p) for c, p, s, k in zip(cycle, planning, stopped, counted) if k and not s]
     late = [(c, p) for c, p, s, k in zip(cycle, planning, stopped, counted) if k and s]
     first = [(c, p) for c, p, k in zip(cycle, planning, counted) if not k]
@@ -70,7 +70,7 @@ def main():
         ax1.plot(*zip(*late), "o", color="#d62728", ms=6, label="planning time, rover stopped")
     if first:
         ax1.plot(*zip(*first), "o", mfc="none", color="#4c72b0", ms=6,
-                 label="planning time, first cycle of a segment (rover standing: no budget)")
+                 label="planning time, first cycle of a\nsegment (rover standing: no budget)")
     for quantity, stat, value in limits:
         if quantity == "planning":
             ax1.axhline(value, ls="--", lw=1, color="#d62728" if stat == "max" else "#ff7f0e",
@@ -79,7 +79,7 @@ def main():
     ax1.set_ylabel("time [s]")
     ax1.set_title("Planning time per cycle against its budget")
     ax1.grid(alpha=0.3)
-    ax1.legend(fontsize=8, loc="upper left")
+    ax1.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
 
     # 2. Per-phase stacked bars.
     bottom = [0.0] * len(rows)
@@ -93,13 +93,13 @@ def main():
     rest = [max(0.0, p - b) for p, b in zip(planning, bottom)]
     ax2.bar(cycle, rest, bottom=bottom, color="0.8",
             label="rest of the cycle (ACE-count model overhead)" if a.ace_count_clock
-            else "rest of the cycle (selection, snapshot, report)")
+            else "rest of the cycle\n(frame intake, selection,\ncostmap snapshot, report)")
     ax2.set_xlabel("cycle")
     ax2.set_ylabel("planning time [s]")
     ax2.set_title("Planning time by phase" + (" (ACE-count clock: only ACE is modelled)"
                                              if a.ace_count_clock else ""))
     ax2.grid(alpha=0.3, axis="y")
-    ax2.legend(fontsize=8, loc="upper left")
+    ax2.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
 
     # 3. Slack histogram over the cycles the rover drove through.
     slack = [b - p for b, p, k in zip(budget, planning, counted) if k]
@@ -115,7 +115,7 @@ def main():
     ax3.set_ylabel("cycles")
     ax3.set_title("Slack")
     ax3.grid(alpha=0.3)
-    ax3.legend(fontsize=8)
+    ax3.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
 
     fig.tight_layout()
     fig.savefig(a.out_png)
