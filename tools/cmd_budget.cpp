@@ -90,8 +90,7 @@ int report(const std::string& dir, const std::string& expect, std::string out) {
     std::printf("%-22s %d budgets met, %d not%s\n", run.name.c_str(), met, failed,
                 run.disagree.empty() ? "" : " (re-check disagrees with the stored verdict)");
     for (const auto& r : run.results)
-      if (!r.met)
-        std::printf("  %s\n", (r.measured ? r.why : r.spec.name() + ": " + r.why).c_str());
+      if (!r.met) std::printf("  %s\n", rp::ground::unmet_text(r).c_str());
   }
   std::printf("wrote %s/budget.md and %zu figure(s)\n", out.c_str(), figures.size());
   return code;

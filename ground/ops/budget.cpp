@@ -159,6 +159,10 @@ std::vector<BudgetResult> check_budgets(const BudgetSet& set, const TimingSeries
   return out;
 }
 
+std::string unmet_text(const BudgetResult& r) {
+  return r.measured ? r.why : "budget " + r.spec.name() + ": " + r.why;
+}
+
 std::string failure_message(const BudgetResult& r) {
   const BudgetSpec& b = r.spec;
   const char* u = b.unit();

@@ -84,5 +84,8 @@ std::vector<BudgetResult> check_budgets(const BudgetSet& set, const TimingSeries
 
 // "budget map p95: 0.612 s at cycle 7 is over its limit 0.5 s by 0.112 s".
 std::string failure_message(const BudgetResult& r);
+// What an unmet budget says in expectations_failed: its failure message, or why it could not be
+// measured ("budget slack min: no cycle to measure it on").
+std::string unmet_text(const BudgetResult& r);
 
 }  // namespace rp::ground

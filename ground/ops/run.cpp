@@ -393,7 +393,8 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   bool refused = false;
   for (const BudgetResult& b : budgets) {
     refused |= b.clock_refused;
-    if (!b.met) failed.push_back(b.measured ? b.why : "budget " + b.spec.name() + ": " + b.why);
+    // A run cut short is incomplete (exit 3), not a budget's failure: its cycles are not all in.
+    if (!b.met && r.complete) failed.push_back(unmet_text(b));
   }
   j["budgets"] = budgets_json(sc.expect.budgets, series, budgets);
   j["expectations_met"] = failed.empty();

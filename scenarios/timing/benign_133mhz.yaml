@@ -7,6 +7,9 @@ flight: emulated
 emulator_profile: rad750-133
 terrain: "random:cfa=0.05,slope=8,aspect=90,seed=11,clear=3"
 time_limit_s: 7200
+# Host seconds the ground waits for a command: an emulated cycle of 1 G cycles takes minutes of
+# host time on a loaded 2-core machine (the 120 s default cut a suite run short here).
+timing: {watchdog_s: 900}
 sequence:
   - autonav_to: {x: 30, y: 0, tolerance: 1.0}
 expect:

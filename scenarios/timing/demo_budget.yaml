@@ -11,6 +11,9 @@ flight: emulated
 emulator_profile: rad750-200
 terrain: "random:cfa=0.08,slope=5,seed=10,clear=3"
 time_limit_s: 7200
+# Host seconds the ground waits for a command: an emulated cycle of 1 G cycles takes minutes of
+# host time on a loaded 2-core machine (the 120 s default cut a suite run short here).
+timing: {watchdog_s: 900}
 sequence:
   - autonav_to: {x: 20, y: 0, tolerance: 1.0}
 expect:

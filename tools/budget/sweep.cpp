@@ -12,6 +12,7 @@
 
 #include "emulator/timing/profile.hpp"
 #include "ground/ops/run_files.hpp"
+#include "ground/ops/run_timing.hpp"
 #include "ground/ops/scenario.hpp"
 #include "ground/ops/strict_yaml.hpp"
 #include "tools/command.hpp"
@@ -39,9 +40,9 @@ struct Point {
 std::string label(const std::string& axis, double v, bool folder = false) {
   char buf[64];
   if (axis == "clock")
-    std::snprintf(buf, sizeof buf, folder ? "clock_%.4gMHz" : "%.4g MHz", v / 1e6);
+    std::snprintf(buf, sizeof buf, folder ? "clock_%.6gMHz" : "%.4g MHz", v / 1e6);
   else
-    std::snprintf(buf, sizeof buf, folder ? "share_%.4g" : "share %.4g", v);
+    std::snprintf(buf, sizeof buf, folder ? "share_%.6g" : "share %.4g", v);
   return buf;
 }
 
@@ -108,28 +109,70 @@ class Sweep {
   // Runs the points, `jobs` at a time through the pool, and keeps them.
   void run(std::vector<Point> points) {
     std::vector<PoolRun> pool;
-    for (const Point& p : points) {
+    std::vector<std::size_t> to_run;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point& p = points[i];
       PoolRun r;
       r.scenario = o_.scenario;
       r.name = p.name;
       r.out = o_.out + "/runs/" + p.name;
       r.args = {"--clock-hz", plain(clock_of(p)), "--nav-cpu-share", plain(share_of(p))};
       pool.push_back(r);
+      if (!reuse(points[i], r.out)) to_run.push_back(i);
     }
-    run_all(pool, "emulated", o_.jobs, [&](int done, int running, int waiting) {
+    std::vector<PoolRun> fresh;
+    for (std::size_t i : to_run) fresh.push_back(pool[i]);
+    run_all(fresh, "emulated", o_.jobs, [&](int done, int running, int waiting) {
       std::fprintf(stderr, "sweep %s: %zu runs done, %d running, %d to go\n", sc_.name.c_str(),
                    all_.size() + done, running, waiting);
     });
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      Point& p = points[i];
-      p.exit_code = pool[i].exit_code;
-      p.summary = pool[i].summary;
+    for (std::size_t k = 0; k < to_run.size(); ++k) {
+      Point& p = points[to_run[k]];
+      p.exit_code = fresh[k].exit_code;
+      p.summary = fresh[k].summary;
       if (p.exit_code >= 2 || !p.summary.is_object())
-        throw std::runtime_error("the run " + pool[i].out + " could not run (exit " +
+        throw std::runtime_error("the run " + fresh[k].out + " could not run (exit " +
                                  std::to_string(p.exit_code) + ")");
       for (const auto& w : p.summary["expectations_failed"]) p.failed.push_back(w);
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
       cycles_.push_back(read_cycles(pool[i].out + "/cycles.csv"));
-      all_.push_back(p);
+      all_.push_back(points[i]);
+    }
+  }
+
+  // A complete run already in its folder at the same clock and share (an interrupted sweep run
+  // again): runs are deterministic, so it is re-checked against the scenario's expectations as
+  // they are now instead of being rerun.
+  bool reuse(Point& p, const std::string& dir) const {
+    std::ifstream f(dir + "/summary.json");
+    const auto j = nlohmann::json::parse(f, nullptr, false);
+    if (j.is_discarded() || !j.value("complete", false) || !j.contains("emulator") ||
+        j["emulator"].value("clock_hz", 0.0) != clock_of(p) ||
+        j.value("scenario", std::string()) != sc_.name || j.value("seed", 0ull) != sc_.seed)
+      return false;
+    std::ifstream c(dir + "/cycles.csv");
+    std::string header, row;
+    if (!std::getline(c, header) || !std::getline(c, row)) return false;
+    try {
+      const ground::TimingSeries series = ground::read_timing_series(dir);
+      std::istringstream h(header), r(row);
+      std::string name, cell;
+      while (std::getline(h, name, ',') && std::getline(r, cell, ','))
+        if (name == "nav_cpu_share" && std::stod(cell) != share_of(p)) return false;
+      p.summary = j;
+      p.failed.clear();
+      const std::string outcome = j.value("outcome", std::string());
+      if (!sc_.expect.outcome.empty() && outcome != sc_.expect.outcome)
+        p.failed.push_back("outcome " + outcome + " != " + sc_.expect.outcome);
+      for (const auto& b : ground::check_budgets(sc_.expect.budgets, series))
+        if (!b.met) p.failed.push_back(ground::unmet_text(b));
+      p.exit_code = p.failed.empty() ? 0 : 1;
+      std::fprintf(stderr, "sweep %s: %s reused from %s\n", sc_.name.c_str(), p.name.c_str(),
+                   dir.c_str());
+      return true;
+    } catch (const std::exception&) {
+      return false;
     }
   }
 
@@ -142,7 +185,7 @@ class Sweep {
   // counts on both), as indices into all(); -1 for none.
   void bracket(const std::string& axis, int& pass, int& fail) const {
     pass = fail = -1;
-    auto value = [&](int i) { return axis == "clock" ? clock_of(all_[i]) : share_of(all_[i]); };
+    auto value = [&](int i) { return value_on(axis, i); };
     auto on = [&](int i) { return all_[i].axis == axis || all_[i].axis == "reference"; };
     const int n = static_cast<int>(all_.size());
     for (int i = 0; i < n; ++i)
@@ -153,6 +196,9 @@ class Sweep {
         fail = i;
   }
 
+  double value_on(const std::string& axis, int i) const {
+    return axis == "clock" ? clock_of(all_[i]) : share_of(all_[i]);
+  }
   double clock_of(const Point& p) const { return p.axis == "clock" ? p.value : base_clock_; }
   double share_of(const Point& p) const { return p.axis == "share" ? p.value : base_share_; }
   const std::vector<Point>& all() const { return all_; }
@@ -164,6 +210,28 @@ class Sweep {
   std::vector<Cycles> cycles_;
   std::vector<Point> all_;
 };
+
+// How much slower than the reference's every cycle may become (planning and phases scaled by s,
+// stops recomputed against the same per-cycle budgets) and still meet every budget: the
+// prediction that seeds the bisection, exact if the cycle counts and the decisions do not change
+// with the timing — which the runs then check. Bisected in software; 1 when even s = 1 fails.
+double predicted_scale(const ground::BudgetSet& budgets, const ground::TimingSeries& ref) {
+  auto meets = [&](double s) {
+    ground::TimingSeries t = ref;
+    for (auto& r : t.rows) {
+      r.planning_s *= s;
+      for (double& ph : r.phase_s) ph *= s;
+      r.stopped_s = std::max(0.0, r.planning_s - r.budget_s);
+    }
+    for (const auto& b : ground::check_budgets(budgets, t))
+      if (!b.met) return false;
+    return true;
+  };
+  double lo = 1, hi = 1000;
+  if (!meets(lo)) return 1;
+  for (int i = 0; i < 60; ++i) (meets((lo + hi) / 2) ? lo : hi) = (lo + hi) / 2;
+  return lo;
+}
 
 // One bisected axis and its bracket (indices into Sweep::all(); -1 for none).
 struct Axis {
@@ -209,10 +277,7 @@ std::string tightest(const Point& p) {
 
 std::string axis_result(const Axis& a, const Sweep& s) {
   const std::string what = a.name == "clock" ? "slowest clock" : "smallest CPU share";
-  auto at = [&](int i) {
-    const Point& p = s.all()[i];
-    return label(a.name, a.name == "clock" ? s.clock_of(p) : s.share_of(p));
-  };
+  auto at = [&](int i) { return label(a.name, s.value_on(a.name, i)); };
   if (a.pass < 0)
     return what + ": none in range; " + at(a.fail) + " fails (" + why_failed(s.all()[a.fail]) + ")";
   const Point& pass = s.all()[a.pass];
@@ -265,34 +330,44 @@ int sweep(const SweepOptions& o_in) {
   Sweep s(o, sc, base_clock);
   Axis clock{"clock", o.clock_lo_hz, o.clock_hi_hz, o.clock_resolution_hz};
   Axis share{"share", o.share_lo, o.share_hi, o.share_resolution};
-  // The reference (the scenario's own setting) and both ends of both ranges, where they differ
-  // from it; then both axes bisected at once, each given the pool's slots it can use.
-  std::vector<Point> round = {point("reference", 0)};
-  for (const Axis* a : {&clock, &share})
-    for (double v : {a->lo, a->hi})
-      if (v != (a == &clock ? base_clock : sc.timing.nav_cpu_share))
-        round.push_back(point(a->name, v));
+  // The reference (the scenario's own setting) first; from its cycles, the predicted threshold
+  // of each axis, and a bracket of one resolution around it; then bisection from whatever those
+  // runs found (with the range's low end when nothing below the prediction failed).
+  s.run({point("reference", 0)});
+  std::vector<Point> round;
+  if (s.all()[0].exit_code == 0) {
+    const double scale =
+        predicted_scale(sc.expect.budgets, ground::read_timing_series(o.out + "/runs/reference"));
+    const double pred_clock = base_clock / scale, pred_share = sc.timing.nav_cpu_share / scale;
+    std::printf("%s: predicted from the reference: %s, share %.4g\n", sc.name.c_str(),
+                label("clock", pred_clock).c_str(), pred_share);
+    for (const auto& [a, pred] :
+         {std::pair<Axis*, double>{&clock, pred_clock}, {&share, pred_share}})
+      for (double v : {pred - a->resolution / 2, pred + a->resolution / 2}) {
+        v = std::round(v / (a->resolution / 100)) * (a->resolution / 100);  // a readable value
+        if (v > a->lo && v < (a == &clock ? base_clock : sc.timing.nav_cpu_share))
+          round.push_back(point(a->name, v));
+      }
+  }
   while (!round.empty()) {
     s.run(round);
     round.clear();
-    if (s.all()[0].exit_code != 0) break;  // nothing to bracket
-    std::vector<Axis*> open;
     for (Axis* a : {&clock, &share}) {
       s.bracket(a->name, a->pass, a->fail);
-      if (a->pass < 0 || a->fail < 0) continue;
-      const Point &p = s.all()[a->pass], &f = s.all()[a->fail];
-      const double hi = a == &clock ? s.clock_of(p) : s.share_of(p);
-      const double lo = a == &clock ? s.clock_of(f) : s.share_of(f);
-      if (hi - lo > a->resolution * (1 + 1e-9)) open.push_back(a);
-    }
-    for (Axis* a : open) {
-      const Point &p = s.all()[a->pass], &f = s.all()[a->fail];
-      const double hi = a == &clock ? s.clock_of(p) : s.share_of(p);
-      const double lo = a == &clock ? s.clock_of(f) : s.share_of(f);
-      const int k = std::max(1, o.jobs / static_cast<int>(open.size()));
+      if (a->pass < 0) continue;
+      const double hi = s.value_on(a->name, a->pass);
+      if (a->fail < 0) {  // nothing below failed yet: try the range's low end
+        if (hi > a->lo) round.push_back(point(a->name, a->lo));
+        continue;
+      }
+      const double lo = s.value_on(a->name, a->fail);
+      if (hi - lo <= a->resolution * (1 + 1e-9)) continue;
+      // Both axes at once, each given the pool's slots it can use.
+      const int k = std::max(1, o.jobs / 2);
       for (int i = 1; i <= k; ++i) round.push_back(point(a->name, lo + (hi - lo) * i / (k + 1)));
     }
   }
+  for (Axis* a : {&clock, &share}) s.bracket(a->name, a->pass, a->fail);
   s.compare_all();
   const Point& reference = s.all()[0];
   if (reference.exit_code != 0) {
