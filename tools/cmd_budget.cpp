@@ -86,9 +86,12 @@ int report(const std::string& dir, const std::string& expect, std::string out) {
         code = std::max<int>(code, rp::tools::kExpectationFailed);
       (r.met ? met : failed)++;
     }
-    if (!run.disagree.empty()) code = std::max<int>(code, rp::tools::kExpectationFailed);
-    std::printf("%-22s %d budgets met, %d not%s\n", run.name.c_str(), met, failed,
-                run.disagree.empty() ? "" : " (re-check disagrees with the stored verdict)");
+    const bool cut_short = !run.summary.value("complete", true);
+    if (!run.disagree.empty() || cut_short)
+      code = std::max<int>(code, rp::tools::kExpectationFailed);
+    std::printf("%-22s %d budgets met, %d not%s%s\n", run.name.c_str(), met, failed,
+                run.disagree.empty() ? "" : " (re-check disagrees with the stored verdict)",
+                cut_short ? " (the run was cut short: over the cycles it had)" : "");
     for (const auto& r : run.results)
       if (!r.met) std::printf("  %s\n", rp::ground::unmet_text(r).c_str());
   }

@@ -136,6 +136,9 @@ std::string markdown(const std::vector<RunCheck>& runs, const std::vector<std::s
       << "Outcome " << s.value("outcome", std::string("?")) << ", " << s.value("cycles", 0)
       << " cycles, " << num(s.value("elapsed_s", 0.0), "s")
       << " of traverse; clock: " << clock_text(run) << ".\n\n";
+    if (!s.value("complete", true))
+      o << "**The run was cut short** (" << s.value("detail", std::string())
+        << "): its budgets cover only the cycles it had, and it did not meet its expectations.\n\n";
     if (run.results.empty())
       o << "No timing budget in its expectations.\n\n";
     else {
@@ -189,9 +192,14 @@ std::string draw_figure(const RunCheck& run, const std::string& out_dir) {
   }
   const std::string stem = out_dir + "/" + run.name + "_timing";
   ground::write_atomically(stem + ".csv", csv.str());
-  std::vector<std::string> args = {"/usr/bin/python3", report_script(),
-                                   stem + ".csv",      stem + ".png",
-                                   "--title",          run.name + " — " + clock_text(run)};
+  std::vector<std::string> args = {
+      "/usr/bin/python3",
+      report_script(),
+      stem + ".csv",
+      stem + ".png",
+      "--title",
+      run.name + " — " + clock_text(run) +
+          (run.summary.value("complete", true) ? "" : " — run cut short")};
   for (const auto& a : limit_args(run)) args.push_back(a);
   if (!run.series.emulated) args.push_back("--ace-count-clock");
   std::string cmd;
