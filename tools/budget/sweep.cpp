@@ -300,9 +300,10 @@ nlohmann::ordered_json point_json(const Point& p) {
                               {"decisions_identical", p.decisions_same},
                               {"counts_identical", p.counts_same}};
   if (!p.difference.empty()) j["difference"] = p.difference;
-  if (p.summary.is_object())
-    j["planning_p95_s"] = p.summary["planning_time_s"].value("p95", 0.0),
+  if (p.summary.is_object()) {
+    j["planning_p95_s"] = p.summary["planning_time_s"].value("p95", 0.0);
     j["overthink_rate_time"] = p.summary.value("overthink_rate_time", 0.0);
+  }
   return j;
 }
 

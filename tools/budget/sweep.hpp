@@ -3,15 +3,20 @@
 // emulator through the run pool, bisecting the core clock (at the scenario's CPU share) and the
 // navigation's CPU share (at the profile's clock) for the lowest value that still meets every
 // expectation, and checks that the flight's decisions stay those of the scenario's own setting.
+// The scenario's own setting runs first; the threshold its cycles predict (every cycle slowed by
+// one factor) seeds the bisection with a bracket one resolution wide, so that a sweep whose
+// prediction holds takes five runs. Runs already complete in OUT/runs are re-checked, not rerun.
+// Writes OUT/sweep.json (every run: setting, verdict, failures, tightest budget, decisions).
 #include <string>
 
 namespace rp::tools::budget {
 
 struct SweepOptions {
   std::string scenario;
-  std::string out;                                  // "" = out/sweep/NAME
-  double clock_lo_hz = 100e6, clock_hi_hz = 200e6;  // the clock range bisected
-  double clock_resolution_hz = 5e6;                 // bisection stops at this bracket
+  std::string out;  // "" = out/sweep/NAME
+  // The ranges bisected; below the scenario's own clock and share, which are tried first.
+  double clock_lo_hz = 100e6, clock_hi_hz = 200e6;
+  double clock_resolution_hz = 5e6;  // bisection stops at this bracket
   double share_lo = 0.05, share_hi = 1.0, share_resolution = 0.02;
   int jobs = 2;
 };
