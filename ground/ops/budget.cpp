@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "ground/ops/run_summary.hpp"
 #include "ground/ops/strict_yaml.hpp"
