@@ -12,6 +12,7 @@ namespace rp::tools {
 struct PoolRun {
   std::string scenario, name, out;  // scenario file, row name, output folder
   std::string record_frames;        // if set: the run records its SensorFrames there
+  std::vector<std::string> args;    // more `roverpil run` options (the sweep's --clock-hz, ...)
   int exit_code = -1;               // the run's exit code (3 when it died on a signal)
   nlohmann::json summary;           // its summary.json (discarded value when there is none)
 };
