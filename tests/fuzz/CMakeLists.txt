@@ -29,7 +29,8 @@ target_include_directories(fz_codec PUBLIC ${ROOT})
 
 file(GLOB FZ_FLIGHT_SOURCES CONFIGURE_DEPENDS ${ROOT}/flight/core/*.cpp ${ROOT}/flight/map/*.cpp
   ${ROOT}/flight/terrain/*.cpp ${ROOT}/flight/paths/*.cpp ${ROOT}/flight/ranking/*.cpp
-  ${ROOT}/flight/ace/*.cpp ${ROOT}/flight/planner/*.cpp ${ROOT}/flight/math/*.cpp)
+  ${ROOT}/flight/ace/*.cpp ${ROOT}/flight/planner/*.cpp ${ROOT}/flight/math/*.cpp
+  ${ROOT}/flight/learned/*.cpp)
 add_library(fz_flight STATIC ${FZ_FLIGHT_SOURCES} ${ROOT}/flight/app/cycle_record.cpp)
 target_include_directories(fz_flight PUBLIC ${ROOT} SYSTEM PUBLIC /usr/include/eigen3)
 target_compile_options(fz_flight PUBLIC -ffp-contract=off)
