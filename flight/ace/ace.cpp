@@ -208,34 +208,52 @@ WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker, double max_b
 
 namespace {
 
-// Visits every cell of map columns [x0, x1] × rows [y0, y1] with its height z (NaN: unknown or
-// off the map) and its place in the plane frame relative to a plane point (px, py, pz): the same
-// products, summed in the same order, as PlaneFrame::place, so the same bits, but each column's
-// x terms and each row's y terms are computed once per scan instead of once per cell (the scans
-// are most of ACE's cost, docs/performance.md).
-template <class Visit>
-void scan_plane(const Heightmap& map, const PlaneFrame& f, double px, double py, double pz, int x0,
-                int x1, int y0, int y1, Visit&& visit) {
-  constexpr int kChunk = 64;  // columns per pass: the column terms live on the stack
-  double cu[kChunk], cv[kChunk], cw[kChunk];
+// Visits the cells of map columns [x0, x1] × rows [y0, y1] whose place in the plane frame,
+// relative to a plane point (px, py, pz), lies within |u − uc| <= hu and |v − vc| <= hv, with their
+// height z (NaN: unknown or off the map) and their place (u, v, w). The place takes the same
+// products, summed in the same order, as PlaneFrame::place, so the same bits, but each column's x
+// terms and each row's y terms are computed once per scan instead of once per cell, and w only for
+// the cells inside (the scans are most of ACE's cost, docs/performance.md).
+struct ScanWindow {
+  int x0, x1, y0, y1;     // map cells
+  double uc, hu, vc, hv;  // the plane-frame rectangle of the cells visited
+};
+
+constexpr int kChunk = 64;  // columns per pass of a scan: the column terms live on the stack
+
+// The heights of map row iy, columns [c0, c1] (at most kChunk): the map's own row where it holds
+// them all, else copied into `buf` with unknown cells off the map.
+const float* row_heights(const Heightmap& map, int iy, int c0, int c1, float* buf) {
   const int n = map.size();
-  for (int c0 = x0; c0 <= x1; c0 += kChunk) {
-    const int c1 = lesser(x1, c0 + kChunk - 1);
+  const bool row_inside = iy >= 0 && iy < n;
+  if (row_inside && c0 >= 0 && c1 < n) return map.data() + iy * n + c0;
+  for (int ix = c0; ix <= c1; ++ix)
+    buf[ix - c0] = row_inside && ix >= 0 && ix < n ? map.data()[iy * n + ix] : Heightmap::unknown();
+  return buf;
+}
+
+template <class Visit>
+void scan_plane(const Heightmap& map, const PlaneFrame& f, double px, double py, double pz,
+                const ScanWindow& s, Visit&& visit) {
+  double cu[kChunk], cv[kChunk], cw[kChunk];
+  float zs[kChunk];
+  for (int c0 = s.x0; c0 <= s.x1; c0 += kChunk) {
+    const int c1 = lesser(s.x1, c0 + kChunk - 1);
     for (int ix = c0; ix <= c1; ++ix) {
       const double dx = map.cell_x(ix) - px;
       cu[ix - c0] = dx * f.ex[0], cv[ix - c0] = dx * f.ey[0], cw[ix - c0] = dx * f.n[0];
     }
-    for (int iy = y0; iy <= y1; ++iy) {
+    for (int iy = s.y0; iy <= s.y1; ++iy) {
       const double dy = map.cell_y(iy) - py;
       const double ru = dy * f.ex[1], rv = dy * f.ey[1], rw = dy * f.n[1];
-      const bool row_inside = iy >= 0 && iy < n;
-      const float* row = map.data() + (row_inside ? iy * n : 0);
-      for (int ix = c0; ix <= c1; ++ix) {
-        const float z = row_inside && ix >= 0 && ix < n ? row[ix] : Heightmap::unknown();
-        const double dz = z == z ? double(z) - pz : 0.0;  // unknown: placed on the plane
-        const int k = ix - c0;
-        visit(z, cu[k] + ru + dz * f.ex[2], cv[k] + rv + dz * f.ey[2],
-              static_cast<float>(cw[k] + rw + dz * f.n[2]));
+      const float* z = row_heights(map, iy, c0, c1, zs);
+      for (int k = 0; k <= c1 - c0; ++k) {
+        const double dz = z[k] == z[k] ? double(z[k]) - pz : 0.0;  // unknown: placed on the plane
+        const double u = cu[k] + ru + dz * f.ex[2];
+        if (std::fabs(u - s.uc) > s.hu) continue;
+        const double v = cv[k] + rv + dz * f.ey[2];
+        if (std::fabs(v - s.vc) > s.hv) continue;
+        visit(z[k], u, v, static_cast<float>(cw[k] + rw + dz * f.n[2]));
       }
     }
   }
@@ -245,6 +263,17 @@ void scan_plane(const Heightmap& map, const PlaneFrame& f, double px, double py,
 int floor_int(double x) {
   const int t = static_cast<int>(x);
   return t - (x < t ? 1 : 0);
+}
+
+// floor(a / d), the quotient rounded as a division rounds it, from a multiply by inv = 1 / d: the
+// product lies within a few ulps of that quotient, so their floors can differ only next to an
+// integer, where the division decides (divisions cost the belly's binning more than its loads).
+int floor_quotient(double a, double d, double inv) {
+  const double q = a * inv;
+  const int k = floor_int(q);
+  const double frac = q - k;
+  if (frac > 1e-9 && frac < 1.0 - 1e-9) return k;
+  return floor_int(a / d);
 }
 
 // i clamped to [0, n − 1].
@@ -288,14 +317,20 @@ void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shap
     if (inner) b.inner_hi = greater(b.inner_hi, w);
   };
   const int last = count - 1;
-  scan_plane(map, f, px, py, pz, map.index_x(px - ex), map.index_x(px + ex), map.index_y(py - ey),
-             map.index_y(py + ey), [&](float z, double u, double v, float w) {
-               const double lu = std::fabs(u), lv = std::fabs(v);
-               if (lu > hx[last] || lv > hy[last]) return;
-               add(out[last], z, w, lu <= ix_in[last] && lv <= iy_in[last]);
-               if (last == 1 && lu <= hx[0] && lv <= hy[0])
-                 add(out[0], z, w, lu <= ix_in[0] && lv <= iy_in[0]);
-             });
+  const ScanWindow window{map.index_x(px - ex),
+                          map.index_x(px + ex),
+                          map.index_y(py - ey),
+                          map.index_y(py + ey),
+                          0.0,
+                          hx[last],
+                          0.0,
+                          hy[last]};
+  scan_plane(map, f, px, py, pz, window, [&](float z, double u, double v, float w) {
+    const double lu = std::fabs(u), lv = std::fabs(v);
+    add(out[last], z, w, lu <= ix_in[last] && lv <= iy_in[last]);
+    if (last == 1 && lu <= hx[0] && lv <= hy[0])
+      add(out[0], z, w, lu <= ix_in[0] && lv <= iy_in[0]);
+  });
 }
 
 // ---- ACE -------------------------------------------------------------------------------------
@@ -329,15 +364,28 @@ Ace::Ace(const AceParams& params, const RoverGeometry& rover)
 namespace {
 
 // out = the maximum of `in` over ±k neighbours along one axis of a grid: `lines` lines of `n`
-// cells, cell i of line l at l·line_step + i·stride.
+// cells (n <= kMaxBellyPatches), cell i of line l at l·line_step + i·stride. The line, padded by k
+// cells of −inf on each side, is cut into blocks of the window's width w = 2k + 1; a window spans
+// the end of one block and the start of the next, so its maximum is the first's suffix maximum
+// and the second's prefix maximum (van Herk, Gil and Werman): three comparisons a cell for any k.
 void running_max(const float* in, float* out, int n, int stride, int lines, int line_step, int k) {
-  for (int l = 0; l < lines; ++l)
-    for (int i = 0; i < n; ++i) {
-      float m = -std::numeric_limits<float>::infinity();
-      for (int q = greater(0, i - k); q <= lesser(n - 1, i + k); ++q)
-        m = greater(m, in[l * line_step + q * stride]);
-      out[l * line_step + i * stride] = m;
+  const float lowest = -std::numeric_limits<float>::infinity();
+  k = lesser(k, n - 1);  // a wider window sees the whole line either way
+  const int w = 2 * k + 1;
+  const int len = (n + 2 * k + w - 1) / w * w;  // whole blocks
+  float pad[4 * kMaxBellyPatches], prefix[4 * kMaxBellyPatches], suffix[4 * kMaxBellyPatches];
+  for (int q = 0; q < len; ++q) pad[q] = lowest;
+  for (int l = 0; l < lines; ++l) {
+    for (int i = 0; i < n; ++i) pad[k + i] = in[l * line_step + i * stride];
+    for (int b = 0; b < len; b += w) {
+      prefix[b] = pad[b];
+      for (int q = b + 1; q < b + w; ++q) prefix[q] = greater(prefix[q - 1], pad[q]);
+      suffix[b + w - 1] = pad[b + w - 1];
+      for (int q = b + w - 2; q >= b; --q) suffix[q] = greater(suffix[q + 1], pad[q]);
     }
+    for (int i = 0; i < n; ++i)
+      out[l * line_step + i * stride] = greater(suffix[i], prefix[i + w - 1]);
+  }
 }
 
 }  // namespace
@@ -368,22 +416,29 @@ bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u
   const double ey =
       std::fabs(f.ex[1]) * hu + std::fabs(f.ey[1]) * hv + std::fabs(f.n[1]) * p_.max_relief_m;
   int total = 0, known = 0;
-  scan_plane(map, f, f.ox, f.oy, f.oz, map.index_x(cx - ex), map.index_x(cx + ex),
-             map.index_y(cy - ey), map.index_y(cy + ey), [&](float z, double u, double v, float w) {
-               if (std::fabs(u - uc) > hu + gu || std::fabs(v - vc) > hv + gv) return;
-               ++total;
-               if (z != z) return;
-               ++known;
-               // The patches the cell's span overlaps. Ground beyond the pan's nominal edge (up
-               // to the growth) goes to the edge patch, from which the running maximum spreads it
-               // as far as the pan can move.
-               const int i0 = clamped(floor_int((u - gu - u0) / du), nu);
-               const int i1 = clamped(floor_int((u + gu - u0) / du), nu);
-               const int j0 = clamped(floor_int((v - gv - v0) / dv), nv);
-               const int j1 = clamped(floor_int((v + gv - v0) / dv), nv);
-               for (int j = j0; j <= j1; ++j)
-                 for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
-             });
+  const double inv_du = 1.0 / du, inv_dv = 1.0 / dv;
+  const ScanWindow window{map.index_x(cx - ex),
+                          map.index_x(cx + ex),
+                          map.index_y(cy - ey),
+                          map.index_y(cy + ey),
+                          uc,
+                          hu + gu,
+                          vc,
+                          hv + gv};
+  scan_plane(map, f, f.ox, f.oy, f.oz, window, [&](float z, double u, double v, float w) {
+    ++total;
+    if (z != z) return;
+    ++known;
+    // The patches the cell's span overlaps. Ground beyond the pan's nominal edge (up
+    // to the growth) goes to the edge patch, from which the running maximum spreads it
+    // as far as the pan can move.
+    const int i0 = clamped(floor_quotient(u - gu - u0, du, inv_du), nu);
+    const int i1 = clamped(floor_quotient(u + gu - u0, du, inv_du), nu);
+    const int j0 = clamped(floor_quotient(v - gv - v0, dv, inv_dv), nv);
+    const int j1 = clamped(floor_quotient(v + gv - v0, dv, inv_dv), nv);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
+  });
   // Spread along u, then along v (a square running maximum is separable).
   float along[kMaxPatches * kMaxPatches];
   running_max(raw, along, nu, 1, nv, nu, static_cast<int>(std::ceil(grow_u / du)));
