@@ -206,18 +206,14 @@ WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker, double max_b
 
 // ---- Map queries -----------------------------------------------------------------------------
 
-namespace {
-
-// Visits the cells of map columns [x0, x1] × rows [y0, y1] whose place in the plane frame,
-// relative to a plane point (px, py, pz), lies within |u − uc| <= hu and |v − vc| <= hv, with their
-// height z (NaN: unknown or off the map) and their place (u, v, w). The place takes the same
-// products, summed in the same order, as PlaneFrame::place, so the same bits, but each column's x
-// terms and each row's y terms are computed once per scan instead of once per cell, and w only for
-// the cells inside (the scans are most of ACE's cost, docs/performance.md).
+// The cells a scan visits: map columns [x0, x1] × rows [y0, y1], of them those whose place in the
+// plane frame lies within |u − uc| <= hu and |v − vc| <= hv.
 struct ScanWindow {
   int x0, x1, y0, y1;     // map cells
   double uc, hu, vc, hv;  // the plane-frame rectangle of the cells visited
 };
+
+namespace {
 
 constexpr int kChunk = 64;  // columns per pass of a scan: the column terms live on the stack
 
@@ -232,6 +228,12 @@ const float* row_heights(const Heightmap& map, int iy, int c0, int c1, float* bu
   return buf;
 }
 
+// Visits the cells of a window with their height z (NaN: unknown or off the map) and their place
+// (u, v, w) in the plane frame relative to a plane point (px, py, pz). The place is the cell's
+// offset from that point dotted with each axis, the same products summed in the same order as
+// (dx, dy, dz) · axis, so the same bits, but each column's x terms and each row's y terms are
+// computed once per scan instead of once per cell, and v and w only for the cells inside on u
+// (the scans are most of ACE's cost, docs/performance.md).
 template <class Visit>
 void scan_plane(const Heightmap& map, const PlaneFrame& f, double px, double py, double pz,
                 const ScanWindow& s, Visit&& visit) {
@@ -282,6 +284,35 @@ int clamped(int i, int n) {
 }
 
 }  // namespace
+
+// Where ground cells fall among the belly's patches (nu × nv of du × dv, from (u0, v0)): a cell's
+// span, half gu × gv along the plane axes, overlaps a range of patches, and the pan's possible
+// movement (ku, kv whole patches) spreads it over more.
+struct PatchBins {
+  struct Span {
+    int i0, i1, j0, j1;  // patches, inclusive
+  };
+  int nu, nv, ku, kv;
+  double gu, gv, u0, v0, du, dv, inv_du, inv_dv;
+  Span span(double u, double v) const;
+  Span spread(Span s) const;
+};
+
+// The known ground under the pan's reach (Ace::belly_ground).
+constexpr int kBellyCells = 1024;
+struct BellyGround {
+  struct Cell {
+    double u, v;  // plane frame
+    float w;      // off the plane
+  };
+  PatchBins bins;
+  ScanWindow window;
+  int total, known;  // cells scanned; known ones
+  int kept;          // known ones in `cell` (all of them, unless more than kBellyCells)
+  float top;         // the highest ground
+  int top_patch;     // the first patch (index order) it can be under; −1: no known ground
+  Cell cell[kBellyCells];
+};
 
 void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
                  double relief_m, BoxHeights* out) {
@@ -390,23 +421,23 @@ void running_max(const float* in, float* out, int n, int stride, int lines, int 
 
 }  // namespace
 
-// The highest ground that can lie under each patch of the pan. One pass over the cells under the
-// pan puts each cell into the patches its own span overlaps; a separable running maximum then
-// spreads each patch's height over the patches within the pan's possible movement (grow_u,
-// grow_v, rounded up to whole patches), so that a patch holds every cell that could be under it.
-// Unknown cells count against max_unknown_fraction; patches with no known cell stay at -inf and
-// cannot limit clearance.
-bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
-                        float* patch_h) const {
-  const int nu = patch_nu_, nv = patch_nv_;
-  const float lowest = -std::numeric_limits<float>::infinity();
-  float raw[kMaxPatches * kMaxPatches];
-  for (int k = 0; k < nu * nv; ++k) raw[k] = lowest;
+// The ground the pan can reach: every cell whose span (a level square, seen along the plane axes)
+// can lie under some patch once the pan moves by (grow_u, grow_v), counted against
+// max_unknown_fraction; the known ones are kept (up to kBellyCells) with their height off the
+// plane, and the highest is placed among the patches at once (BellyGround).
+bool Ace::belly_ground(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
+                       BellyGround* g) const {
   const double h = map.cell_m();
-  const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
-  const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
-  const double u0 = patch_u_[0], v0 = patch_v_[0];
-  const double du = patch_u_[1] - patch_u_[0], dv = patch_v_[1] - patch_v_[0];
+  PatchBins& bins = g->bins;
+  bins.gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
+  bins.gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
+  bins.nu = patch_nu_, bins.nv = patch_nv_;
+  bins.u0 = patch_u_[0], bins.v0 = patch_v_[0];
+  bins.du = patch_u_[1] - patch_u_[0], bins.dv = patch_v_[1] - patch_v_[0];
+  bins.inv_du = 1.0 / bins.du, bins.inv_dv = 1.0 / bins.dv;
+  bins.ku = static_cast<int>(std::ceil(grow_u / bins.du));
+  bins.kv = static_cast<int>(std::ceil(grow_v / bins.dv));
+  const int nu = patch_nu_, nv = patch_nv_;
   const double uc = 0.5 * (patch_u_[0] + patch_u_[nu]), vc = 0.5 * (patch_v_[0] + patch_v_[nv]);
   const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]) + grow_u;
   const double hv = 0.5 * (patch_v_[nv] - patch_v_[0]) + grow_v;
@@ -415,35 +446,47 @@ bool Ace::belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u
       std::fabs(f.ex[0]) * hu + std::fabs(f.ey[0]) * hv + std::fabs(f.n[0]) * p_.max_relief_m;
   const double ey =
       std::fabs(f.ex[1]) * hu + std::fabs(f.ey[1]) * hv + std::fabs(f.n[1]) * p_.max_relief_m;
-  int total = 0, known = 0;
-  const double inv_du = 1.0 / du, inv_dv = 1.0 / dv;
   const ScanWindow window{map.index_x(cx - ex),
                           map.index_x(cx + ex),
                           map.index_y(cy - ey),
                           map.index_y(cy + ey),
                           uc,
-                          hu + gu,
+                          hu + bins.gu,
                           vc,
-                          hv + gv};
+                          hv + bins.gv};
+  g->window = window;
+  g->total = g->known = g->kept = 0;
+  g->top = -std::numeric_limits<float>::infinity();
+  g->top_patch = -1;
   scan_plane(map, f, f.ox, f.oy, f.oz, window, [&](float z, double u, double v, float w) {
-    ++total;
+    ++g->total;
     if (z != z) return;
-    ++known;
-    // The patches the cell's span overlaps. Ground beyond the pan's nominal edge (up
-    // to the growth) goes to the edge patch, from which the running maximum spreads it
-    // as far as the pan can move.
-    const int i0 = clamped(floor_quotient(u - gu - u0, du, inv_du), nu);
-    const int i1 = clamped(floor_quotient(u + gu - u0, du, inv_du), nu);
-    const int j0 = clamped(floor_quotient(v - gv - v0, dv, inv_dv), nv);
-    const int j1 = clamped(floor_quotient(v + gv - v0, dv, inv_dv), nv);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) raw[i + j * nu] = greater(raw[i + j * nu], w);
+    ++g->known;
+    if (g->kept < kBellyCells) g->cell[g->kept++] = {u, v, w};
+
+    if (w < g->top) return;
+    // The first patch (in index order) the highest ground reaches.
+    const PatchBins::Span sp = bins.spread(bins.span(u, v));
+    const int first = sp.i0 + sp.j0 * nu;
+    if (w > g->top || first < g->top_patch) g->top_patch = first;
+    g->top = w;
   });
-  // Spread along u, then along v (a square running maximum is separable).
-  float along[kMaxPatches * kMaxPatches];
-  running_max(raw, along, nu, 1, nv, nu, static_cast<int>(std::ceil(grow_u / du)));
-  running_max(along, patch_h, nv, nu, nu, 1, static_cast<int>(std::ceil(grow_v / dv)));
-  return known > 0 && total - known <= p_.max_unknown_fraction * total;
+  return g->known > 0 && g->total - g->known <= p_.max_unknown_fraction * g->total;
+}
+
+// The patches a cell's span overlaps, edge-clamped: ground beyond the pan's nominal edge (up to
+// the growth) goes to the edge patch, from which the pan's movement spreads it.
+PatchBins::Span PatchBins::span(double u, double v) const {
+  return {clamped(floor_quotient(u - gu - u0, du, inv_du), nu),
+          clamped(floor_quotient(u + gu - u0, du, inv_du), nu),
+          clamped(floor_quotient(v - gv - v0, dv, inv_dv), nv),
+          clamped(floor_quotient(v + gv - v0, dv, inv_dv), nv)};
+}
+
+// The patches a cell can be under once the pan moves: its span grown by (ku, kv) patches.
+PatchBins::Span PatchBins::spread(Span s) const {
+  return {greater(0, s.i0 - ku), lesser(nu - 1, s.i1 + ku), greater(0, s.j0 - kv),
+          lesser(nv - 1, s.j1 + kv)};
 }
 
 namespace {
@@ -485,28 +528,61 @@ Combination combine(const SideState& L, const SideState& R, double track, double
   return k;
 }
 
+// The height of every patch higher than `cut` (lower ones may read lower, down to −inf): the
+// maximum over the cells above the cut whose spread reaches it. A few cells are spread one by one;
+// many are binned by their spans and spread by a separable running maximum.
+void patches_above(const BellyGround& g, const Heightmap& map, const PlaneFrame& f, double cut,
+                   float* patch_h) {
+  const PatchBins& b = g.bins;
+  const int count = b.nu * b.nv;
+  const float lowest = -std::numeric_limits<float>::infinity();
+  for (int p = 0; p < count; ++p) patch_h[p] = lowest;
+  int high = 0;
+  for (int c = 0; c < g.kept; ++c) high += g.cell[c].w > cut;
+  const int area = (2 * b.ku + 2) * (2 * b.kv + 2);  // patches a cell's spread covers, about
+  const bool one_by_one = g.kept == g.known && high * area < 4 * count;
+  float raw[kMaxBellyPatches * kMaxBellyPatches];
+  float* bin = one_by_one ? patch_h : raw;
+  if (!one_by_one)
+    for (int p = 0; p < count; ++p) raw[p] = lowest;
+  auto add = [&](double u, double v, float w) {
+    if (!(w > cut)) return;
+    PatchBins::Span s = b.span(u, v);
+    if (one_by_one) s = b.spread(s);
+    for (int j = s.j0; j <= s.j1; ++j)
+      for (int i = s.i0; i <= s.i1; ++i) bin[i + j * b.nu] = greater(bin[i + j * b.nu], w);
+  };
+  if (g.kept == g.known) {
+    for (int c = 0; c < g.kept; ++c) add(g.cell[c].u, g.cell[c].v, g.cell[c].w);
+  } else {  // too many to keep: scan again
+    scan_plane(map, f, f.ox, f.oy, f.oz, g.window, [&](float z, double u, double v, float w) {
+      if (z == z) add(u, v, w);
+    });
+  }
+  if (one_by_one) return;
+  // Spread along u, then along v (a rectangular running maximum is separable).
+  float along[kMaxBellyPatches * kMaxBellyPatches];
+  running_max(raw, along, b.nu, 1, b.nv, b.nu, b.ku);
+  running_max(along, patch_h, b.nv, b.nu, b.nu, 1, b.kv);
+}
+
 // The lowest pan-to-ground distance over the 64 combinations and the patches. Pan bottom height
 // at plane-frame (u, v): base + u·sp + v·sr·cp, taken at the patch corner where it is lowest.
 // The tilt term of a combination lies within [lin_min, lin_max] over the pan, so a patch h lower
 // than the best found so far can only win by the tilt term's spread. The highest patch gives every
 // combination a clearance it reaches; their least bounds the answer, and only the patches high
-// enough to beat it are searched, highest first, each combination stopping at the first that
-// cannot do better (exact: the minimum is the same whatever the order or the pruning).
-double min_clearance(const Combination* combo, const float* patch_h, const double* patch_u, int nu,
-                     const double* patch_v, int nv) {
-  const int count = nu * nv;
-  int top = -1;
-  for (int p = 0; p < count; ++p)
-    if (patch_h[p] > -std::numeric_limits<float>::infinity() &&
-        (top < 0 || patch_h[p] > patch_h[top]))
-      top = p;
-  if (top < 0) return kInf;
-  auto at = [&](const Combination& k, int p) {
+// enough to beat it are built and searched, highest first, each combination stopping at the first
+// that cannot do better (exact: the minimum is the same whatever the order or the pruning).
+double min_clearance(const Combination* combo, const BellyGround& g, const Heightmap& map,
+                     const PlaneFrame& f, const double* patch_u, const double* patch_v) {
+  const int nu = g.bins.nu, nv = g.bins.nv;
+  if (g.top_patch < 0) return kInf;
+  auto at = [&](const Combination& k, int p, double h) {
     const double sp = k.sin_pitch, sv = k.sin_roll * k.cos_pitch;
     const int i = p % nu, j = p / nu;
     const double low =
         lesser(patch_u[i] * sp, patch_u[i + 1] * sp) + lesser(patch_v[j] * sv, patch_v[j + 1] * sv);
-    return k.pan_base + low - patch_h[p];
+    return k.pan_base + low - h;
   };
   double lin_min[64], best = kInf, lowest_base = kInf;
   for (int c = 0; c < 64; ++c) {
@@ -514,14 +590,16 @@ double min_clearance(const Combination* combo, const float* patch_h, const doubl
     const double sp = k.sin_pitch, sv = k.sin_roll * k.cos_pitch;
     lin_min[c] =
         lesser(patch_u[0] * sp, patch_u[nu] * sp) + lesser(patch_v[0] * sv, patch_v[nv] * sv);
-    best = lesser(best, at(k, top));
+    best = lesser(best, at(k, g.top_patch, g.top));
     lowest_base = lesser(lowest_base, k.pan_base + lin_min[c]);
   }
   // A patch no higher than lowest_base − best is beaten by `best` in every combination (1 nm
   // below, so that rounding cannot drop a patch that would tie).
   const double cut = lowest_base - best - 1e-9;
+  float patch_h[kMaxBellyPatches * kMaxBellyPatches];
+  patches_above(g, map, f, cut, patch_h);
   int order[kMaxBellyPatches * kMaxBellyPatches], n = 0;
-  for (int p = 0; p < count; ++p)
+  for (int p = 0; p < nu * nv; ++p)
     if (patch_h[p] > cut) order[n++] = p;
   std::sort(order, order + n, [&](int a, int b) {
     return patch_h[a] > patch_h[b] || (patch_h[a] == patch_h[b] && a < b);
@@ -530,7 +608,7 @@ double min_clearance(const Combination* combo, const float* patch_h, const doubl
     const Combination& k = combo[c];
     for (int q = 0; q < n; ++q) {
       if (k.pan_base + lin_min[c] - patch_h[order[q]] >= best) break;  // no lower patch can win
-      best = lesser(best, at(k, order[q]));
+      best = lesser(best, at(k, order[q], patch_h[order[q]]));
     }
   }
   return best;
@@ -682,10 +760,9 @@ bool Ace::evaluate_at(const Heightmap& map, const PlaneFrame& f, const WheelTrav
                cos_r = std::sqrt(1.0 - sq(max_sin_roll));
   const double grow_u = shift_u + kShiftSlack + margin + lu * (1.0 - cos_p) + zb * max_sin_pitch;
   const double grow_v = shift_v + kShiftSlack + margin + lv * (1.0 - cos_r) + zb * max_sin_roll;
-  float patch_h[kMaxPatches * kMaxPatches];
-  if (!belly_patches(map, f, grow_u, grow_v, patch_h))
-    return decide(r, AceVerdict::kUnknownTerrain);
-  r.clearance_min_m = min_clearance(combo, patch_h, patch_u_, patch_nu_, patch_v_, patch_nv_) - m;
+  BellyGround ground;
+  if (!belly_ground(map, f, grow_u, grow_v, &ground)) return decide(r, AceVerdict::kUnknownTerrain);
+  r.clearance_min_m = min_clearance(combo, ground, map, f, patch_u_, patch_v_) - m;
 
   if (r.tilt_max_deg > p_.max_tilt_deg) return decide(r, AceVerdict::kTilt);
   if (r.rocker_max_deg > p_.max_rocker_deg) return decide(r, AceVerdict::kRocker);

@@ -169,6 +169,8 @@ struct WheelTravel {
 WheelTravel wheel_travel(const RoverGeometry& g, double max_rocker_rad, double max_bogie_rad,
                          double max_roll_rad);
 
+struct BellyGround;  // ace.cpp
+
 class Ace {
  public:
   Ace(const AceParams& params, const RoverGeometry& rover);
@@ -186,8 +188,8 @@ class Ace {
   BoxShape wheel_box(const PlaneFrame& f, const WheelTravel& travel, int side, int w) const;
   double shift_u(const PlaneFrame& f) const;
   double shift_v(const PlaneFrame& f) const;
-  bool belly_patches(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
-                     float* patch_h) const;
+  bool belly_ground(const Heightmap& map, const PlaneFrame& f, double grow_u, double grow_v,
+                    BellyGround* ground) const;
   AceParams p_;
   RoverGeometry g_;
   SideKinematics side_;

@@ -239,6 +239,44 @@ TEST(Ace, RockTallerThanTheClearanceUnderTheBellyIsInfeasible) {
   EXPECT_NEAR(low.clearance_min_m, 0.60 - 0.20 - 2 * 0.015, 0.05);
 }
 
+// The belly's patches are built three ways, whichever costs least (flight/ace/ace.cpp,
+// patches_above): a few high cells spread one by one, many binned and spread by a running maximum,
+// and, where the pan's reach holds more cells than ACE keeps, a second scan. Each must give the
+// clearance worked out by hand: the pan 0.60 m up, the ground's height, two perception margins.
+TEST(Ace, BellyClearanceComesOutTheSameWhateverBuildsThePatches) {
+  const double expected = 0.60 - 0.20 - 2 * 0.015;
+  // One 0.5 m wide, 0.20 m tall block under the middle: few cells above the cut.
+  const AceResult block = ace_on([](double x, double y) {
+    return (std::fabs(x - 0.05) < 0.25 && std::fabs(y) < 0.25) ? 0.20 : 0.0;
+  });
+  ASSERT_TRUE(block.feasible()) << to_string(block.verdict);
+  EXPECT_NEAR(block.clearance_min_m, expected, 0.01);
+  // A 0.20 m plateau under the whole pan, between the wheels: most cells above the cut. The pan's
+  // ends, tilted within the narrowest articulation range (pitch 3°, 0.95 m from the middle), come
+  // up to 5 cm closer to it.
+  const AceResult plateau = ace_on([](double x, double y) {
+    return (std::fabs(x - 0.05) < 0.75 && std::fabs(y) < 0.45) ? 0.20 : 0.0;
+  });
+  ASSERT_TRUE(plateau.feasible()) << to_string(plateau.verdict);
+  EXPECT_LT(plateau.clearance_min_m, expected);
+  EXPECT_GT(plateau.clearance_min_m, expected - 0.05);
+  // The block on a 2.5 cm map: about 6000 cells within the pan's reach, more than ACE keeps.
+  MapParams fine;
+  fine.cell_m = 0.025;
+  fine.size_cells = 480;
+  Heightmap map(fine);
+  test::fill(
+      map,
+      [](double x, double y) {
+        return (std::fabs(x - 0.05) < 0.25 && std::fabs(y) < 0.25) ? 0.20 : 0.0;
+      },
+      5.9);
+  const Costmap costmap = test::costmap_of(map);
+  const AceResult on_fine = Ace(AceParams{}, kRover).evaluate(map, costmap.plane_at(0, 0), {});
+  ASSERT_TRUE(on_fine.feasible()) << to_string(on_fine.verdict);
+  EXPECT_NEAR(on_fine.clearance_min_m, expected, 0.01);
+}
+
 TEST(Ace, GroundJustBeyondThePansEdgeCountsWhereThePanCanMoveOverIt) {
   // A 0.45 m bar across the middle, its cells wholly behind the pan's rear edge (x = -0.895 m)
   // by 5 mm: the pan, free to move back by the origin's slack and the position margin, can stand
