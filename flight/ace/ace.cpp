@@ -74,19 +74,25 @@ SideKinematics::SideKinematics(const RoverGeometry& g) {
   bp_dz_ = g.rocker_pivot_z_m - g.bogie_pivot_z_m;
 }
 
-SideState SideKinematics::solve(double zf, double zm, double zr) const {
-  SideState s;
+BogieState SideKinematics::bogie(double zm, double zr) const {
+  BogieState b;
   const double qb = (zm - zr) / bogie_len_;
-  if (!(std::fabs(qb) <= 1.0)) return s;
+  if (!(std::fabs(qb) <= 1.0)) return b;
   const double cb = std::sqrt(1.0 - qb * qb);
   // Rotation of the bogie from nominal: angle difference of (asin qb) and the nominal base angle.
   const double sbog = qb * bogie_cos0_ - cb * bogie_sin0_;
   const double cbog = cb * bogie_cos0_ + qb * bogie_sin0_;
-  const double bog_rad = fm::asin(qb);  // nominal base angle is 0 for a level bogie
-  const double pivot_bz = zr + sbog * rb_dx_ + cbog * rb_dz_;
-  const double pivot_bx = rear_x_ + cbog * rb_dx_ - sbog * rb_dz_;
+  b.valid = true;
+  b.rad = fm::asin(qb);  // nominal base angle is 0 for a level bogie
+  b.pivot_z_m = zr + sbog * rb_dx_ + cbog * rb_dz_;
+  b.pivot_x_m = rear_x_ + cbog * rb_dx_ - sbog * rb_dz_;
+  return b;
+}
 
-  const double qr = (zf - pivot_bz) / rocker_len_;
+SideState SideKinematics::rocker(const BogieState& b, double zf) const {
+  SideState s;
+  if (!b.valid) return s;
+  const double qr = (zf - b.pivot_z_m) / rocker_len_;
   if (!(std::fabs(qr) <= 1.0)) return s;
   const double cr = std::sqrt(1.0 - qr * qr);
   const double srock = qr * rocker_cos0_ - cr * rocker_sin0_;
@@ -95,12 +101,16 @@ SideState SideKinematics::solve(double zf, double zm, double zr) const {
 
   s.valid = true;
   s.rocker_rad = rock_rad;
-  s.bogie_rad = bog_rad - rock_rad;
+  s.bogie_rad = b.rad - rock_rad;
   s.sin_rocker = srock;
   s.cos_rocker = crock;
-  s.pivot_z_m = pivot_bz + srock * bp_dx_ + crock * bp_dz_;
-  s.pivot_x_m = pivot_bx + crock * bp_dx_ - srock * bp_dz_;
+  s.pivot_z_m = b.pivot_z_m + srock * bp_dx_ + crock * bp_dz_;
+  s.pivot_x_m = b.pivot_x_m + crock * bp_dx_ - srock * bp_dz_;
   return s;
+}
+
+SideState SideKinematics::solve(double zf, double zm, double zr) const {
+  return rocker(bogie(zm, zr), zf);
 }
 
 // ---- The plane frame -------------------------------------------------------------------------
@@ -494,8 +504,10 @@ namespace {
 // The 8 corner states of one side from its axle-height intervals; false if a link cannot reach.
 bool corner_states(const SideKinematics& side, const double* lo, const double* hi,
                    SideState st[8]) {
+  BogieState bogie[4];  // the bogie sees only the middle and rear axles: 4 of the 8 corners
+  for (int k = 0; k < 4; ++k) bogie[k] = side.bogie(k & 1 ? hi[1] : lo[1], k & 2 ? hi[2] : lo[2]);
   for (int k = 0; k < 8; ++k) {
-    st[k] = side.solve(k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1], k & 4 ? hi[2] : lo[2]);
+    st[k] = side.rocker(bogie[k >> 1], k & 1 ? hi[0] : lo[0]);
     if (!st[k].valid) return false;
   }
   return true;

@@ -123,10 +123,20 @@ struct SideState {
   double pivot_x_m = 0, pivot_z_m = 0;  // rocker pivot (rover frame x, height)
 };
 
+// The bogie alone, from the middle and rear axle heights: the first half of SideKinematics::solve.
+struct BogieState {
+  bool valid = false;
+  double rad = 0;                       // rotation from nominal, off the plane
+  double pivot_x_m = 0, pivot_z_m = 0;  // bogie pivot (rover frame x, height)
+};
+
 class SideKinematics {
  public:
   explicit SideKinematics(const RoverGeometry& g);
   SideState solve(double front_axle_z, double middle_axle_z, double rear_axle_z) const;
+  // solve() in two steps, so that corners sharing the middle and rear heights share the bogie.
+  BogieState bogie(double middle_axle_z, double rear_axle_z) const;
+  SideState rocker(const BogieState& bogie, double front_axle_z) const;
 
  private:
   double rear_x_, bogie_len_, bogie_sin0_, bogie_cos0_, rb_dx_, rb_dz_;
