@@ -12,7 +12,7 @@ import argparse
 import struct
 import sys
 
-SECTIONS = ["map", "terrain", "gradient", "tree", "ranking", "ace", "search", "rover"]
+SECTIONS = ["map", "terrain", "gradient", "tree", "ranking", "ace", "search", "rover", "learned"]
 
 
 class Reader:
@@ -72,6 +72,7 @@ def densify(data, input_off, k):
     r.o += 7 * 8  # pose, goal, curvature
     for _ in range(r.take("I")):  # keep-out zones
         r.o += 16 * r.take("I")
+    r.o += 16 * r.take("I")  # keep-in polygon
     count_off = r.o
     n = r.take("I")
     pts = [struct.unpack_from(">fff", data, r.o + 12 * i) for i in range(n)]
