@@ -82,6 +82,9 @@ void BM_Ranking1694(benchmark::State& state) {
 }
 BENCHMARK(BM_Ranking1694)->Unit(benchmark::kMillisecond);
 
+// range(0) = 0: headings within 0.2 rad of the x axis (the figure recorded since the first
+// version); 1: headings spread around the circle, as the path tree's arcs and turns have them
+// (a wheel box or the pan seen at a slant covers more map cells).
 void BM_AcePose(benchmark::State& state) {
   PlannerParams p;
   Heightmap map(p.map);
@@ -94,7 +97,8 @@ void BM_AcePose(benchmark::State& state) {
   // Cycle through poses along a few arcs ahead so the result is not one cached case.
   std::vector<Pose2> poses;
   for (int k = 0; k < 64; ++k)
-    poses.push_back({0.25 * (k % 24), 0.1 * (k / 24) - 0.1, 0.05 * (k % 5)});
+    poses.push_back({0.25 * (k % 24), 0.1 * (k / 24) - 0.1,
+                     state.range(0) ? 0.7 * k : 0.05 * (k % 5)});
   std::size_t i = 0;
   std::vector<TerrainPlane> planes;
   for (const Pose2& q : poses) planes.push_back(costmap.plane_at(q.x, q.y));
@@ -103,7 +107,7 @@ void BM_AcePose(benchmark::State& state) {
     benchmark::DoNotOptimize(ace.evaluate(map, planes[k], poses[k]));
   }
 }
-BENCHMARK(BM_AcePose)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AcePose)->Arg(0)->Arg(1)->ArgName("all_headings")->Unit(benchmark::kMicrosecond);
 
 void BM_FullCycle(benchmark::State& state) {
   PlannerParams p;
