@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -11,7 +12,8 @@
 namespace rp::ground {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
 
 struct V3 {
   double x, y, z;
@@ -195,6 +197,203 @@ class Marcher {
   const HeightBounds& bounds_;
 };
 
+// Rays that leave one origin in one vertical plane meet the terrain in the order of their slopes:
+// at every horizontal distance a steeper ray is below a shallower one, so the shallower cannot
+// reach the terrain before the sample where the steeper one did. A walk along the plane, its
+// samples half a grid cell apart horizontally, therefore serves every ray of the plane in one
+// pass if the rays come steepest first: each ray resumes where the previous one stopped.
+// The bounds skip blocks as in Marcher, for the ray at hand and so for every shallower one.
+class PlaneWalk {
+ public:
+  // `unit`: the plane's horizontal direction.
+  PlaneWalk(const HeightGrid& g, double step_m, const HeightBounds& bounds, V3 origin, V3 unit)
+      : g_(g), step_(step_m), bounds_(bounds), o_(origin), cx_(unit.x), cy_(unit.y) {}
+
+  // The first horizontal distance s in (0, s_max] where the ray of slope m (dz per horizontal
+  // metre) is at or below the terrain, bracketed as Marcher::refine does; -1 if none (or the plane
+  // leaves the grid first). Slopes must come in non-decreasing order.
+  double first_hit(double m, double s_max) {
+    const double top = bounds_.top();
+    if (m < 0 && o_.z + s(k_) * m > top) {  // nothing to meet above the highest terrain
+      k_ = std::max(k_, static_cast<long>((o_.z - top) / -m / step_));
+    }
+    for (;;) {
+      if (s(k_) > s_max || k_ >= k_end_) {  // the ray ends between two samples
+        if (s(k_ - 1) >= s_max) return -1;
+        const double f = gap(m, s_max);
+        return f <= 0 ? refine(m, s(k_ - 1), s_max, above(m), f) : -1;
+      }
+      if (m >= 0 && o_.z + s(k_) * m > top) return -1;  // rising above everything
+      const double h = height(k_);
+      if (std::isnan(h)) {  // off the grid: no ray of this plane meets anything beyond
+        k_end_ = k_;
+        continue;
+      }
+      const double f = o_.z + s(k_) * m - h;
+      if (f <= 0) return k_ == 0 ? 0.0 : refine(m, s(k_ - 1), s(k_), above(m), f);
+      k_prev_ = k_, h_prev_ = h;
+      k_ += advance(m);
+    }
+  }
+
+ private:
+  double s(long k) const { return static_cast<double>(k) * step_; }
+  double x(double s) const { return o_.x + s * cx_; }
+  double y(double s) const { return o_.y + s * cy_; }
+  // The gap at sample k - 1, where the ray is above the terrain: from the last sample taken if
+  // that was the one.
+  double above(double m) const {
+    return k_prev_ == k_ - 1 ? o_.z + s(k_prev_) * m - h_prev_ : gap(m, s(k_ - 1));
+  }
+  // The terrain at sample k, kept for the next ray, which often stops at the same sample.
+  double height(long k) {
+    if (k != k_height_) {
+      k_height_ = k;
+      const double xs = x(s(k)), ys = y(s(k));
+      h_ = g_.contains(xs, ys) ? g_.height_m(xs, ys) : NAN;
+    }
+    return h_;
+  }
+  // Samples to move on: the coarsest block the ray clears over its whole length, else one.
+  // A coarser level's bound is at least the finer one's and its block is longer, so a ray that
+  // fails the finest level fails them all: it is tried first (most samples are near the ground).
+  long advance(double m) const {
+    const double sk = s(k_);
+    const double fx = (x(sk) - g_.x0_m()) / g_.res_m(), fy = (y(sk) - g_.y0_m()) / g_.res_m();
+    auto clears = [&](int l) {
+      const double z_low = o_.z + (sk + (m < 0 ? bounds_.block_m(l) : 0.0)) * m;
+      return z_low > bounds_.bound(l, fx, fy);
+    };
+    if (!clears(0)) return 1;
+    int l = bounds_.levels() - 1;
+    while (l > 0 && !clears(l)) --l;
+    return std::max(1L, static_cast<long>(bounds_.block_m(l) / step_));
+  }
+  double gap(double m, double s) const {
+    const double xs = x(s), ys = y(s);
+    if (!g_.contains(xs, ys)) return NAN;
+    return o_.z + s * m - g_.height_m(xs, ys);
+  }
+  // The crossing between an above (a, gap fa > 0) and a below (b, fb <= 0) point, as
+  // Marcher::refine but with 4 halvings: the secant step on 1/16 of the 2.5 cm sample spacing.
+  static constexpr int kHalvings = 4;
+  double refine(double m, double a, double b, double fa, double fb) const {
+    for (int i = 0; i < kHalvings; ++i) {
+      const double mid = 0.5 * (a + b), fm = gap(m, mid);
+      if (fm > 0) {
+        a = mid, fa = fm;
+      } else {
+        b = mid, fb = fm;
+      }
+    }
+    return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+  }
+  const HeightGrid& g_;
+  double step_;
+  const HeightBounds& bounds_;
+  V3 o_;
+  double cx_, cy_;
+  long k_ = 0, k_end_ = std::numeric_limits<long>::max(), k_height_ = -1, k_prev_ = -1;
+  double h_ = NAN, h_prev_ = NAN;
+};
+
+// atan2 within 2e-6 rad (a minimax polynomial on [0, 1] and the octant's symmetries): it only
+// picks a ray's azimuth bin, and costs a fraction of libm's on the frame's 220k rays.
+double fast_atan2(double y, double x) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double lo = std::min(ax, ay), hi = std::max(ax, ay);
+  if (hi == 0) return 0;
+  const double t = lo / hi, t2 = t * t;
+  double a =
+      t * (0.99997726 +
+           t2 * (-0.33262347 +
+                 t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
+  if (ay > ax) a = 0.5 * kPi - a;
+  if (x < 0) a = kPi - a;
+  return y < 0 ? -a : a;
+}
+
+// A ray for walk_planes: its azimuth bin, slope (dz per horizontal metre) and horizontal reach.
+struct PlaneRay {
+  long bin;
+  double slope, s_max_m;
+};
+
+// Azimuth bins of bin_rad, centred on multiples of bin_rad from the azimuth of (ax, ay): a ray
+// of the bin is taken along the bin's centre azimuth (at most half a bin off its own).
+class AzimuthBins {
+ public:
+  AzimuthBins(double ax, double ay, double bin_rad)
+      : az0_(std::atan2(ay, ax)), c0_(std::cos(az0_)), s0_(std::sin(az0_)), bin_(bin_rad) {
+    half_ = static_cast<long>(std::ceil(kPi / bin_rad)) + 1;
+    unit_.resize(static_cast<std::size_t>(2 * half_ + 1));
+    for (long b = -half_; b <= half_; ++b) {
+      const double az = az0_ + static_cast<double>(b) * bin_;
+      unit_[static_cast<std::size_t>(b + half_)] = {std::cos(az), std::sin(az), 0.0};
+    }
+  }
+  // The bin of the horizontal direction (x, y).
+  long index(double x, double y) const {
+    return std::lround(fast_atan2(c0_ * y - s0_ * x, c0_ * x + s0_ * y) / bin_);
+  }
+  // The bin's centre direction, a horizontal unit vector.
+  V3 unit(long b) const { return unit_[static_cast<std::size_t>(b + half_)]; }
+
+ private:
+  double az0_, c0_, s0_, bin_;
+  long half_ = 0;
+  std::vector<V3> unit_;
+};
+
+// The first crossing of each ray from o (horizontal distance along its bin's plane, -1 if none
+// within its reach): one PlaneWalk per bin, its rays steepest first.
+// Buffers reused from frame to frame by each thread: a frame's ~10 MB of temporaries would
+// otherwise be fresh pages every frame (their page faults cost as much as the walks).
+struct Scratch {
+  std::vector<V3> dir;
+  std::vector<double> t_hit, s;
+  std::vector<PlaneRay> rays;
+  std::vector<std::size_t> which, start, fill;
+  std::vector<std::uint32_t> order;
+  std::vector<char> hidden;
+};
+
+void walk_planes(const HeightGrid& g, double step_m, const HeightBounds& bounds, V3 o,
+                 const AzimuthBins& bins, const std::vector<PlaneRay>& rays, Scratch& w,
+                 std::vector<double>& s) {
+  s.assign(rays.size(), -1.0);
+  if (rays.empty()) return;
+  long lo = std::numeric_limits<long>::max(), hi = std::numeric_limits<long>::min();
+  for (const PlaneRay& r : rays) lo = std::min(lo, r.bin), hi = std::max(hi, r.bin);
+  // Counting sort by bin, then each bin by slope.
+  std::vector<std::size_t>& start = w.start;
+  start.assign(static_cast<std::size_t>(hi - lo + 2), 0);
+  for (const PlaneRay& r : rays) ++start[static_cast<std::size_t>(r.bin - lo + 1)];
+  for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+  std::vector<std::uint32_t>& order = w.order;
+  order.resize(rays.size());
+  w.fill.assign(start.begin(), start.end() - 1);
+  // Filled from the last pixel (the lowest row, the steepest rays), so that each bin comes nearly
+  // in slope order and an insertion sort finishes it.
+  for (std::size_t i = rays.size(); i-- > 0;)
+    order[w.fill[static_cast<std::size_t>(rays[i].bin - lo)]++] = static_cast<std::uint32_t>(i);
+  for (long b = lo; b <= hi; ++b) {
+    const auto first = order.begin() + static_cast<long>(start[static_cast<std::size_t>(b - lo)]);
+    const auto last =
+        order.begin() + static_cast<long>(start[static_cast<std::size_t>(b - lo + 1)]);
+    if (first == last) continue;
+    for (auto it = first + 1; it < last; ++it) {
+      const std::uint32_t r = *it;
+      auto j = it;
+      for (; j > first && rays[*(j - 1)].slope > rays[r].slope; --j) *j = *(j - 1);
+      *j = r;
+    }
+    PlaneWalk walk(g, step_m, bounds, o, bins.unit(b));
+    for (auto it = first; it != last; ++it)
+      s[*it] = walk.first_hit(rays[*it].slope, rays[*it].s_max_m);
+  }
+}
+
 }  // namespace
 
 void StereoParams::validate() const {
@@ -210,6 +409,7 @@ void StereoParams::validate() const {
   need(disparity_sigma_px >= 0 && std::isfinite(disparity_sigma_px),
        "disparity_sigma_px must be >= 0");
   need(march_step_m >= 0 && std::isfinite(march_step_m), "march_step_m must be >= 0");
+  need(azimuth_bin_px >= 0 && azimuth_bin_px <= 4, "azimuth_bin_px must be in [0, 4]");
   need(std::isfinite(tilt_deg + pan_deg + mast_x_m + mast_y_m), "angles/offsets must be finite");
 }
 
@@ -241,43 +441,111 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
   const double step = p_.march_step_m > 0 ? p_.march_step_m : 0.5 * terrain.res_m();
   // Bounds over the cameras' reach plus a coarse block, so that no skip starts outside them.
   const HeightBounds bounds(terrain, left.x, left.y, p_.range_max_m + 4.0);
-  const Marcher march(terrain, step, bounds);
-  GaussianRng rng(hash_combine(seed_, frame));
   const double ifov = p_.ifov_rad(), cu = 0.5 * p_.width_px, cv = 0.5 * p_.height_px;
-  const double ch = std::cos(rover.pose.heading_rad), sh = std::sin(rover.pose.heading_rad);
-  StereoFrame out;
-  out.points.reserve(static_cast<std::size_t>(p_.width_px) * p_.height_px);
+  const std::size_t n = static_cast<std::size_t>(p_.width_px) * p_.height_px;
+  // Each pixel's ray from the left camera (the stereo reference), in pixel order. Equal angles
+  // per pixel (an f-theta lens): elevation by row, azimuth by column.
+  thread_local Scratch w;
+  std::vector<V3>& dir = w.dir;
+  dir.resize(n);
+  std::vector<double> cos_az(p_.width_px), sin_az(p_.width_px);
+  for (int u = 0; u < p_.width_px; ++u) {
+    const double az = (cu - u - 0.5) * ifov;
+    cos_az[u] = std::cos(az), sin_az[u] = std::sin(az);
+  }
   for (int v = 0; v < p_.height_px; ++v) {
-    // Equal angles per pixel (an f-theta lens): elevation by row, azimuth by column.
     const double el = (cv - v - 0.5) * ifov, ce = std::cos(el), se = std::sin(el);
     for (int u = 0; u < p_.width_px; ++u) {
-      const double az = (cu - u - 0.5) * ifov;
-      const V3 d = ce * std::cos(az) * fwd + ce * std::sin(az) * lft + se * up;
-      ++out.rays;
-      const double t = march.first_hit(left, d, 0.0, p_.range_max_m);
-      if (t < 0) {
-        ++(d.z >= 0 ? out.sky : out.out_of_range);
-        continue;
-      }
-      const V3 hit = left + t * d;
-      if (p_.both_views) {
-        const V3 to_right = right - hit;
-        const double dist = std::sqrt(dot(to_right, to_right));
-        if (march.first_hit(hit, (1.0 / dist) * to_right, 0.02, dist) >= 0) {
-          ++out.occluded_right;
-          continue;
-        }
-      }
-      // Range error along the ray from the depth error of FACTS §4.
-      const double depth = t * dot(d, fwd), sigma = p_.depth_sigma_m(depth);
-      const double t_noisy = t * (depth + sigma * rng.normal()) / depth;
-      const V3 q = left + t_noisy * d;
-      const double dx = q.x - origin.x, dy = q.y - origin.y;
-      out.points.push_back({static_cast<float>(ch * dx + sh * dy),
-                            static_cast<float>(-sh * dx + ch * dy), static_cast<float>(q.z)});
-      out.sigma_z_m.push_back(static_cast<float>(sigma * t / depth * std::fabs(d.z)));
-      out.pixel.push_back(static_cast<std::uint32_t>(v * p_.width_px + u));
+      dir[static_cast<std::size_t>(v) * p_.width_px + u] =
+          ce * cos_az[u] * fwd + ce * sin_az[u] * lft + se * up;
     }
+  }
+  const bool binned = p_.azimuth_bin_px > 0;
+  const AzimuthBins bins(fwd.x, fwd.y, binned ? p_.azimuth_bin_px * ifov : 1.0);
+  const Marcher march(terrain, step, bounds);
+  // Where each ray first meets the terrain: t along dir, -1 if nowhere within range.
+  std::vector<double>& t_hit = w.t_hit;
+  t_hit.resize(n);
+  if (binned) {
+    std::vector<PlaneRay>& rays = w.rays;
+    rays.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const V3 d = dir[i];
+      const double dxy = std::max(std::sqrt(d.x * d.x + d.y * d.y), 1e-9);
+      rays[i] = {bins.index(d.x, d.y), d.z / dxy, p_.range_max_m * dxy};
+    }
+    const std::vector<double>& s = w.s;
+    walk_planes(terrain, step, bounds, left, bins, rays, w, w.s);
+    for (std::size_t i = 0; i < n; ++i) {
+      // The ray as walked: its elevation, its bin's azimuth.
+      const double dxy = rays[i].s_max_m / p_.range_max_m;
+      const V3 c = bins.unit(rays[i].bin);
+      dir[i] = {dxy * c.x, dxy * c.y, dir[i].z};
+      t_hit[i] = s[i] < 0 ? -1.0 : s[i] / dxy;
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      t_hit[i] = march.first_hit(left, dir[i], 0.0, p_.range_max_m);
+  }
+  // With both views a hit must also be seen by the right camera: nothing between it and the
+  // right camera but the last 2 cm (the hit's own surface).
+  std::vector<char>& hidden = w.hidden;
+  hidden.assign(n, 0);
+  if (p_.both_views && binned) {
+    std::vector<PlaneRay>& rays = w.rays;
+    std::vector<std::size_t>& which = w.which;
+    rays.clear(), which.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (t_hit[i] < 0) continue;
+      const V3 hit = left + t_hit[i] * dir[i], rel = hit - right;
+      const double s_hit = std::sqrt(rel.x * rel.x + rel.y * rel.y);
+      if (s_hit < 1e-9) continue;
+      // The surface point at the hit's distance on its bin's plane from the right camera, so
+      // that the walk's sight line ends on the terrain as the true one does.
+      const long b = bins.index(rel.x, rel.y);
+      const V3 c = bins.unit(b);
+      const double x = right.x + s_hit * c.x, y = right.y + s_hit * c.y;
+      const double dz = (terrain.contains(x, y) ? terrain.height_m(x, y) : hit.z) - right.z;
+      const double dist = std::sqrt(s_hit * s_hit + dz * dz);
+      rays.push_back({b, dz / s_hit, s_hit * std::max(0.0, 1.0 - 0.02 / dist)});
+      which.push_back(i);
+    }
+    const std::vector<double>& s = w.s;
+    walk_planes(terrain, step, bounds, right, bins, rays, w, w.s);
+    for (std::size_t j = 0; j < which.size(); ++j) hidden[which[j]] = s[j] >= 0;
+  } else if (p_.both_views) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (t_hit[i] < 0) continue;
+      const V3 hit = left + t_hit[i] * dir[i], to_right = right - hit;
+      const double dist = std::sqrt(dot(to_right, to_right));
+      hidden[i] = march.first_hit(hit, (1.0 / dist) * to_right, 0.02, dist) >= 0;
+    }
+  }
+  GaussianRng rng(hash_combine(seed_, frame));
+  const double ch = std::cos(rover.pose.heading_rad), sh = std::sin(rover.pose.heading_rad);
+  StereoFrame out;
+  out.rays = static_cast<int>(n);
+  out.points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const V3 d = dir[i];
+    const double t = t_hit[i];
+    if (t < 0) {
+      ++(d.z >= 0 ? out.sky : out.out_of_range);
+      continue;
+    }
+    if (hidden[i]) {
+      ++out.occluded_right;
+      continue;
+    }
+    // Range error along the ray from the depth error of FACTS §4.
+    const double depth = t * dot(d, fwd), sigma = p_.depth_sigma_m(depth);
+    const double t_noisy = t * (depth + sigma * rng.normal()) / depth;
+    const V3 q = left + t_noisy * d;
+    const double dx = q.x - origin.x, dy = q.y - origin.y;
+    out.points.push_back({static_cast<float>(ch * dx + sh * dy),
+                          static_cast<float>(-sh * dx + ch * dy), static_cast<float>(q.z)});
+    out.sigma_z_m.push_back(static_cast<float>(sigma * t / depth * std::fabs(d.z)));
+    out.pixel.push_back(static_cast<std::uint32_t>(i));
   }
   return out;
 }

@@ -28,8 +28,12 @@ struct StereoParams {
   double disparity_sigma_px = 0.32;  // FACTS §4 [S], at the processed resolution
   bool both_views = true;            // a point needs a clear line of sight from both cameras
   double march_step_m = 0.0;         // horizontal ray-march step [m]; 0: half the grid cell
-  void validate() const;             // throws std::invalid_argument naming the member
-  double ifov_rad() const;           // angle per processed pixel
+  // Rays are walked together in vertical planes through the camera, one per azimuth bin of this
+  // many pixels, each ray along its bin's centre azimuth (docs/ground-sim.md, "NavCam stereo").
+  // 0: every ray marched on its own along its exact direction (the model before issue 11).
+  double azimuth_bin_px = 1.0;
+  void validate() const;    // throws std::invalid_argument naming the member
+  double ifov_rad() const;  // angle per processed pixel
   double focal_px() const { return 1.0 / ifov_rad(); }
   // FACTS §4: sigma_Z = Z^2 sigma_d / (f b), Z the depth along the optical axis [m].
   double depth_sigma_m(double depth_m) const;

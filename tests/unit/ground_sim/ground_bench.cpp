@@ -88,24 +88,38 @@ BENCHMARK(BM_DriveOneSimulatedSecond)
     ->Unit(benchmark::kMillisecond);
 
 // One NavCam stereo frame (400 x 304 rays, noise) from a settled pose; arg 1 = 0 skips the
-// right camera's visibility check (to show its share).
+// right camera's visibility check (to show its share); arg 2 is azimuth_bin_px in tenths of a
+// pixel: 10 walks the rays in vertical planes a pixel apart (the default), 0 marches every ray
+// on its own (the model before issue 11).
 void BM_StereoFrame(benchmark::State& state) {
   const rg::HeightGrid& g = terrain(static_cast<int>(state.range(0)));
   rg::RoverSettler settler;
   const rg::SettledState rover = settler.settle(g, {10.0, 0.0, 0.0});
   rg::StereoParams params;
   params.both_views = state.range(1) != 0;
+  params.azimuth_bin_px = 0.1 * static_cast<double>(state.range(2));
   const rg::StereoCamera cam(params, 1);
   std::uint64_t frame = 0;
   std::size_t points = 0;
+  int occluded_right = 0;
   for (auto _ : state) {
     const rg::StereoFrame f = cam.capture(g, rover, frame++);
     points = f.points.size();
+    occluded_right = f.occluded_right;
     benchmark::DoNotOptimize(f.points.data());
   }
   state.counters["points"] = static_cast<double>(points);
+  state.counters["occluded_right"] = occluded_right;
 }
-BENCHMARK(BM_StereoFrame)->Args({0, 1})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StereoFrame)
+    ->Args({0, 1, 10})
+    ->Args({1, 1, 10})
+    ->Args({1, 0, 10})
+    ->Args({1, 1, 5})
+    ->Args({0, 1, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 0})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

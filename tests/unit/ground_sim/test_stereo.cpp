@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "ground/sensors/stereo.hpp"
 #include "ground/terrain/terrain.hpp"
@@ -152,4 +153,57 @@ TEST(Stereo, FramesAreRepeatableAndIndependent) {
   }
   ASSERT_EQ(a.points.size(), c.points.size());  // same geometry, different noise
   EXPECT_NE(a.points[100].z, c.points[100].z);
+}
+
+TEST(Stereo, PlaneWalkSeesWhatThePerRayMarchSees) {
+  // Complex terrain (CFA 15 %, 12 deg): the rays walked in vertical planes a pixel apart (the
+  // default) against every ray marched on its own along its exact direction (azimuth_bin_px 0).
+  // Noiseless points of both lie on the terrain, and both see the same ground: point counts and
+  // the points hidden from the right camera agree closely; each point moves by at most half a
+  // pixel sideways (4.19 mrad / 2 of its range).
+  const rg::HeightGrid g =
+      rg::make_terrain("random:cfa=0.15,slope=12,seed=5", {-15, 15, -15, 15, 0.05});
+  rg::SettledState st = rg::test::flat_state({0, 0, 0});
+  st.z_m = g.height_m(0, 0);
+  rg::StereoParams exact = noiseless();
+  exact.azimuth_bin_px = 0;
+  const auto a = rg::StereoCamera(noiseless()).capture(g, st, 0);
+  const auto b = rg::StereoCamera(exact).capture(g, st, 0);
+  ASSERT_GT(b.points.size(), 80000u);
+  const double n_a = static_cast<double>(a.points.size()),
+               n_b = static_cast<double>(b.points.size());
+  EXPECT_LT(std::fabs(n_a - n_b) / n_b, 0.005);
+  EXPECT_EQ(a.rays, b.rays);
+  EXPECT_LT(std::abs(a.sky + a.out_of_range - b.sky - b.out_of_range), 0.005 * b.rays);
+  EXPECT_GT(a.occluded_right, 0);
+  EXPECT_LT(std::abs(a.occluded_right - b.occluded_right), 0.5 * b.occluded_right + 20);
+  // On the terrain: the level frame is the world frame here (heading 0 at the origin).
+  auto worst_of = [&](const rg::StereoFrame& f) {
+    double w = 0;
+    for (const auto& q : f.points) w = std::max(w, std::fabs(q.z - g.height_m(q.x, q.y)));
+    return w;
+  };
+  const double worst = worst_of(a), worst_exact = worst_of(b);
+  EXPECT_LT(worst, 1e-3);  // the bracket's secant step (4 halvings; the per-ray march has 8)
+  EXPECT_LT(worst_exact, 1e-4);
+  // Pixel by pixel, where both see the ground: within half a pixel of the exact ray's point.
+  std::size_t j = 0, compared = 0, farther = 0;
+  const double half_px = 0.5 * rg::StereoParams{}.ifov_rad();
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    while (j < b.points.size() && b.pixel[j] < a.pixel[i]) ++j;
+    if (j == b.points.size() || b.pixel[j] != a.pixel[i]) continue;
+    const auto &p = a.points[i], &q = b.points[j];
+    const double range = std::hypot(q.x - 0.70, q.y - 0.212, q.z - st.z_m - 1.83);
+    ++compared;
+    if (std::hypot(p.x - q.x, p.y - q.y, p.z - q.z) > 1.5 * half_px * range + 0.01) ++farther;
+  }
+  EXPECT_GT(compared, 0.99 * n_b);
+  // The rest: grazing rays whose bin's plane meets a rock edge the exact ray just misses (or
+  // the reverse), a jump in range between neighbours.
+  EXPECT_LT(farther, 0.01 * compared);
+  std::printf(
+      "[ measured ] points %zu vs %zu exact, occluded_right %d vs %d, sky+range %d vs %d, "
+      "max |z - terrain| %.2e vs %.2e m, %zu of %zu pixels farther than half a pixel\n",
+      a.points.size(), b.points.size(), a.occluded_right, b.occluded_right, a.sky + a.out_of_range,
+      b.sky + b.out_of_range, worst, worst_exact, farther, compared);
 }
