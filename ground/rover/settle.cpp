@@ -99,9 +99,13 @@ struct WheelGap {
 };
 
 Vector3d circle_point(const Vector3d& axle, const Matrix3d& rot, double r, double offset,
+                      double sin_alpha, double cos_alpha) {
+  return axle + offset * rot.col(1) + r * (sin_alpha * rot.col(0) - cos_alpha * rot.col(2));
+}
+
+Vector3d circle_point(const Vector3d& axle, const Matrix3d& rot, double r, double offset,
                       double alpha) {
-  return axle + offset * rot.col(1) +
-         r * (std::sin(alpha) * rot.col(0) - std::cos(alpha) * rot.col(2));
+  return circle_point(axle, rot, r, offset, std::sin(alpha), std::cos(alpha));
 }
 
 // The truth grid as the wheels feel it: Catmull-Rom interpolation between cell centres. Unlike
@@ -111,10 +115,15 @@ struct SmoothSample {
   double z, gx, gy;
 };
 
-void catmull_rom(double t, double* w, double* dw) {
+void catmull_rom(double t, double* w) {
   const double t2 = t * t, t3 = t2 * t;
   w[0] = 0.5 * (-t3 + 2 * t2 - t), w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
   w[2] = 0.5 * (-3 * t3 + 4 * t2 + t), w[3] = 0.5 * (t3 - t2);
+}
+
+void catmull_rom(double t, double* w, double* dw) {
+  catmull_rom(t, w);
+  const double t2 = t * t;
   dw[0] = 0.5 * (-3 * t2 + 4 * t - 1), dw[1] = 0.5 * (9 * t2 - 10 * t);
   dw[2] = 0.5 * (-9 * t2 + 8 * t + 1), dw[3] = 0.5 * (3 * t2 - 2 * t);
 }
@@ -139,6 +148,35 @@ SmoothSample smooth_height(const HeightGrid& g, double x, double y) {
   }
   s.gx /= g.res_m(), s.gy /= g.res_m();
   return s;
+}
+
+// smooth_height's z alone, computed in the same order (so bit-identical): the wheel-gap search
+// needs no gradient, and it is most of a settle's terrain lookups.
+double smooth_z(const HeightGrid& g, double x, double y) {
+  const double fx = std::clamp((x - g.x0_m()) / g.res_m(), 0.0, g.nx() - 1.0);
+  const double fy = std::clamp((y - g.y0_m()) / g.res_m(), 0.0, g.ny() - 1.0);
+  const int ix = std::min(static_cast<int>(fx), g.nx() - 2),
+            iy = std::min(static_cast<int>(fy), g.ny() - 2);
+  double wx[4], wy[4];
+  catmull_rom(fx - ix, wx);
+  catmull_rom(fy - iy, wy);
+  double z = 0;
+  if (ix >= 1 && iy >= 1 && ix + 2 < g.nx() && iy + 2 < g.ny()) {  // no clamping needed
+    const float* row0 = g.data() + static_cast<std::size_t>(iy - 1) * g.nx() + (ix - 1);
+    for (int b = 0; b < 4; ++b, row0 += g.nx()) {
+      double row = 0;
+      for (int a = 0; a < 4; ++a) row += wx[a] * row0[a];
+      z += wy[b] * row;
+    }
+    return z;
+  }
+  for (int b = 0; b < 4; ++b) {
+    const int yy = std::clamp(iy - 1 + b, 0, g.ny() - 1);
+    double row = 0;
+    for (int a = 0; a < 4; ++a) row += wx[a] * g.at(std::clamp(ix - 1 + a, 0, g.nx() - 1), yy);
+    z += wy[b] * row;
+  }
+  return z;
 }
 
 void terrain_gradient(const HeightGrid& t, double x, double y, double* gx, double* gy) {
@@ -168,18 +206,38 @@ void golden_refine(F gap_at, double lo, double hi, int iterations, SliceContact&
 // could be the lowest (a wheel against a rock has one on the rock and one on the ground). Refining
 // all candidates, not just the best sample, keeps the gap continuous as the contact moves from
 // one to the other, which Newton needs; the search makes it accurate to ~1e-8 m.
+// The coarse samples' angles over the lower half circle, centred on its world-lowest point:
+// the same for every slice of every wheel at one attitude, so their sines and cosines are taken
+// once per wheel.
+struct ArcSamples {
+  double step, alpha0;
+  int half, n;
+  double sin_a[2 * 180 + 1], cos_a[2 * 180 + 1];
+  ArcSamples(const SettleParams& p, const Matrix3d& rot)
+      : step(p.arc_step_deg * kDeg),
+        alpha0(std::atan2(-rot(2, 0), rot(2, 2))),
+        half(static_cast<int>(std::lround(90.0 / p.arc_step_deg))),
+        n(2 * half + 1) {
+    for (int k = 0; k < n; ++k) {
+      const double a = alpha0 + (k - half) * step;
+      sin_a[k] = std::sin(a), cos_a[k] = std::cos(a);
+    }
+  }
+};
+
 void slice_contacts(const SettleParams& p, const HeightGrid& terrain, const Vector3d& axle,
-                    const Matrix3d& rot, double r, double offset, WheelGap& out) {
-  const double step = p.arc_step_deg * kDeg;
-  const double alpha0 = std::atan2(-rot(2, 0), rot(2, 2));
-  const int half = static_cast<int>(std::lround(90.0 / p.arc_step_deg)), n = 2 * half + 1;
-  auto gap_at = [&](double a) {
-    const Vector3d pt = circle_point(axle, rot, r, offset, a);
-    return pt.z() - smooth_height(terrain, pt.x(), pt.y()).z;
-  };
+                    const Matrix3d& rot, double r, double offset, const ArcSamples& arc,
+                    WheelGap& out) {
+  const double step = arc.step, alpha0 = arc.alpha0;
+  const int half = arc.half, n = arc.n;
+  auto gap_of = [&](const Vector3d& pt) { return pt.z() - smooth_z(terrain, pt.x(), pt.y()); };
+  auto gap_at = [&](double a) { return gap_of(circle_point(axle, rot, r, offset, a)); };
   double d[2 * 180 + 1];
   double dmin = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < n; ++k) dmin = std::min(dmin, d[k] = gap_at(alpha0 + (k - half) * step));
+  for (int k = 0; k < n; ++k) {
+    d[k] = gap_of(circle_point(axle, rot, r, offset, arc.sin_a[k], arc.cos_a[k]));
+    dmin = std::min(dmin, d[k]);
+  }
   // A sample can undercut its neighbours by at most ~ the terrain's rise over one step; 2 cm is
   // far above that on 0.05 m grids and still skips most far-away minima.
   constexpr double kCandidateMargin = 0.02;
@@ -199,12 +257,13 @@ void slice_contacts(const SettleParams& p, const HeightGrid& terrain, const Vect
 WheelGap wheel_gap(const RoverGeometry& g, const SettleParams& p, const HeightGrid& terrain,
                    const Vector3d& axle, const Matrix3d& rot) {
   WheelGap out;
+  const ArcSamples arc(p, rot);
   for (int j = 0; j < p.width_samples; ++j) {
     const double off =
         p.width_samples > 1
             ? g.wheel_width_m * (static_cast<double>(j) / (p.width_samples - 1) - 0.5)
             : 0.0;
-    slice_contacts(p, terrain, axle, rot, g.wheel_radius_m, off, out);
+    slice_contacts(p, terrain, axle, rot, g.wheel_radius_m, off, arc, out);
   }
   return out;
 }
