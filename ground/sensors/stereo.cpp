@@ -240,6 +240,27 @@ class PlaneWalk {
   double s(long k) const { return static_cast<double>(k) * step_; }
   double x(double s) const { return o_.x + s * cx_; }
   double y(double s) const { return o_.y + s * cy_; }
+  // HeightGrid::height_m at grid coordinates (fx, fy) in [0, n - 1], the same value without its
+  // clamps and libm-free bounds (the walk's inner loop).
+  double bilinear(double fx, double fy) const {
+    const int nx = g_.nx(), ny = g_.ny();
+    if (nx < 2 || ny < 2)
+      return g_.height_m(g_.x0_m() + fx * g_.res_m(), g_.y0_m() + fy * g_.res_m());
+    const int ix = std::min(static_cast<int>(fx), nx - 2),
+              iy = std::min(static_cast<int>(fy), ny - 2);
+    const double tx = fx - ix, ty = fy - iy;
+    const float* z = g_.data() + static_cast<std::size_t>(iy) * nx + ix;
+    const double z00 = z[0], z10 = z[1], z01 = z[nx], z11 = z[nx + 1];
+    return (1 - ty) * ((1 - tx) * z00 + tx * z10) + ty * ((1 - tx) * z01 + tx * z11);
+  }
+  // The terrain at horizontal distance s along the plane, NaN off the grid; (fx, fy) its grid
+  // coordinates.
+  double terrain_at(double s, double* fx, double* fy) const {
+    const double xs = x(s), ys = y(s);
+    if (!g_.contains(xs, ys)) return NAN;
+    *fx = (xs - g_.x0_m()) / g_.res_m(), *fy = (ys - g_.y0_m()) / g_.res_m();
+    return bilinear(*fx, *fy);
+  }
   // The gap at sample k - 1, where the ray is above the terrain: from the last sample taken if
   // that was the one.
   double above(double m) const {
@@ -247,22 +268,18 @@ class PlaneWalk {
   }
   // The terrain at sample k, kept for the next ray, which often stops at the same sample.
   double height(long k) {
-    if (k != k_height_) {
-      k_height_ = k;
-      const double xs = x(s(k)), ys = y(s(k));
-      h_ = g_.contains(xs, ys) ? g_.height_m(xs, ys) : NAN;
-    }
+    if (k != k_height_) k_height_ = k, h_ = terrain_at(s(k), &fx_, &fy_);
     return h_;
   }
   // Samples to move on: the coarsest block the ray clears over its whole length, else one.
   // A coarser level's bound is at least the finer one's and its block is longer, so a ray that
   // fails the finest level fails them all: it is tried first (most samples are near the ground).
+  // Called right after height(k_), whose grid coordinates it reuses.
   long advance(double m) const {
     const double sk = s(k_);
-    const double fx = (x(sk) - g_.x0_m()) / g_.res_m(), fy = (y(sk) - g_.y0_m()) / g_.res_m();
     auto clears = [&](int l) {
       const double z_low = o_.z + (sk + (m < 0 ? bounds_.block_m(l) : 0.0)) * m;
-      return z_low > bounds_.bound(l, fx, fy);
+      return z_low > bounds_.bound(l, fx_, fy_);
     };
     if (!clears(0)) return 1;
     int l = bounds_.levels() - 1;
@@ -270,9 +287,8 @@ class PlaneWalk {
     return std::max(1L, static_cast<long>(bounds_.block_m(l) / step_));
   }
   double gap(double m, double s) const {
-    const double xs = x(s), ys = y(s);
-    if (!g_.contains(xs, ys)) return NAN;
-    return o_.z + s * m - g_.height_m(xs, ys);
+    double fx, fy;
+    return o_.z + s * m - terrain_at(s, &fx, &fy);
   }
   // The crossing between an above (a, gap fa > 0) and a below (b, fb <= 0) point, as
   // Marcher::refine but with 4 halvings: the secant step on 1/16 of the 2.5 cm sample spacing.
@@ -294,7 +310,7 @@ class PlaneWalk {
   V3 o_;
   double cx_, cy_;
   long k_ = 0, k_end_ = std::numeric_limits<long>::max(), k_height_ = -1, k_prev_ = -1;
-  double h_ = NAN, h_prev_ = NAN;
+  double h_ = NAN, h_prev_ = NAN, fx_ = 0, fy_ = 0;
 };
 
 // atan2 within 2e-6 rad (a minimax polynomial on [0, 1] and the octant's symmetries): it only
@@ -334,7 +350,9 @@ class AzimuthBins {
   }
   // The bin of the horizontal direction (x, y).
   long index(double x, double y) const {
-    return std::lround(fast_atan2(c0_ * y - s0_ * x, c0_ * x + s0_ * y) / bin_);
+    const double b = fast_atan2(c0_ * y - s0_ * x, c0_ * x + s0_ * y) / bin_ + 0.5;
+    const long t = static_cast<long>(b);
+    return t - (b < t ? 1 : 0);  // floor(b), without a libm call
   }
   // The bin's centre direction, a horizontal unit vector.
   V3 unit(long b) const { return unit_[static_cast<std::size_t>(b + half_)]; }
