@@ -115,7 +115,7 @@ struct SmoothSample {
   double z, gx, gy;
 };
 
-void catmull_rom(double t, double* w) {
+inline void catmull_rom(double t, double* w) {
   const double t2 = t * t, t3 = t2 * t;
   w[0] = 0.5 * (-t3 + 2 * t2 - t), w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
   w[2] = 0.5 * (-3 * t3 + 4 * t2 + t), w[3] = 0.5 * (t3 - t2);
@@ -162,12 +162,13 @@ double smooth_z(const HeightGrid& g, double x, double y) {
   catmull_rom(fy - iy, wy);
   double z = 0;
   if (ix >= 1 && iy >= 1 && ix + 2 < g.nx() && iy + 2 < g.ny()) {  // no clamping needed
-    const float* row0 = g.data() + static_cast<std::size_t>(iy - 1) * g.nx() + (ix - 1);
-    for (int b = 0; b < 4; ++b, row0 += g.nx()) {
-      double row = 0;
-      for (int a = 0; a < 4; ++a) row += wx[a] * row0[a];
-      z += wy[b] * row;
-    }
+    // The four rows side by side (each summed in the same order as below).
+    const int nx = g.nx();
+    const float* c = g.data() + static_cast<std::size_t>(iy - 1) * nx + (ix - 1);
+    double row[4] = {0, 0, 0, 0};
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) row[b] += wx[a] * c[b * nx + a];
+    for (int b = 0; b < 4; ++b) z += wy[b] * row[b];
     return z;
   }
   for (int b = 0; b < 4; ++b) {
