@@ -363,8 +363,6 @@ class AzimuthBins {
   std::vector<V3> unit_;
 };
 
-// The first crossing of each ray from o (horizontal distance along its bin's plane, -1 if none
-// within its reach): one PlaneWalk per bin, its rays steepest first.
 // Buffers reused from frame to frame by each thread: a frame's ~10 MB of temporaries would
 // otherwise be fresh pages every frame (their page faults cost as much as the walks).
 struct Scratch {
@@ -376,6 +374,8 @@ struct Scratch {
   std::vector<char> hidden;
 };
 
+// The first crossing of each ray from o into s (horizontal distance along its bin's plane, -1 if
+// none within its reach): one PlaneWalk per bin, its rays steepest first.
 void walk_planes(const HeightGrid& g, double step_m, const HeightBounds& bounds, V3 o,
                  const AzimuthBins& bins, const std::vector<PlaneRay>& rays, Scratch& w,
                  std::vector<double>& s) {
@@ -410,6 +410,94 @@ void walk_planes(const HeightGrid& g, double step_m, const HeightBounds& bounds,
     for (auto it = first; it != last; ++it)
       s[*it] = walk.first_hit(rays[*it].slope, rays[*it].s_max_m);
   }
+}
+
+// Each pixel's ray from the left camera (the stereo reference), in pixel order, given the
+// camera's axes in the world. Equal angles per pixel (an f-theta lens): elevation by row,
+// azimuth by column.
+void pixel_rays(const StereoParams& p, V3 fwd, V3 lft, V3 up, std::vector<V3>& dir) {
+  const double ifov = p.ifov_rad(), cu = 0.5 * p.width_px, cv = 0.5 * p.height_px;
+  dir.resize(static_cast<std::size_t>(p.width_px) * p.height_px);
+  std::vector<double> cos_az(p.width_px), sin_az(p.width_px);
+  for (int u = 0; u < p.width_px; ++u) {
+    const double az = (cu - u - 0.5) * ifov;
+    cos_az[u] = std::cos(az), sin_az[u] = std::sin(az);
+  }
+  for (int v = 0; v < p.height_px; ++v) {
+    const double el = (cv - v - 0.5) * ifov, ce = std::cos(el), se = std::sin(el);
+    for (int u = 0; u < p.width_px; ++u)
+      dir[static_cast<std::size_t>(v) * p.width_px + u] =
+          ce * cos_az[u] * fwd + ce * sin_az[u] * lft + se * up;
+  }
+}
+
+// What one frame's marching needs: the terrain, its bounds, the sample step, the cameras.
+struct FrameGeometry {
+  const HeightGrid& terrain;
+  const HeightBounds& bounds;
+  double step_m, range_m;
+  V3 left, right;
+};
+
+// Each ray's first crossing from the left camera into w.t_hit (t along w.dir, -1 if none within
+// range). Binned, each ray is walked along its bin's azimuth, and w.dir becomes that direction.
+void left_hits(const FrameGeometry& f, const AzimuthBins* bins, Scratch& w) {
+  const std::size_t n = w.dir.size();
+  w.t_hit.resize(n);
+  if (!bins) {
+    const Marcher march(f.terrain, f.step_m, f.bounds);
+    for (std::size_t i = 0; i < n; ++i)
+      w.t_hit[i] = march.first_hit(f.left, w.dir[i], 0.0, f.range_m);
+    return;
+  }
+  w.rays.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const V3 d = w.dir[i];
+    const double dxy = std::max(std::sqrt(d.x * d.x + d.y * d.y), 1e-9);
+    w.rays[i] = {bins->index(d.x, d.y), d.z / dxy, f.range_m * dxy};
+  }
+  walk_planes(f.terrain, f.step_m, f.bounds, f.left, *bins, w.rays, w, w.s);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The ray as walked: its elevation, its bin's azimuth.
+    const double dxy = w.rays[i].s_max_m / f.range_m;
+    const V3 c = bins->unit(w.rays[i].bin);
+    w.dir[i] = {dxy * c.x, dxy * c.y, w.dir[i].z};
+    w.t_hit[i] = w.s[i] < 0 ? -1.0 : w.s[i] / dxy;
+  }
+}
+
+// Marks in w.hidden the hits the right camera cannot see: the terrain cuts the sight line before
+// its last 2 cm (the hit's own surface).
+void right_hidden(const FrameGeometry& f, const AzimuthBins* bins, Scratch& w) {
+  const std::size_t n = w.dir.size();
+  if (!bins) {
+    const Marcher march(f.terrain, f.step_m, f.bounds);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (w.t_hit[i] < 0) continue;
+      const V3 hit = f.left + w.t_hit[i] * w.dir[i], to_right = f.right - hit;
+      const double dist = std::sqrt(dot(to_right, to_right));
+      w.hidden[i] = march.first_hit(hit, (1.0 / dist) * to_right, 0.02, dist) >= 0;
+    }
+    return;
+  }
+  w.rays.clear(), w.which.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (w.t_hit[i] < 0) continue;
+    const V3 hit = f.left + w.t_hit[i] * w.dir[i], rel = hit - f.right;
+    const double s_hit = std::sqrt(rel.x * rel.x + rel.y * rel.y);
+    if (s_hit < 1e-9) continue;
+    // The surface point at the hit's distance on its bin's plane from the right camera, so that
+    // the walk's sight line ends on the terrain as the true one does.
+    const long b = bins->index(rel.x, rel.y);
+    const V3 c = bins->unit(b);
+    const double x = f.right.x + s_hit * c.x, y = f.right.y + s_hit * c.y;
+    const double dz = (f.terrain.contains(x, y) ? f.terrain.height_m(x, y) : hit.z) - f.right.z;
+    const double dist = std::sqrt(s_hit * s_hit + dz * dz);
+    w.rays.push_back({b, dz / s_hit, s_hit * std::max(0.0, 1.0 - 0.02 / dist)});
+    w.which.push_back(i);
+  }
+  walk_planes(f.terrain, f.step_m, f.bounds, f.right, *bins, w.rays, w, w.s);
+  for (std::size_t j = 0; j < w.which.size(); ++j) w.hidden[w.which[j]] = w.s[j] >= 0;
 }
 
 }  // namespace
@@ -459,86 +547,18 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
   const double step = p_.march_step_m > 0 ? p_.march_step_m : 0.5 * terrain.res_m();
   // Bounds over the cameras' reach plus a coarse block, so that no skip starts outside them.
   const HeightBounds bounds(terrain, left.x, left.y, p_.range_max_m + 4.0);
-  const double ifov = p_.ifov_rad(), cu = 0.5 * p_.width_px, cv = 0.5 * p_.height_px;
   const std::size_t n = static_cast<std::size_t>(p_.width_px) * p_.height_px;
-  // Each pixel's ray from the left camera (the stereo reference), in pixel order. Equal angles
-  // per pixel (an f-theta lens): elevation by row, azimuth by column.
   thread_local Scratch w;
-  std::vector<V3>& dir = w.dir;
-  dir.resize(n);
-  std::vector<double> cos_az(p_.width_px), sin_az(p_.width_px);
-  for (int u = 0; u < p_.width_px; ++u) {
-    const double az = (cu - u - 0.5) * ifov;
-    cos_az[u] = std::cos(az), sin_az[u] = std::sin(az);
-  }
-  for (int v = 0; v < p_.height_px; ++v) {
-    const double el = (cv - v - 0.5) * ifov, ce = std::cos(el), se = std::sin(el);
-    for (int u = 0; u < p_.width_px; ++u) {
-      dir[static_cast<std::size_t>(v) * p_.width_px + u] =
-          ce * cos_az[u] * fwd + ce * sin_az[u] * lft + se * up;
-    }
-  }
+  pixel_rays(p_, fwd, lft, up, w.dir);
+  const std::vector<V3>& dir = w.dir;
+  const FrameGeometry geometry{terrain, bounds, step, p_.range_max_m, left, right};
   const bool binned = p_.azimuth_bin_px > 0;
-  const AzimuthBins bins(fwd.x, fwd.y, binned ? p_.azimuth_bin_px * ifov : 1.0);
-  const Marcher march(terrain, step, bounds);
-  // Where each ray first meets the terrain: t along dir, -1 if nowhere within range.
-  std::vector<double>& t_hit = w.t_hit;
-  t_hit.resize(n);
-  if (binned) {
-    std::vector<PlaneRay>& rays = w.rays;
-    rays.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const V3 d = dir[i];
-      const double dxy = std::max(std::sqrt(d.x * d.x + d.y * d.y), 1e-9);
-      rays[i] = {bins.index(d.x, d.y), d.z / dxy, p_.range_max_m * dxy};
-    }
-    const std::vector<double>& s = w.s;
-    walk_planes(terrain, step, bounds, left, bins, rays, w, w.s);
-    for (std::size_t i = 0; i < n; ++i) {
-      // The ray as walked: its elevation, its bin's azimuth.
-      const double dxy = rays[i].s_max_m / p_.range_max_m;
-      const V3 c = bins.unit(rays[i].bin);
-      dir[i] = {dxy * c.x, dxy * c.y, dir[i].z};
-      t_hit[i] = s[i] < 0 ? -1.0 : s[i] / dxy;
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i)
-      t_hit[i] = march.first_hit(left, dir[i], 0.0, p_.range_max_m);
-  }
-  // With both views a hit must also be seen by the right camera: nothing between it and the
-  // right camera but the last 2 cm (the hit's own surface).
-  std::vector<char>& hidden = w.hidden;
-  hidden.assign(n, 0);
-  if (p_.both_views && binned) {
-    std::vector<PlaneRay>& rays = w.rays;
-    std::vector<std::size_t>& which = w.which;
-    rays.clear(), which.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (t_hit[i] < 0) continue;
-      const V3 hit = left + t_hit[i] * dir[i], rel = hit - right;
-      const double s_hit = std::sqrt(rel.x * rel.x + rel.y * rel.y);
-      if (s_hit < 1e-9) continue;
-      // The surface point at the hit's distance on its bin's plane from the right camera, so
-      // that the walk's sight line ends on the terrain as the true one does.
-      const long b = bins.index(rel.x, rel.y);
-      const V3 c = bins.unit(b);
-      const double x = right.x + s_hit * c.x, y = right.y + s_hit * c.y;
-      const double dz = (terrain.contains(x, y) ? terrain.height_m(x, y) : hit.z) - right.z;
-      const double dist = std::sqrt(s_hit * s_hit + dz * dz);
-      rays.push_back({b, dz / s_hit, s_hit * std::max(0.0, 1.0 - 0.02 / dist)});
-      which.push_back(i);
-    }
-    const std::vector<double>& s = w.s;
-    walk_planes(terrain, step, bounds, right, bins, rays, w, w.s);
-    for (std::size_t j = 0; j < which.size(); ++j) hidden[which[j]] = s[j] >= 0;
-  } else if (p_.both_views) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (t_hit[i] < 0) continue;
-      const V3 hit = left + t_hit[i] * dir[i], to_right = right - hit;
-      const double dist = std::sqrt(dot(to_right, to_right));
-      hidden[i] = march.first_hit(hit, (1.0 / dist) * to_right, 0.02, dist) >= 0;
-    }
-  }
+  const AzimuthBins bins(fwd.x, fwd.y, binned ? p_.azimuth_bin_px * p_.ifov_rad() : 1.0);
+  left_hits(geometry, binned ? &bins : nullptr, w);
+  w.hidden.assign(n, 0);
+  if (p_.both_views) right_hidden(geometry, binned ? &bins : nullptr, w);
+  const std::vector<double>& t_hit = w.t_hit;
+  const std::vector<char>& hidden = w.hidden;
   GaussianRng rng(hash_combine(seed_, frame));
   const double ch = std::cos(rover.pose.heading_rad), sh = std::sin(rover.pose.heading_rad);
   StereoFrame out;
