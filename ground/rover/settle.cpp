@@ -202,11 +202,6 @@ void golden_refine(F gap_at, double lo, double hi, int iterations, SliceContact&
   if (d2 < best.gap_m) best.gap_m = d2, best.alpha_rad = a2;
 }
 
-// The lowest points of one slice: samples every arc_step over the lower half circle, centred on
-// its world-lowest point, then a golden-section search around every sampled local minimum that
-// could be the lowest (a wheel against a rock has one on the rock and one on the ground). Refining
-// all candidates, not just the best sample, keeps the gap continuous as the contact moves from
-// one to the other, which Newton needs; the search makes it accurate to ~1e-8 m.
 // The coarse samples' angles over the lower half circle, centred on its world-lowest point:
 // the same for every slice of every wheel at one attitude, so their sines and cosines are taken
 // once per wheel.
@@ -226,6 +221,11 @@ struct ArcSamples {
   }
 };
 
+// The lowest points of one slice: samples every arc_step over the lower half circle, centred on
+// its world-lowest point, then a golden-section search around every sampled local minimum that
+// could be the lowest (a wheel against a rock has one on the rock and one on the ground). Refining
+// all candidates, not just the best sample, keeps the gap continuous as the contact moves from
+// one to the other, which Newton needs; the search makes it accurate to ~1e-8 m.
 void slice_contacts(const SettleParams& p, const HeightGrid& terrain, const Vector3d& axle,
                     const Matrix3d& rot, double r, double offset, const ArcSamples& arc,
                     WheelGap& out) {
