@@ -25,10 +25,13 @@ const rg::HeightGrid& terrain(int which) {
   return g[which];
 }
 
-// Settling one pose: poses along a line so every iteration sees new terrain.
+// Settling one pose: poses along a line so every iteration sees new terrain. Arg 1: the
+// golden-section steps per contact candidate (SettleParams::refine_iterations, default 30).
 void BM_SettleOnePose(benchmark::State& state) {
   const rg::HeightGrid& g = terrain(static_cast<int>(state.range(0)));
-  rg::RoverSettler settler;
+  rg::SettleParams params;
+  params.refine_iterations = static_cast<int>(state.range(1));
+  rg::RoverSettler settler({}, params);
   int i = 0, failures = 0;
   for (auto _ : state) {
     const rg::Pose2 p{0.5 + 0.037 * (i % 2000), 0.013 * (i % 500) - 3.0, 0.1 * (i % 63)};
@@ -41,7 +44,11 @@ void BM_SettleOnePose(benchmark::State& state) {
   }
   state.counters["failures"] = failures;
 }
-BENCHMARK(BM_SettleOnePose)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SettleOnePose)
+    ->Args({0, 30})
+    ->Args({1, 30})
+    ->Args({1, 15})
+    ->Unit(benchmark::kMillisecond);
 
 // Simulated driving at full speed: CVODE over each 1 s output interval plus the settle (and the
 // referee's check) at its output step. Each iteration drives on for 10 s along a circle of 5 m
