@@ -159,8 +159,8 @@ TEST(Stereo, PlaneWalkSeesWhatThePerRayMarchSees) {
   // Complex terrain (CFA 15 %, 12 deg): the rays walked in vertical planes a pixel apart (the
   // default) against every ray marched on its own along its exact direction (azimuth_bin_px 0).
   // Noiseless points of both lie on the terrain, and both see the same ground: point counts and
-  // the points hidden from the right camera agree closely; each point moves by at most half a
-  // pixel sideways (4.19 mrad / 2 of its range).
+  // the points hidden from the right camera agree closely; a ray turns by at most half a pixel
+  // (4.19 mrad / 2), so its point moves by about that times its range.
   const rg::HeightGrid g =
       rg::make_terrain("random:cfa=0.15,slope=12,seed=5", {-15, 15, -15, 15, 0.05});
   rg::SettledState st = rg::test::flat_state({0, 0, 0});
@@ -186,7 +186,8 @@ TEST(Stereo, PlaneWalkSeesWhatThePerRayMarchSees) {
   const double worst = worst_of(a), worst_exact = worst_of(b);
   EXPECT_LT(worst, 1e-3);  // the bracket's secant step (4 halvings; the per-ray march has 8)
   EXPECT_LT(worst_exact, 1e-4);
-  // Pixel by pixel, where both see the ground: within half a pixel of the exact ray's point.
+  // Pixel by pixel, where both see the ground: within 1.5 half-pixels times the range (+1 cm) of
+  // the exact ray's point (the half pixel sideways, and the range it changes on sloped ground).
   std::size_t j = 0, compared = 0, farther = 0;
   const double half_px = 0.5 * rg::StereoParams{}.ifov_rad();
   for (std::size_t i = 0; i < a.points.size(); ++i) {
@@ -203,7 +204,7 @@ TEST(Stereo, PlaneWalkSeesWhatThePerRayMarchSees) {
   EXPECT_LT(farther, 0.01 * compared);
   std::printf(
       "[ measured ] points %zu vs %zu exact, occluded_right %d vs %d, sky+range %d vs %d, "
-      "max |z - terrain| %.2e vs %.2e m, %zu of %zu pixels farther than half a pixel\n",
+      "max |z - terrain| %.2e vs %.2e m, %zu of %zu pixels farther than 1.5 half-pixels\n",
       a.points.size(), b.points.size(), a.occluded_right, b.occluded_right, a.sky + a.out_of_range,
       b.sky + b.out_of_range, worst, worst_exact, farther, compared);
 }
