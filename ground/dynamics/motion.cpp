@@ -18,9 +18,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-// CVODE state: pose, the wheels' commanded-rate response, odometry within the maneuver (m or rad)
-// and the true distance along the ground.
-enum : int { kX, kY, kHeading, kRate, kOdometry, kDistance, kStateSize };
+// CVODE state: pose and the true distance along the ground, as functions of the wheel odometry
+// (the independent variable: m of travel for a drive, rad for a turn in place).
+enum : int { kX, kY, kHeading, kDistance, kStateSize };
 
 std::string fmt(const char* f, double a) {
   char b[64];
@@ -30,6 +30,33 @@ std::string fmt(const char* f, double a) {
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw MotionError(what);
+}
+
+// The wheels' first-order response to a commanded rate, in closed form from rate r0 at t = 0:
+// the rate and the odometry rolled at time t, and the time at which they have rolled `travel`.
+double lag_travel(double t, double r0, double rate_cmd, double tau) {
+  return rate_cmd * t + (r0 - rate_cmd) * tau * -std::expm1(-t / tau);
+}
+
+double lag_rate(double t, double r0, double rate_cmd, double tau) {
+  return rate_cmd + (r0 - rate_cmd) * std::exp(-t / tau);
+}
+
+double lag_time(double travel, double r0, double rate_cmd, double tau) {
+  if (travel <= 0) return 0;
+  if (r0 == rate_cmd) return travel / rate_cmd;
+  // Travel is increasing in t, convex when the wheels speed up (r0 < rate_cmd) and concave when
+  // they slow down. Newton then converges monotonically from the side the start lies on: the
+  // asymptote t = (travel - (r0 - rate_cmd) tau) / rate_cmd lies beyond the root when speeding up,
+  // travel / r0 before it when slowing down.
+  double t = r0 < rate_cmd ? (travel - (r0 - rate_cmd) * tau) / rate_cmd : travel / r0;
+  for (int i = 0; i < 100; ++i) {
+    const double step =
+        (lag_travel(t, r0, rate_cmd, tau) - travel) / lag_rate(t, r0, rate_cmd, tau);
+    t -= step;
+    if (std::fabs(step) <= 1e-15 * t) break;
+  }
+  return t;
 }
 
 }  // namespace
@@ -114,8 +141,6 @@ struct RoverMotion::Impl {
 
   MotionState st;
   std::vector<TrajectorySample> samples;
-  double t_origin = 0;  // output grid: t_origin + k * output_dt_s
-  long next_k = 1;
   long steps = 0;
 
   // The maneuver being executed.
@@ -126,6 +151,9 @@ struct RoverMotion::Impl {
   double target = 0;    // odometry at the end [m or rad], > 0
   double odometry = 0;  // wheel odometry so far within the maneuver [m or rad]
   double cmd = 0;       // commanded wheel rate [m/s or rad/s]
+  double rate0 = 0;     // wheel rate when the maneuver started [m/s or rad/s]
+  double t_begin = 0;   // when it started [s]
+  double spacing = 0;   // odometry between samples: output_dt_s at the commanded rate
   double unit_m = 1;    // wheel travel per odometry unit, for the slip noise [m]
   int last_motion = 0;  // signature of the last maneuver's kind and direction (0 = at rest)
   std::vector<double> lattice;
@@ -141,24 +169,22 @@ struct RoverMotion::Impl {
   double noise(double odo) const;
   double slip_at(double odo) const;
   void load(N_Vector v) const;
-  void store(N_Vector v);
+  void store(N_Vector v, double odo);
   void begin(const Maneuver& man);
-  void reinit();
+  void advance(double odo);
   void hold_slope(const TrajectorySample& s);
   bool record(const Observer& observe);
-  double next_output() const { return t_origin + next_k * p.output_dt_s; }
 };
 
 namespace {
 
-int rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* data) {
+// Derivatives by wheel odometry s, counted from the last sample (at odometry im.odometry): what
+// the ground moves per unit the wheels roll does not depend on how fast they roll.
+int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void* data) {
   const auto& im = *static_cast<const RoverMotion::Impl*>(data);
   const double* y = N_VGetArrayPointer(yv);
   double* d = N_VGetArrayPointer(ydot);
-  const double rate = y[kRate];
-  const double moved = (1.0 - im.slip_at(y[kOdometry])) * rate;  // what the ground sees
-  d[kRate] = (im.cmd - rate) / im.p.wheel_time_constant_s;
-  d[kOdometry] = rate;
+  const double moved = 1.0 - im.slip_at(im.odometry + s);  // what the ground sees
   if (im.turning) {
     d[kX] = d[kY] = d[kDistance] = 0;
     d[kHeading] = im.dir * moved;
@@ -170,12 +196,6 @@ int rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* data) {
     d[kHeading] = im.dir * moved * im.m.curvature_1pm;
     d[kDistance] = moved;
   }
-  return 0;
-}
-
-int end_of_maneuver(sunrealtype, N_Vector yv, sunrealtype* g, void* data) {
-  const auto& im = *static_cast<const RoverMotion::Impl*>(data);
-  g[0] = N_VGetArrayPointer(yv)[kOdometry] - im.target;
   return 0;
 }
 
@@ -214,16 +234,15 @@ void RoverMotion::Impl::create() {
   require(jac != nullptr, "SUNDenseMatrix failed");
   ls = SUNLinSol_Dense(y, jac, ctx);
   require(ls != nullptr, "SUNLinSol_Dense failed");
-  // BDF with a dense Newton solve: the wheel lag is the only fast mode, and the system is tiny.
-  cvode = CVodeCreate(CV_BDF, ctx);
+  // Adams with a dense Newton solve: in odometry the system has no fast mode (the wheel lag is
+  // solved in closed form, see lag_time), and it is tiny.
+  cvode = CVodeCreate(CV_ADAMS, ctx);
   require(cvode != nullptr, "CVodeCreate failed");
   check(CVodeSetErrHandlerFn(cvode, on_cvode_error, &cvode_message), "CVodeSetErrHandlerFn");
   check(CVodeInit(cvode, rhs, 0.0, y), "CVodeInit");
   check(CVodeSStolerances(cvode, p.rel_tol, p.abs_tol), "CVodeSStolerances");
   check(CVodeSetUserData(cvode, this), "CVodeSetUserData");
   check(CVodeSetLinearSolver(cvode, ls, jac), "CVodeSetLinearSolver");
-  check(CVodeRootInit(cvode, 1, end_of_maneuver), "CVodeRootInit");
-  check(CVodeSetMaxStep(cvode, p.output_dt_s), "CVodeSetMaxStep");
   check(CVodeSetMaxNumSteps(cvode, 100000), "CVodeSetMaxNumSteps");
 }
 
@@ -247,19 +266,24 @@ double RoverMotion::Impl::slip_at(double odo) const {
 void RoverMotion::Impl::load(N_Vector v) const {
   double* a = N_VGetArrayPointer(v);
   a[kX] = st.pose.x_m, a[kY] = st.pose.y_m, a[kHeading] = st.pose.heading_rad;
-  a[kRate] = st.wheel_rate, a[kOdometry] = odometry, a[kDistance] = st.distance_m;
+  a[kDistance] = st.distance_m;
 }
 
-void RoverMotion::Impl::store(N_Vector v) {
+void RoverMotion::Impl::store(N_Vector v, double odo) {
   const double* a = N_VGetArrayPointer(v);
   if (turning) st.turned_rad += std::fabs(a[kHeading] - st.pose.heading_rad);
   st.pose = {a[kX], a[kY], a[kHeading]};
-  st.wheel_rate = a[kRate];
-  odometry = a[kOdometry];
   st.distance_m = a[kDistance];
+  odometry = odo;
+  // The wheels' first-order response in closed form, from the maneuver's start: the time and
+  // the rate at which they have rolled `odo`.
+  const double tau = p.wheel_time_constant_s;
+  const double t = lag_time(odo, rate0, cmd, tau);
+  st.t_s = t_begin + t;
+  st.wheel_rate = lag_rate(t, rate0, cmd, tau);
 }
 
-// The slope under the rover, from the last settled sample, holds until the next output step.
+// The slope under the rover, from the last settled sample, holds until the next sample.
 void RoverMotion::Impl::hold_slope(const TrajectorySample& s) {
   if (s.settled) {
     tilt_deg = s.state.tilt_rad / kDeg;
@@ -287,18 +311,30 @@ void RoverMotion::Impl::begin(const Maneuver& man) {
     cmd = p.wheel_speed_max_mps / fastest_wheel_factor(p.geometry, man.curvature_1pm);
     unit_m = 1.0;
   }
+  spacing = p.output_dt_s * cmd;
   const int motion = (turning ? 2 : 1) * static_cast<int>(dir);
   if (motion != last_motion) st.wheel_rate = 0;  // stop before a change of kind or direction
   last_motion = motion;
+  rate0 = st.wheel_rate;
+  t_begin = st.t_s;
   const std::size_t nodes = static_cast<std::size_t>(target * unit_m / slip.correlation_m) + 3;
   lattice.resize(nodes);
   for (double& g : lattice) g = rng.normal();
 }
 
-void RoverMotion::Impl::reinit() {
+// Integrates from the current sample (odometry `odometry`) to odometry `odo`: one
+// initial-value problem in odometry counted from zero, since the held slope changes at samples.
+void RoverMotion::Impl::advance(double odo) {
+  const double span = odo - odometry;
   load(y);
-  check(CVodeReInit(cvode, st.t_s, y), "CVodeReInit");
-  check(CVodeSetStopTime(cvode, next_output()), "CVodeSetStopTime");
+  check(CVodeReInit(cvode, 0.0, y), "CVodeReInit");
+  check(CVodeSetStopTime(cvode, span), "CVodeSetStopTime");
+  sunrealtype reached = 0;
+  check(CVode(cvode, span, y, &reached, CV_NORMAL), "CVode");
+  long nst = 0;
+  check(CVodeGetNumSteps(cvode, &nst), "CVodeGetNumSteps");
+  steps += nst;
+  store(y, odo);
 }
 
 bool RoverMotion::Impl::record(const Observer& observe) {
@@ -339,8 +375,6 @@ bool RoverMotion::reset(const Pose2& start, double t0_s, const Observer& observe
   im.st = MotionState{};
   im.st.t_s = t0_s;
   im.st.pose = start;
-  im.t_origin = t0_s;
-  im.next_k = 1;
   im.index = -1;
   im.last_motion = 0;
   im.samples.clear();
@@ -350,6 +384,11 @@ bool RoverMotion::reset(const Pose2& start, double t0_s, const Observer& observe
 void RoverMotion::stop() {
   impl_->st.wheel_rate = 0;
   impl_->last_motion = 0;
+}
+
+void RoverMotion::rest_until(double t_s) {
+  stop();
+  impl_->st.t_s = std::max(impl_->st.t_s, t_s);
 }
 
 bool RoverMotion::execute(const Maneuver& man, const Observer& observe) {
@@ -368,25 +407,14 @@ bool RoverMotion::execute(const Maneuver& man, const Observer& observe) {
   if (amount == 0) return true;
   im.begin(man);
   im.hold_slope(im.samples.back());
-  im.reinit();
-  for (;;) {
-    const double tout = im.next_output();
-    sunrealtype t = im.st.t_s;
-    const int flag = CVode(im.cvode, tout, im.y, &t, CV_NORMAL);
-    im.check(flag, "CVode");
-    long nst = 0;
-    im.check(CVodeGetNumSteps(im.cvode, &nst), "CVodeGetNumSteps");
-    im.steps += nst;
-    im.st.t_s = t;
-    im.store(im.y);
-    // A root exactly at an output time may come back as the stop time: then the odometry has
-    // arrived, and a restart there would never see the root again.
-    const bool done = flag == CV_ROOT_RETURN || im.odometry >= im.target;
-    if (!done || t >= tout - 1e-9 * im.p.output_dt_s) ++im.next_k;
+  // Samples every `spacing` of odometry from the maneuver's start, and at its end: the last
+  // interval takes the rest (a sliver under a millionth of an interval joins the one before).
+  const long intervals = std::max(1L, static_cast<long>(std::ceil(im.target / im.spacing - 1e-6)));
+  for (long k = 1; k <= intervals; ++k) {
+    im.advance(k == intervals ? im.target : static_cast<double>(k) * im.spacing);
     if (!im.record(observe)) return false;
-    if (done) return true;
-    im.reinit();
   }
+  return true;
 }
 
 const MotionState& RoverMotion::state() const {

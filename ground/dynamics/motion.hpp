@@ -1,9 +1,11 @@
 #pragma once
 // Rover motion: the maneuvers of maneuver.hpp executed at the published speeds with a first-order
-// wheel-speed response and slope-dependent stochastic slip, integrated with CVODE
-// (docs/ground-sim.md, "Motion"). The settled body (attitude, height, suspension, clearance) is
-// sampled at every output step through a settle function, normally RoverSettler on the true
-// terrain.
+// wheel-speed response and slope-dependent stochastic slip (docs/ground-sim.md, "Motion"). The
+// path is integrated with CVODE in wheel odometry, so it depends on the start pose, the maneuver
+// and the slip draws, never on when the maneuver started or how fast the wheels were turning;
+// time follows from the wheel lag in closed form. The settled body (attitude, height, suspension,
+// clearance) is sampled at every sample through a settle function, normally RoverSettler on the
+// true terrain.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -33,11 +35,11 @@ struct MotionParams {
   double wheel_speed_max_mps = 0.042;  // FACTS §1: fastest wheel at most 4.2 cm/s
   double turn_rate_max_dps = 1.5;      // FACTS §1: turn in place at most 1.5 deg/s
   double wheel_time_constant_s = 0.5;  // first-order wheel-speed response [s] (not published) [A]
-  double output_dt_s = 1.0;            // trajectory sample (and settle) spacing in time [s]
-  double rel_tol = 1e-10;              // CVODE relative tolerance
-  double abs_tol = 1e-12;              // CVODE absolute tolerance [m, rad, m/s]
-  RoverGeometry geometry;              // wheel positions set the fastest wheel (FACTS §3)
-  void validate() const;               // throws MotionError naming the bad member
+  double output_dt_s = 1.0;  // sample (and settle) spacing: this long at the commanded rate [s]
+  double rel_tol = 1e-10;    // CVODE relative tolerance
+  double abs_tol = 1e-12;    // CVODE absolute tolerance [m, rad, m/s]
+  RoverGeometry geometry;    // wheel positions set the fastest wheel (FACTS §3)
+  void validate() const;     // throws MotionError naming the bad member
 };
 
 // Longitudinal slip s: the rover covers (1 - s) of what its wheels roll. Its mean grows with the
@@ -97,14 +99,17 @@ class RoverMotion {
 
   // At rest at `start`, time t0_s; records (and observes) the first sample.
   bool reset(const Pose2& start, double t0_s = 0, const Observer& observe = {});
-  // Runs one maneuver until the wheel odometry reaches it, sampling every output_dt_s on the
-  // global time grid and at its end. A maneuver of the same kind and direction as the previous one
-  // flows on at the current wheel speed; otherwise the rover stops first (it cannot steer while
-  // driving). Returns false when the observer stopped it.
+  // Runs one maneuver until the wheel odometry reaches it, sampling every output_dt_s × the
+  // commanded rate of odometry from its start, and at its end. A maneuver of the same kind and
+  // direction as the previous one flows on at the current wheel speed; otherwise the rover stops
+  // first (it cannot steer while driving). Returns false when the observer stopped it.
   bool execute(const Maneuver& m, const Observer& observe = {});
   // Brings the wheels to rest (end of a sequence, a late command). The stop is position-controlled
   // and its millimetre transient is not modelled.
   void stop();
+  // Stops and stands at rest until t_s (a late command): the next maneuver starts from rest then,
+  // over the same ground as had it flowed on.
+  void rest_until(double t_s);
 
   const MotionState& state() const;
   const std::vector<TrajectorySample>& samples() const;

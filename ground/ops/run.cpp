@@ -119,10 +119,10 @@ bool drive(Run& r, const ground::Maneuver& m) {
   return safe;
 }
 
-// The rover stands still until t (waiting for a command): restart the integrator there.
+// The rover stands still until t (waiting for a command): the next maneuver starts from rest.
 void wait_until(Run& r, double t) {
   if (t <= r.t) return;
-  r.motion->reset({r.pose.x, r.pose.y, r.pose.h}, t);
+  r.motion->rest_until(t);
   r.t = t;
 }
 

@@ -40,15 +40,19 @@ TEST(Motion, StraightFiveMetresOnFlatGroundWithoutSlip) {
   ASSERT_TRUE(m.execute(Maneuver::straight(5.0)));
   const auto& s = m.state();
   EXPECT_NEAR(s.pose.x_m, 5.0, 1e-3);  // the requirement
-  EXPECT_NEAR(s.pose.x_m, 5.0, 1e-8);  // what CVODE's root finding actually gives
+  EXPECT_NEAR(s.pose.x_m, 5.0, 1e-8);  // what CVODE gives (odometry ends at 5 m exactly)
   EXPECT_NEAR(s.pose.y_m, 0.0, 1e-12);
   EXPECT_NEAR(s.pose.heading_rad, 0.0, 1e-12);
   // A first-order lag from rest loses v * tau of distance: t = L / v + tau.
   EXPECT_NEAR(s.t_s, 5.0 / 0.042 + 0.5, 1e-6);
   EXPECT_NEAR(m.samples().back().distance_m, 5.0, 1e-8);
-  // Samples every second of the global grid plus the end.
+  // Samples every 4.2 cm of odometry (1 s at full speed) from the start, plus the end: the first
+  // one after the wheels' lag, at t with 0.042 (t - tau (1 - exp(-t / tau))) = 0.042 m.
   EXPECT_EQ(m.samples().size(), 1u + 119u + 1u);
-  EXPECT_DOUBLE_EQ(m.samples()[1].t_s, 1.0);
+  EXPECT_NEAR(m.samples()[1].distance_m, 0.042, 1e-12);
+  const double t1 = m.samples()[1].t_s;
+  EXPECT_NEAR(t1 - 0.5 * (1 - std::exp(-t1 / 0.5)), 1.0, 1e-12);
+  EXPECT_NEAR(m.samples()[2].t_s - t1, 1.0, 0.03);  // within 3 % of full speed by then
 }
 
 TEST(Motion, ArcEndsAtTheAnalyticPose) {
@@ -228,7 +232,9 @@ TEST(Motion, TheObserverCanStopTheDrive) {
   m.reset({0, 0, 0});
   EXPECT_FALSE(m.execute(Maneuver::straight(1.0),
                          [](const rg::TrajectorySample& s) { return s.t_s < 5.0; }));
-  EXPECT_DOUBLE_EQ(m.state().t_s, 5.0);
+  EXPECT_GE(m.state().t_s, 5.0);  // the first sample at or after 5 s, about a second apart
+  EXPECT_LT(m.state().t_s, 6.0);
+  EXPECT_LT(m.state().pose.x_m, 0.25);
 }
 
 TEST(Motion, BadInputsAreErrorsNamingTheProblem) {
@@ -266,4 +272,68 @@ TEST(Motion, ASolverFailureIsAnErrorWithContext) {
     EXPECT_NE(what.find("maneuver 0 (straight 1 m)"), std::string::npos) << what;
     EXPECT_NE(what.find("CV_"), std::string::npos) << what;
   }
+}
+
+namespace {
+
+// Rolling ground: the attitude changes along the way, so the slope the slip model holds depends
+// on where each sample falls (the test that the timeline stays out of the geometry needs that).
+rg::SettledState rolling_ground(const rg::Pose2& p) {
+  rg::SettledState s = rg::test::flat_state(p);
+  s.pitch_rad = 6 * kDeg * std::sin(p.x_m / 0.7 + p.y_m);
+  s.roll_rad = 3 * kDeg * std::cos(p.x_m / 0.9);
+  s.tilt_rad = std::acos(std::cos(s.roll_rad) * std::cos(s.pitch_rad));
+  return s;
+}
+
+// The demo's kind of cycle sequence: a turn, arcs that flow into each other, a reverse. When the
+// rover stands (a late plan) before maneuver `stop_before`, it waits `wait_s` at rest there.
+std::vector<rg::TrajectorySample> drive_from(double t0_s, int stop_before = -1, double wait_s = 0) {
+  RoverMotion m(rolling_ground, rg::MotionParams{}, rg::SlipParams{}, 5);
+  m.reset({0.3, -0.2, 0.1}, t0_s);
+  const Maneuver seq[] = {Maneuver::turn(15 * kDeg), Maneuver::arc(0.05, 1.0),
+                          Maneuver::arc(-0.1, 1.0), Maneuver::straight(1.0),
+                          Maneuver::arc(0.2, -0.6)};
+  for (int i = 0; i < 5; ++i) {
+    if (i == stop_before) m.rest_until(m.state().t_s + wait_s);
+    EXPECT_TRUE(m.execute(seq[i]));
+  }
+  return m.samples();
+}
+
+// Pose, slip, distance and settled attitude bit for bit; times to 1 ns after the shift.
+void expect_same_geometry(const std::vector<rg::TrajectorySample>& a,
+                          const std::vector<rg::TrajectorySample>& b, double shift_s) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double va[] = {a[i].pose.x_m, a[i].pose.y_m,   a[i].pose.heading_rad,
+                         a[i].slip,     a[i].distance_m, a[i].state.pitch_rad};
+    const double vb[] = {b[i].pose.x_m, b[i].pose.y_m,   b[i].pose.heading_rad,
+                         b[i].slip,     b[i].distance_m, b[i].state.pitch_rad};
+    for (int k = 0; k < 6; ++k) {
+      ASSERT_EQ(std::memcmp(&va[k], &vb[k], sizeof(double)), 0)
+          << "sample " << i << " value " << k << ": " << std::hexfloat << va[k] << " vs " << vb[k];
+    }
+    if (shift_s >= 0) {
+      ASSERT_NEAR(b[i].t_s - a[i].t_s, shift_s, 1e-9) << "sample " << i;
+    }
+  }
+}
+
+}  // namespace
+
+// A slower processor starts the traverse later: the same maneuvers must give the same motion.
+TEST(Motion, TheAbsoluteStartTimeDoesNotReachTheGeometry) {
+  const auto a = drive_from(0.0), b = drive_from(15.28), c = drive_from(1234.5678);
+  ASSERT_GT(a.size(), 100u);
+  expect_same_geometry(a, b, 15.28);
+  expect_same_geometry(a, c, 1234.5678);
+}
+
+// A late plan makes the rover stop and start again from rest: the wheels lag (the maneuver takes
+// longer), but the ground it covers is the same, sample for sample.
+TEST(Motion, AStopBeforeAManeuverChangesItsTimeNotItsPath) {
+  const auto flowing = drive_from(0.0), stopped = drive_from(0.0, 2, 7.25);
+  expect_same_geometry(flowing, stopped, -1);
+  EXPECT_GT(stopped.back().t_s, flowing.back().t_s + 7.25);  // the wait plus the restart
 }
