@@ -60,7 +60,7 @@ scenario sweep "$limit"
 python3 - "$work/sw/sweep.json" <<'PY' || { cat "$work/sweep.txt"; fail "sweep result"; }
 import json, sys
 j = json.load(open(sys.argv[1]))
-assert j["decisions_identical"], j
+assert j["decisions_identical"] and j["poses_identical"] and j["counts_identical"], j
 runs = j["runs"]
 for axis, edge, step in (("clock", 200e6 / 1.5, 40e6), ("share", 1 / 1.5, 0.4)):
     mine = [r for r in runs if r["axis"] in (axis, "reference")]
@@ -71,5 +71,6 @@ for axis, edge, step in (("clock", 200e6 / 1.5, 40e6), ("share", 1 / 1.5, 0.4)):
     assert all(r["met"] == (value(r) >= edge) for r in mine), (axis, mine)
     assert all(r["counts_identical"] for r in runs), "cycle counts changed with the timing"
 PY
-grep -q 'decisions identical across' "$work/sweep.txt" || fail "sweep does not say the decisions stayed"
+grep -q 'decisions identical, poses identical, emulator counts identical across .*: only time changed' \
+  "$work/sweep.txt" || fail "sweep does not say the decisions, poses and counts stayed"
 echo "budget_emulated: all checks passed"

@@ -32,7 +32,7 @@ struct Point {
   int exit_code = -1;
   nlohmann::json summary;
   std::vector<std::string> failed;  // the run's expectations_failed
-  bool decisions_same = true, counts_same = true;
+  bool decisions_same = true, counts_same = true, poses_same = true;
   std::string difference;  // the first decision that differs from the reference run
 };
 
@@ -46,10 +46,13 @@ std::string label(const std::string& axis, double v, bool folder = false) {
   return buf;
 }
 
-// cycles.csv by column: the decision of each cycle (what the flight commanded) and the
-// emulator's counts, so that a run can be compared with the reference.
+// cycles.csv by column: the decision of each cycle (what the flight commanded), the emulator's
+// counts and the poses at capture (true and estimated), so that a run can be compared with the
+// reference. The ground's motion depends on the maneuvers, not on when they start or whether the
+// rover stopped before one (docs/ground-sim.md, "Motion"): every run of a sweep is comparable,
+// and all three stay identical unless the flight decided differently.
 struct Cycles {
-  std::vector<std::string> decisions, counts;
+  std::vector<std::string> decisions, counts, poses;
 };
 
 Cycles read_cycles(const std::string& path) {
@@ -72,22 +75,29 @@ Cycles read_cycles(const std::string& path) {
     };
     return ends("_cycles") || ends("_instructions") || c == "ace_evaluations";
   };
+  auto is_pose = [](const std::string& c) {
+    return c == "x_m" || c == "y_m" || c == "heading_deg" || c == "estimate_x_m" ||
+           c == "estimate_y_m" || c == "estimate_heading_deg";
+  };
   Cycles out;
   while (std::getline(f, line)) {
     std::istringstream l(line);
-    std::string d, n, cell;
+    std::string d, n, pose, cell;
     for (std::size_t i = 0; std::getline(l, cell, ',') && i < header.size(); ++i) {
       if (is_decision(header[i])) d += header[i] + "=" + cell + " ";
       if (is_count(header[i])) n += cell + ",";
+      if (is_pose(header[i])) pose += cell + ",";
     }
     out.decisions.push_back(d);
     out.counts.push_back(n);
+    out.poses.push_back(pose);
   }
   return out;
 }
 
 void compare(Point& p, const Cycles& ref, const Cycles& got) {
   p.counts_same = ref.counts == got.counts;
+  p.poses_same = ref.poses == got.poses;
   p.decisions_same = ref.decisions == got.decisions;
   if (p.decisions_same) return;
   const std::size_t n = std::min(ref.decisions.size(), got.decisions.size());
@@ -298,7 +308,8 @@ nlohmann::ordered_json point_json(const Point& p) {
                               {"failed", p.failed},
                               {"tightest", tightest(p)},
                               {"decisions_identical", p.decisions_same},
-                              {"counts_identical", p.counts_same}};
+                              {"counts_identical", p.counts_same},
+                              {"poses_identical", p.poses_same}};
   if (!p.difference.empty()) j["difference"] = p.difference;
   if (p.summary.is_object()) {
     j["planning_p95_s"] = p.summary["planning_time_s"].value("p95", 0.0);
@@ -377,14 +388,20 @@ int sweep(const SweepOptions& o_in) {
                 why_failed(reference).c_str());
     return kExpectationFailed;
   }
-  bool same = true;
-  for (const Point& p : s.all()) same = same && p.decisions_same;
+  bool same = true, poses = true, counts = true;
+  for (const Point& p : s.all()) {
+    same = same && p.decisions_same;
+    poses = poses && p.poses_same;
+    counts = counts && p.counts_same;
+  }
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
   j["reference"] = {{"clock_hz", base_clock}, {"nav_cpu_share", sc.timing.nav_cpu_share}};
   j["clock"] = axis_result(clock, s);
   j["share"] = axis_result(share, s);
   j["decisions_identical"] = same;
+  j["poses_identical"] = poses;
+  j["counts_identical"] = counts;
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (const Point& p : s.all()) runs.push_back(point_json(p));
   j["runs"] = runs;
@@ -398,9 +415,12 @@ int sweep(const SweepOptions& o_in) {
                 p.decisions_same ? "same" : "DIFFER", why_failed(p).c_str());
   std::printf("%s: %s\n%s: %s\n", sc.name.c_str(), j["clock"].get<std::string>().c_str(),
               sc.name.c_str(), j["share"].get<std::string>().c_str());
-  std::printf("%s: decisions %s across the %zu runs (the reference: %s, share %.4g)\n",
-              sc.name.c_str(), same ? "identical" : "NOT identical", s.all().size(),
-              label("clock", base_clock).c_str(), sc.timing.nav_cpu_share);
+  std::printf(
+      "%s: decisions %s, poses %s, emulator counts %s across the %zu runs (the "
+      "reference: %s, share %.4g)%s\n",
+      sc.name.c_str(), same ? "identical" : "NOT identical", poses ? "identical" : "NOT identical",
+      counts ? "identical" : "NOT identical", s.all().size(), label("clock", base_clock).c_str(),
+      sc.timing.nav_cpu_share, same && poses && counts ? ": only time changed" : "");
   for (const Point& p : s.all())
     if (!p.decisions_same) std::printf("  %s: %s\n", p.name.c_str(), p.difference.c_str());
   std::printf("wrote %s/sweep.json\n", o.out.c_str());
