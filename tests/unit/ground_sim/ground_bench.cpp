@@ -43,11 +43,12 @@ void BM_SettleOnePose(benchmark::State& state) {
 }
 BENCHMARK(BM_SettleOnePose)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// Simulated driving at full speed: CVODE over each 1 s output interval plus the settle (and the
-// referee's check) at its output step. Each iteration drives on for 10 s along a circle of 5 m
-// radius (curvature 0.2 1/m), so the rover stays on the terrain however many iterations run; the
-// time per simulated second is the iteration time / 10 (sim_s_per_iter says exactly), and
-// sim_s_per_cpu_s is the real-time factor. Each maneuver end adds one sample: 11 per iteration.
+// Simulated driving at full speed: CVODE over each sample interval (1 s of full-speed travel)
+// plus the settle (and the referee's check) at its sample. Each iteration drives on for 10 s
+// along a circle of 5 m radius (curvature 0.2 1/m), so the rover stays on the terrain however
+// many iterations run; the time per simulated second is the iteration time / 10 (sim_s_per_iter
+// says exactly), and sim_s_per_cpu_s is the real-time factor. Samples lie on the maneuver's own
+// grid, so its end is the tenth: 10 per iteration.
 // Arg 1 = 0 replaces the settler by a flat stub: CVODE and the referee alone.
 void BM_DriveOneSimulatedSecond(benchmark::State& state) {
   const rg::HeightGrid& g = terrain(static_cast<int>(state.range(0)));
