@@ -4,7 +4,7 @@
 // path is integrated with CVODE in wheel odometry, so it depends on the start pose, the maneuver
 // and the slip draws, never on when the maneuver started or how fast the wheels were turning;
 // time follows from the wheel lag in closed form. The settled body (attitude, height, suspension,
-// clearance) is sampled at every sample through a settle function, normally RoverSettler on the
+// clearance) is read at every sample through a settle function, normally RoverSettler on the
 // true terrain.
 #include <cstdint>
 #include <functional>
