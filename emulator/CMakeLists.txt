@@ -10,11 +10,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(rp_emulator STATIC
   mem/memory.cpp
   isa/decode.cpp
-  isa/sem_integer.cpp
-  isa/sem_loadstore.cpp
-  isa/sem_fp.cpp
-  isa/sem_branch.cpp
-  isa/sem_system.cpp
+  isa/semantics.cpp  # includes isa/sem_*.cpp (one unit: the threaded forms inline the handlers)
   os/elf_loader.cpp
   os/linux.cpp
   os/linux_fs.cpp
@@ -37,5 +33,5 @@ target_compile_definitions(rp_emulator PRIVATE
   RP_QEMU_PPC="${QEMU_PPC}"
   RP_PINNED_DIR="${RP_REPO_ROOT}/tests/differential/pinned")
 # The hot loop is the product: optimise it even in a debug configuration of the rest.
-set_source_files_properties(core/emulator.cpp isa/sem_integer.cpp isa/sem_loadstore.cpp
-  isa/sem_fp.cpp isa/sem_branch.cpp timing/model.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+set_source_files_properties(core/emulator.cpp isa/semantics.cpp timing/model.cpp
+  PROPERTIES COMPILE_OPTIONS "-O2")

@@ -15,6 +15,7 @@
 
 #include "emulator/isa/decode.hpp"
 #include "emulator/isa/fpu.hpp"
+#include "emulator/isa/semantics.hpp"
 #include "emulator/timing/model.hpp"
 
 namespace rp::emu {
@@ -253,7 +254,7 @@ class Emulator::Impl final : public CpuEnvironment {
   }
 
   void report_fault() {
-    const DecodedOp* op = current_op_;
+    const DecodedOp* op = cpu_.fault_op;
     // Instructions after the faulting one in its block did not retire (nor did it).
     auto it = blocks_.find(cpu_.pc);
     if (op && it != blocks_.end()) {
@@ -298,11 +299,17 @@ class Emulator::Impl final : public CpuEnvironment {
     while (block->ops.size() < kMaxBlockOps) {
       DecodedOp op = decode(memory_.read32(a), a);
       op.timing = timing::pack(op.id);
+      // With the model, a threaded run stops before each load and store: the run loop checks
+      // the D-cache first (loop()).
+      if (model_ && (op.timing & (timing::packed::kLoad | timing::packed::kStore))) {
+        op.thread = thread_stop;
+      }
       block->ops.push_back(op);
       a += 4;
       // Reading the time base ends a block too, so that it sees the model's exact cycle count.
       if (ends_block(op.id) || reads_time_base(op)) break;
     }
+    block->ops.back().thread = thread_stop;  // the run loop executes the last op itself
     block->end = a;
     extend_code_range(pc, a);
     Block* raw = block.get();
@@ -397,10 +404,22 @@ class Emulator::Impl final : public CpuEnvironment {
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
         if (const auto* schedule = model->schedule_for(*b, d)) {
-          for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
-            current_op_ = op;
-            op->exec(cpu_, *op);
-            if (kTrace) trace(*op);
+          if (kTrace) {
+            for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
+              cpu_.fault_op = op;
+              op->exec(cpu_, *op);
+              trace(*op);
+            }
+          } else {
+            // Threaded up to each load or store (decode_block), which runs here after its
+            // D-cache check.
+            for (;;) {
+              op = op->thread(cpu_, op);
+              if (op == &last || !model->hits_dcache(*op, cpu_)) break;
+              cpu_.fault_op = op;
+              op->exec(cpu_, *op);
+              ++op;
+            }
           }
           // op: the last instruction, or the first access that missed the D-cache.
           scheduled = op == &last && model->hits_dcache(last, cpu_);
@@ -411,17 +430,19 @@ class Emulator::Impl final : public CpuEnvironment {
           }
         }
       }
-      if (!scheduled) {
+      if (!kTiming && !kTrace) {
+        op = op->thread(cpu_, op);  // the whole block but its last op, threaded
+      } else if (!scheduled) {
         for (; op != &last; ++op) {
           if (kTiming) model->issue_next(d, *op, cpu_);
-          current_op_ = op;  // for the fault report: one store, no branch
+          cpu_.fault_op = op;  // for the fault report: one store, no branch
           op->exec(cpu_, *op);
           if (kTrace) trace(*op);
         }
         if (kTiming) model->issue_next(d, last, cpu_);
       }
       if (kTiming) model->set_dispatch_state(d);
-      current_op_ = &last;
+      cpu_.fault_op = &last;
       last.exec(cpu_, last);
       if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
@@ -546,7 +567,6 @@ class Emulator::Impl final : public CpuEnvironment {
   timing::TimingModel::Checkpoint checkpoint_{};  // the model at the current block's entry
   uint64_t check_at_ = 0;  // instructions_ at which the loop next polls limits and signals
   int stop_signal_ = 0;
-  const DecodedOp* volatile current_op_ = nullptr;
 };
 
 Emulator::Emulator(EmulatorOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}

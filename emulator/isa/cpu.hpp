@@ -7,6 +7,8 @@
 
 namespace rp::emu {
 
+struct DecodedOp;  // isa/op.hpp
+
 // Services the instruction handlers reach outside the register file: the OS (sc), time (mftb) and
 // the run loop (stopping, flushing decoded code).
 class CpuEnvironment {
@@ -26,7 +28,10 @@ class CpuEnvironment {
 constexpr uint32_t kCrLt = 8, kCrGt = 4, kCrEq = 2, kCrSo = 1;
 
 struct Cpu {
-  uint32_t gpr[32] = {};
+  // gpr[kZeroGpr] is always 0: DecodedOp::ra0 indexes it for an (RA|0) operand with RA = 0, so
+  // that the handlers read the operand without testing the field.
+  static constexpr int kZeroGpr = 32;
+  uint32_t gpr[33] = {};
   uint64_t fpr[32] = {};  // raw IEEE double bits; handlers convert with fpr_d()/set_fpr_d()
   uint32_t cr = 0;
   uint32_t lr = 0, ctr = 0;
@@ -46,6 +51,9 @@ struct Cpu {
   const uint8_t* code_pages = nullptr;
   GuestMemory* mem = nullptr;
   CpuEnvironment* env = nullptr;
+  // The instruction that may be accessing guest memory now: read by the run loop's fault report
+  // when a host SIGSEGV lands in guest memory (volatile: stored before the access it names).
+  const DecodedOp* volatile fault_op = nullptr;
 
   double fpr_d(int i) const {
     double d;

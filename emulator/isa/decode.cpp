@@ -429,9 +429,14 @@ DecodedOp decode(uint32_t word, uint32_t pc) {
   DecodedOp op;
   op.w = InsnWord{word};
   op.pc = pc;
+  op.rt = static_cast<uint8_t>(op.w.rt());
+  op.ra = static_cast<uint8_t>(op.w.ra());
+  op.rb = static_cast<uint8_t>(op.w.rb());
+  op.ra0 = op.ra ? op.ra : static_cast<uint8_t>(Cpu::kZeroGpr);
   op.id = identify(word);
   if (!spr_supported(op.id, op.w)) op.id = Insn::unimplemented;
   op.exec = semantics(op.id);
+  op.thread = threaded_semantics(op.id);
   op.imm = precomputed_immediate(op.id, op.w, pc);
   op.use = operand_use(spec(op.id).operands, op.w);
   add_implicit_uses(op.id, op.w, op.use);

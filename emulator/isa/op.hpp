@@ -16,6 +16,10 @@ struct BlockSchedule;  // timing/model.hpp; opaque here
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
+// The threaded form of a handler (isa/semantics.cpp): runs op, then jumps straight to the next
+// op's threaded form (a tail call: no return to a loop, no second indirect call), until an op
+// whose threaded form is thread_stop; returns that op, not yet executed.
+using ThreadedHandler = const DecodedOp* (*)(Cpu&, const DecodedOp*);
 
 // Scoreboard resources named by a small index so the timing model indexes one array and never
 // branches on "has this operand": slot kNoSource is always ready; kNoDest is written and never
@@ -40,12 +44,17 @@ struct OperandUse {
 
 struct DecodedOp {
   Handler exec = nullptr;
+  ThreadedHandler thread = nullptr;  // exec's threaded form, or thread_stop (set by the run loop)
   InsnWord w{0};
   uint32_t pc = 0;
   uint32_t imm = 0;  // pre-computed immediate: sign/shifted immediate, rotate mask, or target
   Insn id = Insn::unimplemented;
+  // The register fields RT/RS, RA, RB of w, extracted once (the handlers' hottest reads), and
+  // ra0: RA, or Cpu::kZeroGpr when the field is 0, for the (RA|0) operand forms.
+  uint8_t rt = 0, ra = 0;
   uint32_t timing = 0;  // the timing table's row packed by the model (timing::pack), opaque here
   OperandUse use;
+  uint8_t rb = 0, ra0 = 0;
 };
 
 struct Block {

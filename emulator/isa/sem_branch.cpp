@@ -32,8 +32,8 @@ inline uint32_t cr_bit(const Cpu& c, uint32_t bit) {
 
 template <typename F>
 inline void cr_logic(Cpu& c, const DecodedOp& op, F f) {
-  const uint32_t d = op.w.rt();
-  const uint32_t v = f(cr_bit(c, op.w.ra()), cr_bit(c, op.w.rb())) & 1;
+  const uint32_t d = op.rt;
+  const uint32_t v = f(cr_bit(c, op.ra), cr_bit(c, op.rb)) & 1;
   c.cr = (c.cr & ~(1u << (31 - d))) | (v << (31 - d));
 }
 
@@ -45,25 +45,25 @@ void exec_b(Cpu& c, const DecodedOp& op) {
 }
 
 void exec_bc(Cpu& c, const DecodedOp& op) {
-  const uint32_t bo = op.w.rt();
+  const uint32_t bo = op.rt;
   const bool ctr_ok = ctr_condition(c, bo);  // decrement happens whatever the CR says
   if (op.w.lk()) c.lr = op.pc + 4;
-  if (ctr_ok && cr_condition(c, bo, op.w.ra())) c.next_pc = op.imm;
+  if (ctr_ok && cr_condition(c, bo, op.ra)) c.next_pc = op.imm;
 }
 
 void exec_bclr(Cpu& c, const DecodedOp& op) {
-  const uint32_t bo = op.w.rt();
+  const uint32_t bo = op.rt;
   const uint32_t target = c.lr & ~3u;  // read before LK overwrites it
   const bool ctr_ok = ctr_condition(c, bo);
   if (op.w.lk()) c.lr = op.pc + 4;
-  if (ctr_ok && cr_condition(c, bo, op.w.ra())) c.next_pc = target;
+  if (ctr_ok && cr_condition(c, bo, op.ra)) c.next_pc = target;
 }
 
 // bcctr never decrements CTR (BO_2 = 0 is an invalid form).
 void exec_bcctr(Cpu& c, const DecodedOp& op) {
   const uint32_t target = c.ctr & ~3u;
   if (op.w.lk()) c.lr = op.pc + 4;
-  if (cr_condition(c, op.w.rt(), op.w.ra())) c.next_pc = target;
+  if (cr_condition(c, op.rt, op.ra)) c.next_pc = target;
 }
 
 void exec_mcrf(Cpu& c, const DecodedOp& op) {

@@ -5,17 +5,17 @@
 namespace rp::emu::sem {
 
 inline uint32_t& rt(Cpu& c, const DecodedOp& op) {
-  return c.gpr[op.w.rt()];
+  return c.gpr[op.rt];
 }
 inline uint32_t& ra(Cpu& c, const DecodedOp& op) {
-  return c.gpr[op.w.ra()];
+  return c.gpr[op.ra];
 }
 inline uint32_t& rb(Cpu& c, const DecodedOp& op) {
-  return c.gpr[op.w.rb()];
+  return c.gpr[op.rb];
 }
 // (RA|0): register RA, or the value 0 when the RA field is 0 (address and addi forms).
 inline uint32_t ra_or_zero(const Cpu& c, const DecodedOp& op) {
-  return op.w.ra() ? c.gpr[op.w.ra()] : 0;
+  return c.gpr[op.ra0];
 }
 
 inline void record_if_rc(Cpu& c, const DecodedOp& op, uint32_t result) {

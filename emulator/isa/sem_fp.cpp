@@ -34,16 +34,16 @@ inline bool is_snan_bits(uint64_t b) {
 }
 
 inline uint32_t fra(const DecodedOp& op) {
-  return op.w.ra();
+  return op.ra;
 }
 inline uint32_t frb(const DecodedOp& op) {
-  return op.w.rb();
+  return op.rb;
 }
 inline uint32_t frc(const DecodedOp& op) {
   return op.w.rc_field();
 }
 inline uint32_t frt(const DecodedOp& op) {
-  return op.w.rt();
+  return op.rt;
 }
 
 // Which invalid-operation cause an operation can have when no operand is a NaN.
@@ -393,13 +393,13 @@ void exec_mtfsfi(Cpu& c, const DecodedOp& op) {
 
 void exec_mtfsb0(Cpu& c, const DecodedOp& op) {
   fs::fold_host_flags(c);
-  write_fpscr(c, c.fpscr & ~(1u << (31 - op.w.rt())));
+  write_fpscr(c, c.fpscr & ~(1u << (31 - op.rt)));
   if (op.w.rc()) c.set_cr_field(1, c.fpscr >> 28);
 }
 
 void exec_mtfsb1(Cpu& c, const DecodedOp& op) {
   fs::fold_host_flags(c);
-  const uint32_t bit = 1u << (31 - op.w.rt());
+  const uint32_t bit = 1u << (31 - op.rt);
   write_fpscr(c, c.fpscr | bit | ((bit & fs::kStickyExceptions) ? fs::FX : 0));
   if (op.w.rc()) c.set_cr_field(1, c.fpscr >> 28);
 }

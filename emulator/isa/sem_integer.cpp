@@ -214,7 +214,7 @@ void exec_cntlzw(Cpu& c, const DecodedOp& op) {
 
 // ---- rotate and shift --------------------------------------------------------------------------
 void exec_rlwinm(Cpu& c, const DecodedOp& op) {
-  const uint32_t r = rotl32(rt(c, op), op.w.rb()) & op.imm;
+  const uint32_t r = rotl32(rt(c, op), op.rb) & op.imm;
   ra(c, op) = r;
   record_if_rc(c, op, r);
 }
@@ -224,7 +224,7 @@ void exec_rlwnm(Cpu& c, const DecodedOp& op) {
   record_if_rc(c, op, r);
 }
 void exec_rlwimi(Cpu& c, const DecodedOp& op) {
-  const uint32_t r = (rotl32(rt(c, op), op.w.rb()) & op.imm) | (ra(c, op) & ~op.imm);
+  const uint32_t r = (rotl32(rt(c, op), op.rb) & op.imm) | (ra(c, op) & ~op.imm);
   ra(c, op) = r;
   record_if_rc(c, op, r);
 }
@@ -241,7 +241,7 @@ void exec_sraw(Cpu& c, const DecodedOp& op) {
   record_if_rc(c, op, r);
 }
 void exec_srawi(Cpu& c, const DecodedOp& op) {
-  const uint32_t r = shift_right_algebraic(c, rt(c, op), op.w.rb());
+  const uint32_t r = shift_right_algebraic(c, rt(c, op), op.rb);
   ra(c, op) = r;
   record_if_rc(c, op, r);
 }
@@ -264,10 +264,10 @@ void exec_cmpl(Cpu& c, const DecodedOp& op) {
   c.set_cr_field(op.w.crfd(), compare_field(a<b, a> b, c.xer_so));
 }
 void exec_twi(Cpu& c, const DecodedOp& op) {
-  if (trap_condition(op.w.rt(), ra(c, op), op.imm)) c.env->trap(op.pc);
+  if (trap_condition(op.rt, ra(c, op), op.imm)) c.env->trap(op.pc);
 }
 void exec_tw(Cpu& c, const DecodedOp& op) {
-  if (trap_condition(op.w.rt(), ra(c, op), rb(c, op))) c.env->trap(op.pc);
+  if (trap_condition(op.rt, ra(c, op), rb(c, op))) c.env->trap(op.pc);
 }
 
 }  // namespace rp::emu

@@ -13,14 +13,14 @@ inline uint32_t ea_d(const Cpu& c, const DecodedOp& op) {
   return ra_or_zero(c, op) + op.imm;
 }
 inline uint32_t ea_x(const Cpu& c, const DecodedOp& op) {
-  return ra_or_zero(c, op) + c.gpr[op.w.rb()];
+  return ra_or_zero(c, op) + c.gpr[op.rb];
 }
 // Update forms use RA itself (RA = 0 is an invalid form; we simply use r0).
 inline uint32_t ea_du(const Cpu& c, const DecodedOp& op) {
-  return c.gpr[op.w.ra()] + op.imm;
+  return c.gpr[op.ra] + op.imm;
 }
 inline uint32_t ea_xu(const Cpu& c, const DecodedOp& op) {
-  return c.gpr[op.w.ra()] + c.gpr[op.w.rb()];
+  return c.gpr[op.ra] + c.gpr[op.rb];
 }
 
 inline uint32_t sext16(uint16_t v) {
@@ -85,25 +85,25 @@ RP_LOAD_FAMILY(lha, sext16(c.mem->read16(ea)))
 RP_STORE_FAMILY(stw, c.mem->write32(ea, rt(c, op)))
 RP_STORE_FAMILY(stb, c.mem->write8(ea, static_cast<uint8_t>(rt(c, op))))
 RP_STORE_FAMILY(sth, c.mem->write16(ea, static_cast<uint16_t>(rt(c, op))))
-RP_STORE_FAMILY(stfd, c.mem->write64(ea, c.fpr[op.w.rt()]))
-RP_STORE_FAMILY(stfs, c.mem->write32(ea, double_to_single_bits(c.fpr[op.w.rt()])))
+RP_STORE_FAMILY(stfd, c.mem->write64(ea, c.fpr[op.rt]))
+RP_STORE_FAMILY(stfs, c.mem->write32(ea, double_to_single_bits(c.fpr[op.rt])))
 #undef RP_STORE_FAMILY
 
 #define RP_FLOAD_FAMILY(NAME, LOAD_EXPR)              \
   void exec_##NAME(Cpu& c, const DecodedOp& op) {     \
-    c.fpr[op.w.rt()] = LOAD_EXPR(ea_d(c, op));        \
+    c.fpr[op.rt] = LOAD_EXPR(ea_d(c, op));        \
   }                                                   \
   void exec_##NAME##u(Cpu& c, const DecodedOp& op) {  \
     const uint32_t ea = ea_du(c, op);                 \
-    c.fpr[op.w.rt()] = LOAD_EXPR(ea);                 \
+    c.fpr[op.rt] = LOAD_EXPR(ea);                 \
     ra(c, op) = ea;                                   \
   }                                                   \
   void exec_##NAME##x(Cpu& c, const DecodedOp& op) {  \
-    c.fpr[op.w.rt()] = LOAD_EXPR(ea_x(c, op));        \
+    c.fpr[op.rt] = LOAD_EXPR(ea_x(c, op));        \
   }                                                   \
   void exec_##NAME##ux(Cpu& c, const DecodedOp& op) { \
     const uint32_t ea = ea_xu(c, op);                 \
-    c.fpr[op.w.rt()] = LOAD_EXPR(ea);                 \
+    c.fpr[op.rt] = LOAD_EXPR(ea);                 \
     ra(c, op) = ea;                                   \
   }
 
@@ -117,7 +117,7 @@ RP_FLOAD_FAMILY(lfs, RP_LFS)
 
 void exec_stfiwx(Cpu& c, const DecodedOp& op) {
   const uint32_t ea = ea_x(c, op);
-  c.mem->write32(ea, static_cast<uint32_t>(c.fpr[op.w.rt()]));
+  c.mem->write32(ea, static_cast<uint32_t>(c.fpr[op.rt]));
   c.note_store(ea);
 }
 
@@ -142,11 +142,11 @@ void exec_sthbrx(Cpu& c, const DecodedOp& op) {
 // ---- multiple and string -----------------------------------------------------------------------
 void exec_lmw(Cpu& c, const DecodedOp& op) {
   uint32_t ea = ea_d(c, op);
-  for (uint32_t r = op.w.rt(); r < 32; ++r, ea += 4) c.gpr[r] = c.mem->read32(ea);
+  for (uint32_t r = op.rt; r < 32; ++r, ea += 4) c.gpr[r] = c.mem->read32(ea);
 }
 void exec_stmw(Cpu& c, const DecodedOp& op) {
   uint32_t ea = ea_d(c, op);
-  for (uint32_t r = op.w.rt(); r < 32; ++r, ea += 4) {
+  for (uint32_t r = op.rt; r < 32; ++r, ea += 4) {
     c.mem->write32(ea, c.gpr[r]);
     c.note_store(ea);
   }
@@ -176,18 +176,18 @@ void store_string(Cpu& c, uint32_t first_reg, uint32_t ea, uint32_t n) {
 }  // namespace
 
 void exec_lswi(Cpu& c, const DecodedOp& op) {
-  const uint32_t n = op.w.rb() ? op.w.rb() : 32;
-  load_string(c, op.w.rt(), ra_or_zero(c, op), n);
+  const uint32_t n = op.rb ? op.rb : 32;
+  load_string(c, op.rt, ra_or_zero(c, op), n);
 }
 void exec_lswx(Cpu& c, const DecodedOp& op) {
-  load_string(c, op.w.rt(), ea_x(c, op), c.xer_byte_count);
+  load_string(c, op.rt, ea_x(c, op), c.xer_byte_count);
 }
 void exec_stswi(Cpu& c, const DecodedOp& op) {
-  const uint32_t n = op.w.rb() ? op.w.rb() : 32;
-  store_string(c, op.w.rt(), ra_or_zero(c, op), n);
+  const uint32_t n = op.rb ? op.rb : 32;
+  store_string(c, op.rt, ra_or_zero(c, op), n);
 }
 void exec_stswx(Cpu& c, const DecodedOp& op) {
-  store_string(c, op.w.rt(), ea_x(c, op), c.xer_byte_count);
+  store_string(c, op.rt, ea_x(c, op), c.xer_byte_count);
 }
 
 // ---- reservation -------------------------------------------------------------------------------

@@ -10,4 +10,10 @@ namespace rp::emu {
 #undef X
 void exec_unimplemented(Cpu& c, const DecodedOp& op);
 
+// The threaded forms, indexed by Insn (semantics.cpp). Those of the instructions that access
+// memory first record the op in Cpu::fault_op, for the report of a guest segmentation fault.
+ThreadedHandler threaded_semantics(Insn id);
+// Returns op without executing it: where a threaded run hands control back to the run loop.
+const DecodedOp* thread_stop(Cpu& c, const DecodedOp* op);
+
 }  // namespace rp::emu

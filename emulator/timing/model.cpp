@@ -1,5 +1,7 @@
 #include "emulator/timing/model.hpp"
 
+#include <emmintrin.h>
+
 #include <cstring>
 #include <memory>
 
@@ -35,6 +37,7 @@ TimingModel::TimingModel(const TimingProfile& profile)
       next_flush_(profile.cache_flush_interval_cycles ? profile.cache_flush_interval_cycles
                                                       : UINT64_MAX) {
   std::memset(bht_, 1, sizeof bht_);  // assumption: counters start weakly not-taken
+  for (auto& set : btic_) std::fill(std::begin(set), std::end(set), 1u);
   for (int i = 0; i < kInsnCount; ++i) {
     schedules_exact_ &= rows_[i].latency >= 1 && rows_[i].repeat <= rows_[i].latency;
   }
@@ -315,11 +318,13 @@ void TimingModel::fetch_line(uint32_t line) {
 // A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target.
 void TimingModel::taken_redirect(uint32_t pc) {
   const uint32_t set = (pc >> 2) & 15;
-  bool hit = false;
-  for (auto& e : btic_[set]) hit |= e.pc == pc;
+  // The set's four tags in one SSE2 compare (taken branches are a sixth of the instructions).
+  const __m128i tags = _mm_loadu_si128(reinterpret_cast<const __m128i*>(btic_[set]));
+  const bool hit =
+      _mm_movemask_epi8(_mm_cmpeq_epi32(tags, _mm_set1_epi32(static_cast<int>(pc)))) != 0;
   if (!hit) {
     ++stats_.btic_misses;
-    btic_[set][btic_next_[set]].pc = pc;
+    btic_[set][btic_next_[set]] = pc;
     btic_next_[set] = (btic_next_[set] + 1) & 3;
   }
   cycle_ += 1 + (hit ? 0 : profile_.btic_miss_cycles);

@@ -111,7 +111,7 @@ class TimingModel {
   // Called by the run loop before an instruction executes: the value the model will need.
   static uint32_t capture(const DecodedOp& op, const Cpu& c) {
     if (op.timing & packed::kCaptureAddress) return effective_address(op, c);
-    if (op.timing & packed::kCaptureRb) return c.gpr[op.w.rb()];
+    if (op.timing & packed::kCaptureRb) return c.gpr[op.rb];
     return 0;
   }
 
@@ -253,10 +253,10 @@ class TimingModel {
 
  private:
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
-    const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
+    const uint32_t base = c.gpr[op.ra0];
     // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
     if (op.id == Insn::lswi || op.id == Insn::stswi) return base;
-    return base + (op.w.opcd() == 31 ? c.gpr[op.w.rb()] : op.imm);
+    return base + (op.w.opcd() == 31 ? c.gpr[op.rb] : op.imm);
   }
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
@@ -358,9 +358,7 @@ class TimingModel {
   uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
   uint64_t next_flush_;      // cycle of the next cache flush (never when the interval is 0)
   uint8_t bht_[512];         // 2-bit counters
-  struct BticEntry {
-    uint32_t pc = 1;
-  } btic_[16][4];  // 64 entries, 4-way
+  uint32_t btic_[16][4];  // 64 entries, 4-way: the branch addresses (odd: empty)
   uint8_t btic_next_[16] = {};
   TimingStats stats_;
 };
