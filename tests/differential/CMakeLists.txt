@@ -61,6 +61,14 @@ foreach(name ${RP_QEMU_CORPUS} ${RP_QEMU_CORPUS_CXX})
   add_test(NAME differential.qemu.${name}
            COMMAND ${RP_HERE}/compare.sh ${RP_CLI} qemu ${QEMU_PPC} ${RP_GUEST_DIR}/${name})
 endforeach()
+# Without the model the run loop threads whole blocks (isa/semantics.cpp) and reports faults
+# from the threaded forms: part of the corpus again with --timing off.
+foreach(name int_edge cr_xer fp_arith segfault self_modifying random_ops malloc_heavy
+        cpp_exceptions stl_containers)
+  add_test(NAME differential.qemu_untimed.${name}
+           COMMAND ${RP_HERE}/compare.sh ${RP_CLI} qemu ${QEMU_PPC} ${RP_GUEST_DIR}/${name})
+  set_tests_properties(differential.qemu_untimed.${name} PROPERTIES ENVIRONMENT "RP_EMU_FLAGS=--timing off")
+endforeach()
 
 # glibc's sin/cos/asin/atan2 execute mffscrn, on which qemu-ppc 7.2 raises SIGILL (FACTS.md
 # section 7): this program is compared with the same source built for the host instead, which

@@ -3,12 +3,14 @@
 # the reference, byte for byte.
 #   compare.sh CLI qemu QEMU_PPC PROGRAM [ARGS...]   reference: qemu-ppc -cpu 750 PROGRAM
 #   compare.sh CLI host HOST_EXE PROGRAM [ARGS...]   reference: the same source built for the host
+# RP_EMU_FLAGS (optional) goes to `roverpil emu` before PROGRAM, e.g. "--timing off".
 set -u
 cli=$1 kind=$2 ref=$3 prog=$4
 shift 4
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$cli" emu "$prog" "$@" >"$tmp/emu.out" 2>"$tmp/emu.err"
+# shellcheck disable=SC2086  # RP_EMU_FLAGS is a list of flags
+"$cli" emu ${RP_EMU_FLAGS:-} "$prog" "$@" >"$tmp/emu.out" 2>"$tmp/emu.err"
 emu_rc=$?
 # The references run with an empty environment, as `roverpil emu` gives its guest one: glibc's
 # start-up reads the environment, so the two runs would otherwise execute different code.
