@@ -55,6 +55,10 @@ struct DecodedOp {
   uint32_t timing = 0;  // the timing table's row packed by the model (timing::pack), opaque here
   OperandUse use;
   uint8_t rb = 0, ra0 = 0;
+  // A load's or store's effective address is gpr[ra0] + gpr[xb] + imm: xb is RB for the indexed
+  // (X-) forms, whose imm is 0, and Cpu::kZeroGpr for the D-forms, lswi and stswi.
+  uint8_t xb = 0;
+  uint32_t effective_address(const Cpu& c) const { return c.gpr[ra0] + c.gpr[xb] + imm; }
 };
 
 struct Block {

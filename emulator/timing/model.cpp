@@ -188,10 +188,12 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
     v.effects.push_back(e);
   }
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) v.ready.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+    if (written[r]) v.writes.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) v.unit_free.emplace_back(static_cast<uint8_t>(u), rel(sb.unit_free[u]));
+    if (used[u]) {
+      v.writes.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));
+    }
   }
   const size_t kept = std::min<size_t>(completions.size(), kCompletionQueue);
   v.queue.assign(completions.end() - kept, completions.end());

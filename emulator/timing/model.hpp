@@ -11,6 +11,7 @@
 // is free; completion is in order, 2 per cycle, from a 6-entry queue. Caches, BHT and BTIC as in
 // FACTS.md section 6.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -74,10 +75,11 @@ struct ScheduleVariant {
   uint64_t entry_hash = 0;
   std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
   // The whole block's effect, each time written once (relative to the entry cycle): the last
-  // ready time of each resource written, the last free time of each unit used, the block's last
-  // min(issued, 6) completion-queue entries (written from the queue position plus queue_skip),
-  // and the dispatch state after the block's last issued instruction.
-  std::vector<std::pair<uint8_t, uint32_t>> ready, unit_free;
+  // ready time of each resource written and the last free time of each unit used (one list,
+  // indexed as Scoreboard::times() is), the block's last min(issued, 6) completion-queue entries
+  // (written from the queue position plus queue_skip), and the dispatch state after the block's
+  // last issued instruction.
+  std::vector<std::pair<uint8_t, uint32_t>> writes;
   std::vector<uint32_t> queue;
   int queue_skip = 0;
   bool issues = false;  // false for a block that is a lone branch
@@ -130,7 +132,11 @@ class TimingModel {
     uint64_t ready[kResourceCount] = {};
     uint64_t unit_free[kUnitCount] = {};
     uint64_t completion_queue[kCompletionQueue] = {};
+    // ready and unit_free as one array (unit u at kResourceCount + u), for a schedule's replay.
+    uint64_t* times() { return ready; }
   };
+  static_assert(offsetof(Scoreboard, unit_free) == kResourceCount * sizeof(uint64_t),
+                "Scoreboard::times(): unit_free follows ready");
 
   // The dispatch state, held by the run loop in locals while it times a block (so the model's
   // members are not stored and reloaded around every call to the semantics) and handed back
@@ -199,15 +205,18 @@ class TimingModel {
     const uint64_t entry = d.cycle;
     chain_ = &v;
     chain_entry_ = entry;
-    for (const auto& [r, t] : v.ready) sb_.ready[r] = entry + t;
-    for (const auto& [u, t] : v.unit_free) sb_.unit_free[u] = entry + t;
+    uint64_t* const times = sb_.times();
+    for (const auto& [i, t] : v.writes) times[i] = entry + t;
+    // The queue entries from pos on, wrapping at most once: two runs without a test per entry.
     int pos = d.cq_pos + v.queue_skip;
     if (pos >= kCompletionQueue) pos -= kCompletionQueue;
-    for (uint32_t t : v.queue) {
-      sb_.completion_queue[pos] = entry + t;
-      pos = pos == kCompletionQueue - 1 ? 0 : pos + 1;
-    }
-    d.cq_pos = pos;
+    const uint32_t* t = v.queue.data();
+    const int n = static_cast<int>(v.queue.size());
+    const int first = std::min(n, kCompletionQueue - pos);
+    for (int k = 0; k < first; ++k) sb_.completion_queue[pos + k] = entry + t[k];
+    for (int k = first; k < n; ++k) sb_.completion_queue[k - first] = entry + t[k];
+    pos += n;
+    d.cq_pos = pos >= kCompletionQueue ? pos - kCompletionQueue : pos;
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
     d.slot = v.exit.slot;
@@ -253,10 +262,7 @@ class TimingModel {
 
  private:
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
-    const uint32_t base = c.gpr[op.ra0];
-    // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
-    if (op.id == Insn::lswi || op.id == Insn::stswi) return base;
-    return base + (op.w.opcd() == 31 ? c.gpr[op.rb] : op.imm);
+    return op.effective_address(c);
   }
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
