@@ -65,7 +65,10 @@ class Emulator::Impl final : public CpuEnvironment {
     cpu_.env = this;
     code_pages_.assign(size_t{1} << 17, 0);  // one bit per 4 KiB page of the 4 GiB guest space
     cpu_.code_pages = code_pages_.data();
-    if (options_.timing) model_ = std::make_unique<timing::TimingModel>(options_.profile);
+    if (options_.timing) {
+      model_ = std::make_unique<timing::TimingModel>(options_.profile);
+      cpu_.access_filter = model_->dcache_filter();
+    }
     if (!options_.trace_path.empty()) {
       trace_ = std::fopen(options_.trace_path.c_str(), "w");
       if (!trace_) throw std::runtime_error("cannot write trace file " + options_.trace_path);
@@ -299,11 +302,9 @@ class Emulator::Impl final : public CpuEnvironment {
     while (block->ops.size() < kMaxBlockOps) {
       DecodedOp op = decode(memory_.read32(a), a);
       op.timing = timing::pack(op.id);
-      // With the model, a threaded run stops before each load and store: the run loop checks
-      // the D-cache first (loop()).
-      if (model_ && (op.timing & (timing::packed::kLoad | timing::packed::kStore))) {
-        op.thread = thread_stop;
-      }
+      // With the model, a threaded run stops before each load and store that would not leave
+      // the D-cache as it is: the run loop times it (loop()).
+      if (model_) op.thread = threaded_semantics(op.id, true);
       block->ops.push_back(op);
       a += 4;
       // Reading the time base ends a block too, so that it sees the model's exact cycle count.
@@ -411,8 +412,8 @@ class Emulator::Impl final : public CpuEnvironment {
               trace(*op);
             }
           } else {
-            // Threaded up to each load or store (decode_block), which runs here after its
-            // D-cache check.
+            // Threaded up to each load or store that is not an MRU hit (decode_block), which
+            // runs here after its D-cache check.
             for (;;) {
               op = op->thread(cpu_, op);
               if (op == &last || !model->hits_dcache(*op, cpu_)) break;

@@ -51,6 +51,19 @@ struct Cpu {
   const uint8_t* code_pages = nullptr;
   GuestMemory* mem = nullptr;
   CpuEnvironment* env = nullptr;
+  // With the timing model, the D-cache lines a threaded run may load from (and store to, where
+  // dirty) without handing control back to the run loop: each set's most recently used line,
+  // which an access leaves as it is (isa/semantics.cpp, timing/cache.hpp). line == nullptr:
+  // every access goes through.
+  struct AccessFilter {
+    const uint32_t* line = nullptr;  // by set: the MRU line (address / 32)
+    const uint8_t* dirty = nullptr;  // by set: that line is dirty
+    uint32_t set_mask = 0;
+    __attribute__((always_inline)) bool passes(uint32_t ea, bool is_store) const {
+      const uint32_t l = ea >> 5, set = l & set_mask;
+      return line[set] == l && (!is_store || dirty[set]);
+    }
+  } access_filter;
   // The instruction that may be accessing guest memory now: read by the run loop's fault report
   // when a host SIGSEGV lands in guest memory (volatile: stored before the access it names).
   const DecodedOp* volatile fault_op = nullptr;

@@ -12,57 +12,71 @@ namespace rp::emu {
 
 namespace {
 
-// Only loads, stores and cache operations can fault on a guest address.
-constexpr bool accesses_memory(Operands shape) {
+// What an instruction does with memory: only loads, stores and cache operations can fault on a
+// guest address; single loads and stores (not multiple, string or cache operations) can pass
+// Cpu::access_filter.
+enum class Access { None, Load, Store, Other };
+constexpr Access access_of(Operands shape) {
   switch (shape) {
     case Operands::LdD:
     case Operands::LdDU:
     case Operands::LdX:
     case Operands::LdXU:
+    case Operands::FLdD:
+    case Operands::FLdDU:
+    case Operands::FLdX:
+    case Operands::FLdXU:
+      return Access::Load;
     case Operands::StD:
     case Operands::StDU:
     case Operands::StX:
     case Operands::StXU:
+    case Operands::FStD:
+    case Operands::FStDU:
+    case Operands::FStX:
+    case Operands::FStXU:
+      return Access::Store;
     case Operands::Lmw:
     case Operands::Stmw:
     case Operands::LdString:
     case Operands::StString:
     case Operands::CacheOp:
-    case Operands::FLdD:
-    case Operands::FLdDU:
-    case Operands::FLdX:
-    case Operands::FLdXU:
-    case Operands::FStD:
-    case Operands::FStDU:
-    case Operands::FStX:
-    case Operands::FStXU:
-      return true;
+      return Access::Other;
     default:
-      return false;
+      return Access::None;
   }
 }
 
-template <Handler kExec, bool kAccessesMemory>
-const DecodedOp* threaded(Cpu& c, const DecodedOp* op) {
-  if (kAccessesMemory) c.fault_op = op;
+// flatten: the handler is inlined (GCC's -O2 limits would leave the larger ones as calls).
+template <Handler kExec, Access kAccess, bool kFiltered>
+__attribute__((flatten)) const DecodedOp* threaded(Cpu& c, const DecodedOp* op) {
+  if (kFiltered && (kAccess == Access::Load || kAccess == Access::Store) &&
+      !c.access_filter.passes(op->effective_address(c), kAccess == Access::Store)) {
+    return op;  // the run loop times this access
+  }
+  if (kAccess != Access::None) c.fault_op = op;
   kExec(c, *op);
   ++op;
   return op->thread(c, op);  // a sibling call: compiled as a jump
 }
 
-constexpr ThreadedHandler kThreaded[] = {
+template <bool kFiltered>
+struct ThreadedTable {
+  static constexpr ThreadedHandler forms[] = {
 #define X(id, mnem, primary, xo, form, opnd) \
-  threaded<exec_##id, accesses_memory(Operands::opnd)>,
+  threaded<exec_##id, access_of(Operands::opnd), kFiltered>,
 #include "emulator/isa/insn_list.def"
 #undef X
-    threaded<exec_unimplemented, false>,
+      threaded<exec_unimplemented, Access::None, kFiltered>,
+  };
+  static_assert(sizeof forms / sizeof forms[0] == kInsnCount, "one form per Insn");
 };
-static_assert(sizeof kThreaded / sizeof kThreaded[0] == kInsnCount, "one form per Insn");
 
 }  // namespace
 
-ThreadedHandler threaded_semantics(Insn id) {
-  return kThreaded[static_cast<int>(id)];
+ThreadedHandler threaded_semantics(Insn id, bool filtered) {
+  const int i = static_cast<int>(id);
+  return filtered ? ThreadedTable<true>::forms[i] : ThreadedTable<false>::forms[i];
 }
 
 const DecodedOp* thread_stop(Cpu&, const DecodedOp* op) {

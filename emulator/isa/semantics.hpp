@@ -12,7 +12,9 @@ void exec_unimplemented(Cpu& c, const DecodedOp& op);
 
 // The threaded forms, indexed by Insn (semantics.cpp). Those of the instructions that access
 // memory first record the op in Cpu::fault_op, for the report of a guest segmentation fault.
-ThreadedHandler threaded_semantics(Insn id);
+// filtered: a load or store whose address does not pass Cpu::access_filter returns itself,
+// not executed (a timed run's D-cache check).
+ThreadedHandler threaded_semantics(Insn id, bool filtered = false);
 // Returns op without executing it: where a threaded run hands control back to the run loop.
 const DecodedOp* thread_stop(Cpu& c, const DecodedOp* op);
 

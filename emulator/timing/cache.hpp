@@ -54,6 +54,11 @@ class Cache {
     return {false, castout};
   }
 
+  // The MRU directory by set (what is_mru() reads), for a caller that checks it itself.
+  const uint32_t* mru_lines() const { return mru_line_.data(); }
+  const uint8_t* mru_dirty() const { return mru_dirty_.data(); }
+  uint32_t set_mask() const { return set_mask_; }
+
   // access() when the line is present (true); nothing at all when it is not (false).
   bool access_if_hit(uint32_t line, bool is_store) {
     const uint32_t set = line & set_mask_;

@@ -200,6 +200,11 @@ class TimingModel {
     const bool is_store = op.timing & kStore;
     return dcache_.is_mru(line, is_store) || dcache_.access_if_hit(line, is_store);
   }
+  // The D-cache lines whose access leaves the cache as it is (each set's MRU line): a
+  // threaded run's filter (Cpu::access_filter), as hits_dcache() checks first.
+  Cpu::AccessFilter dcache_filter() const {
+    return {dcache_.mru_lines(), dcache_.mru_dirty(), dcache_.set_mask()};
+  }
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
     const uint64_t entry = d.cycle;
