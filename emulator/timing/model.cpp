@@ -187,17 +187,25 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
     }
     v.effects.push_back(e);
   }
+  std::vector<std::pair<uint8_t, uint32_t>> times;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) v.writes.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+    if (written[r]) times.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) {
-      v.writes.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));
-    }
+    if (used[u]) times.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));
   }
-  const size_t kept = std::min<size_t>(completions.size(), kCompletionQueue);
-  v.queue.assign(completions.end() - kept, completions.end());
-  v.queue_skip = static_cast<int>((completions.size() - kept) % kCompletionQueue);
+  // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
+  // share an entry the last stays.
+  const size_t n = completions.size();
+  for (int pos = 0; pos < kCompletionQueue; ++pos) {
+    ScheduleVariant::Writes& w = v.writes[pos];
+    w.times = times;
+    for (size_t i = n - std::min<size_t>(n, kCompletionQueue); i < n; ++i) {
+      const int entry = static_cast<int>((pos + i) % kCompletionQueue);
+      w.times.emplace_back(static_cast<uint8_t>(kQueueTimes + entry), completions[i]);
+    }
+    w.cq_pos_after = static_cast<int>((pos + n) % kCompletionQueue);
+  }
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at

@@ -74,14 +74,15 @@ struct ScheduleVariant {
   std::vector<std::pair<uint32_t, uint32_t>> entry;
   uint64_t entry_hash = 0;
   std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
-  // The whole block's effect, each time written once (relative to the entry cycle): the last
-  // ready time of each resource written and the last free time of each unit used (one list,
-  // indexed as Scoreboard::times() is), the block's last min(issued, 6) completion-queue entries
-  // (written from the queue position plus queue_skip), and the dispatch state after the block's
-  // last issued instruction.
-  std::vector<std::pair<uint8_t, uint32_t>> writes;
-  std::vector<uint32_t> queue;
-  int queue_skip = 0;
+  // The whole block's effect, each time written once (relative to the entry cycle), by the
+  // completion-queue position at entry: the last ready time of each resource written, the last
+  // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
+  // one list indexed as Scoreboard::times() is, and the queue position after the block; then the
+  // dispatch state after the block's last issued instruction.
+  struct Writes {
+    std::vector<std::pair<uint8_t, uint32_t>> times;
+    int cq_pos_after = 0;
+  } writes[6];
   bool issues = false;  // false for a block that is a lone branch
   struct Exit {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
@@ -132,11 +133,14 @@ class TimingModel {
     uint64_t ready[kResourceCount] = {};
     uint64_t unit_free[kUnitCount] = {};
     uint64_t completion_queue[kCompletionQueue] = {};
-    // ready and unit_free as one array (unit u at kResourceCount + u), for a schedule's replay.
+    // ready, unit_free and completion_queue as one array (unit u at kResourceCount + u, queue
+    // entry j at kQueueTimes + j), for a schedule's replay.
     uint64_t* times() { return ready; }
   };
-  static_assert(offsetof(Scoreboard, unit_free) == kResourceCount * sizeof(uint64_t),
-                "Scoreboard::times(): unit_free follows ready");
+  static constexpr int kQueueTimes = kResourceCount + kUnitCount;
+  static_assert(offsetof(Scoreboard, unit_free) == kResourceCount * sizeof(uint64_t) &&
+                    offsetof(Scoreboard, completion_queue) == kQueueTimes * sizeof(uint64_t),
+                "Scoreboard::times(): one array");
 
   // The dispatch state, held by the run loop in locals while it times a block (so the model's
   // members are not stored and reloaded around every call to the semantics) and handed back
@@ -211,17 +215,9 @@ class TimingModel {
     chain_ = &v;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
-    for (const auto& [i, t] : v.writes) times[i] = entry + t;
-    // The queue entries from pos on, wrapping at most once: two runs without a test per entry.
-    int pos = d.cq_pos + v.queue_skip;
-    if (pos >= kCompletionQueue) pos -= kCompletionQueue;
-    const uint32_t* t = v.queue.data();
-    const int n = static_cast<int>(v.queue.size());
-    const int first = std::min(n, kCompletionQueue - pos);
-    for (int k = 0; k < first; ++k) sb_.completion_queue[pos + k] = entry + t[k];
-    for (int k = first; k < n; ++k) sb_.completion_queue[k - first] = entry + t[k];
-    pos += n;
-    d.cq_pos = pos >= kCompletionQueue ? pos - kCompletionQueue : pos;
+    const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
+    for (const auto& [i, t] : w.times) times[i] = entry + t;
+    d.cq_pos = w.cq_pos_after;
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
     d.slot = v.exit.slot;
