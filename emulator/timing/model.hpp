@@ -216,6 +216,7 @@ class TimingModel {
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
     const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
+#pragma GCC unroll 4
     for (const auto& [i, t] : w.times) times[i] = entry + t;
     d.cq_pos = w.cq_pos_after;
     if (!v.issues) return;
