@@ -440,8 +440,7 @@ DecodedOp decode(uint32_t word, uint32_t pc) {
   op.imm = precomputed_immediate(op.id, op.w, pc);
   const bool indexed = op.w.opcd() == 31;  // X-forms: no immediate, RB indexes (but lswi, stswi)
   if (indexed) op.imm = 0;
-  op.xb = indexed && op.id != Insn::lswi && op.id != Insn::stswi ? op.rb
-                                                                  : uint8_t{Cpu::kZeroGpr};
+  op.xb = indexed && op.id != Insn::lswi && op.id != Insn::stswi ? op.rb : uint8_t{Cpu::kZeroGpr};
   op.use = operand_use(spec(op.id).operands, op.w);
   add_implicit_uses(op.id, op.w, op.use);
   return op;

@@ -91,19 +91,19 @@ RP_STORE_FAMILY(stfs, c.mem->write32(ea, double_to_single_bits(c.fpr[op.rt])))
 
 #define RP_FLOAD_FAMILY(NAME, LOAD_EXPR)              \
   void exec_##NAME(Cpu& c, const DecodedOp& op) {     \
-    c.fpr[op.rt] = LOAD_EXPR(ea_d(c, op));        \
+    c.fpr[op.rt] = LOAD_EXPR(ea_d(c, op));            \
   }                                                   \
   void exec_##NAME##u(Cpu& c, const DecodedOp& op) {  \
     const uint32_t ea = ea_du(c, op);                 \
-    c.fpr[op.rt] = LOAD_EXPR(ea);                 \
+    c.fpr[op.rt] = LOAD_EXPR(ea);                     \
     ra(c, op) = ea;                                   \
   }                                                   \
   void exec_##NAME##x(Cpu& c, const DecodedOp& op) {  \
-    c.fpr[op.rt] = LOAD_EXPR(ea_x(c, op));        \
+    c.fpr[op.rt] = LOAD_EXPR(ea_x(c, op));            \
   }                                                   \
   void exec_##NAME##ux(Cpu& c, const DecodedOp& op) { \
     const uint32_t ea = ea_xu(c, op);                 \
-    c.fpr[op.rt] = LOAD_EXPR(ea);                 \
+    c.fpr[op.rt] = LOAD_EXPR(ea);                     \
     ra(c, op) = ea;                                   \
   }
 

@@ -366,7 +366,7 @@ class TimingModel {
   uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
   uint64_t next_flush_;      // cycle of the next cache flush (never when the interval is 0)
   uint8_t bht_[512];         // 2-bit counters
-  uint32_t btic_[16][4];  // 64 entries, 4-way: the branch addresses (odd: empty)
+  uint32_t btic_[16][4];     // 64 entries, 4-way: the branch addresses (odd: empty)
   uint8_t btic_next_[16] = {};
   TimingStats stats_;
 };
