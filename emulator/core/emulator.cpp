@@ -310,7 +310,10 @@ class Emulator::Impl final : public CpuEnvironment {
       // Reading the time base ends a block too, so that it sees the model's exact cycle count.
       if (ends_block(op.id) || reads_time_base(op)) break;
     }
-    block->ops.back().thread = thread_stop;  // the run loop executes the last op itself
+    // With the model, the run loop executes the last op itself (after handing back the
+    // dispatch state); without it, the last op's final form ends the threaded run.
+    DecodedOp& last = block->ops.back();
+    last.thread = model_ ? thread_stop : threaded_final(last.id);
     block->end = a;
     extend_code_range(pc, a);
     Block* raw = block.get();
@@ -432,20 +435,22 @@ class Emulator::Impl final : public CpuEnvironment {
         }
       }
       if (!kTiming && !kTrace) {
-        op = op->thread(cpu_, op);  // the whole block but its last op, threaded
-      } else if (!scheduled) {
-        for (; op != &last; ++op) {
-          if (kTiming) model->issue_next(d, *op, cpu_);
-          cpu_.fault_op = op;  // for the fault report: one store, no branch
-          op->exec(cpu_, *op);
-          if (kTrace) trace(*op);
+        ops->thread(cpu_, ops);  // the whole block threaded, its last op in its final form
+      } else {
+        if (!scheduled) {
+          for (; op != &last; ++op) {
+            if (kTiming) model->issue_next(d, *op, cpu_);
+            cpu_.fault_op = op;  // for the fault report: one store, no branch
+            op->exec(cpu_, *op);
+            if (kTrace) trace(*op);
+          }
+          if (kTiming) model->issue_next(d, last, cpu_);
         }
-        if (kTiming) model->issue_next(d, last, cpu_);
+        if (kTiming) model->set_dispatch_state(d);
+        cpu_.fault_op = &last;
+        last.exec(cpu_, last);
+        if (kTrace) trace(last);
       }
-      if (kTiming) model->set_dispatch_state(d);
-      cpu_.fault_op = &last;
-      last.exec(cpu_, last);
-      if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
         model->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
       }

@@ -60,6 +60,22 @@ __attribute__((flatten)) const DecodedOp* threaded(Cpu& c, const DecodedOp* op) 
   return op->thread(c, op);  // a sibling call: compiled as a jump
 }
 
+// The form of a block's last op without the model: runs it and returns the op after it.
+template <Handler kExec, Access kAccess>
+__attribute__((flatten)) const DecodedOp* threaded_last(Cpu& c, const DecodedOp* op) {
+  if (kAccess != Access::None) c.fault_op = op;
+  kExec(c, *op);
+  return op + 1;
+}
+
+constexpr ThreadedHandler kFinalForms[] = {
+#define X(id, mnem, primary, xo, form, opnd) threaded_last<exec_##id, access_of(Operands::opnd)>,
+#include "emulator/isa/insn_list.def"
+#undef X
+    threaded_last<exec_unimplemented, Access::None>,
+};
+static_assert(sizeof kFinalForms / sizeof kFinalForms[0] == kInsnCount, "one form per Insn");
+
 template <bool kFiltered>
 struct ThreadedTable {
   static constexpr ThreadedHandler forms[] = {
@@ -77,6 +93,10 @@ struct ThreadedTable {
 ThreadedHandler threaded_semantics(Insn id, bool filtered) {
   const int i = static_cast<int>(id);
   return filtered ? ThreadedTable<true>::forms[i] : ThreadedTable<false>::forms[i];
+}
+
+ThreadedHandler threaded_final(Insn id) {
+  return kFinalForms[static_cast<int>(id)];
 }
 
 const DecodedOp* thread_stop(Cpu&, const DecodedOp* op) {
