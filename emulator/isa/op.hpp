@@ -44,17 +44,20 @@ struct OperandUse {
 
 struct DecodedOp {
   Handler exec = nullptr;
-  ThreadedHandler thread = nullptr;  // exec's threaded form, or thread_stop (set by the run loop)
+  // exec's threaded form (isa/semantics.hpp; the run loop picks the filtered one with the model,
+  // and thread_stop or the final form for a block's last op)
+  ThreadedHandler thread = nullptr;
   InsnWord w{0};
   uint32_t pc = 0;
   uint32_t imm = 0;  // pre-computed immediate: sign/shifted immediate, rotate mask, or target
   Insn id = Insn::unimplemented;
-  // The register fields RT/RS, RA, RB of w, extracted once (the handlers' hottest reads), and
-  // ra0: RA, or Cpu::kZeroGpr when the field is 0, for the (RA|0) operand forms.
+  // The register fields RT/RS, RA (and RB, ra0 below) of w, extracted once: the handlers'
+  // hottest reads.
   uint8_t rt = 0, ra = 0;
   uint32_t timing = 0;  // the timing table's row packed by the model (timing::pack), opaque here
   OperandUse use;
-  uint8_t rb = 0, ra0 = 0;
+  uint8_t rb = 0;
+  uint8_t ra0 = 0;  // RA, or Cpu::kZeroGpr when the field is 0: the (RA|0) operand forms
   // A load's or store's effective address is gpr[ra0] + gpr[xb] + imm: xb is RB for the indexed
   // (X-) forms, whose imm is 0, and Cpu::kZeroGpr for the D-forms, lswi and stswi.
   uint8_t xb = 0;

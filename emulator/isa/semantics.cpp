@@ -95,6 +95,11 @@ ThreadedHandler threaded_semantics(Insn id, bool filtered) {
   return filtered ? ThreadedTable<true>::forms[i] : ThreadedTable<false>::forms[i];
 }
 
+bool filters_access(Insn id) {
+  const Access a = access_of(spec(id).operands);
+  return a == Access::Load || a == Access::Store;
+}
+
 ThreadedHandler threaded_final(Insn id) {
   return kFinalForms[static_cast<int>(id)];
 }

@@ -15,6 +15,9 @@ void exec_unimplemented(Cpu& c, const DecodedOp& op);
 // filtered: a load or store whose address does not pass Cpu::access_filter returns itself,
 // not executed (a timed run's D-cache check).
 ThreadedHandler threaded_semantics(Insn id, bool filtered = false);
+// True when id's filtered form checks Cpu::access_filter (single loads and stores): the timing
+// model relies on it for every instruction it times as a load or store (a unit test checks).
+bool filters_access(Insn id);
 // The final form of a block's last op: runs it and returns the op after it, ending the run.
 ThreadedHandler threaded_final(Insn id);
 // Returns op without executing it: where a threaded run hands control back to the run loop.

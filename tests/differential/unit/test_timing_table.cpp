@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "emulator/isa/fp_bits.hpp"
+#include "emulator/isa/semantics.hpp"
 #include "emulator/timing/cache.hpp"
 #include "emulator/timing/latency_table.hpp"
 #include "emulator/timing/profile.hpp"
@@ -67,6 +68,24 @@ TEST(TimingTable, UnitsAreFreeWhenResultsAreReady) {
     const auto& t = timing_of(static_cast<Insn>(i));
     EXPECT_LE(t.repeat, t.latency) << rp::emu::mnemonic(static_cast<Insn>(i));
   }
+}
+
+// A timed threaded run executes a load or store without the run loop's D-cache check only when
+// its threaded form checks the D-cache's MRU line itself (isa/semantics.cpp): every instruction
+// the timing table times as a single load or store must have such a form.
+TEST(TimingTable, TimedAccessesAreFilteredInThreadedRuns) {
+  using rp::emu::timing::Behaviour;
+  int accesses = 0;
+  for (int i = 0; i < rp::emu::kInsnCount; ++i) {
+    const Insn id = static_cast<Insn>(i);
+    const Behaviour b = timing_of(id).behaviour;
+    if (b == Behaviour::Load || b == Behaviour::LoadUpdate || b == Behaviour::Store ||
+        b == Behaviour::StoreUpdate) {
+      ++accesses;
+      EXPECT_TRUE(rp::emu::filters_access(id)) << rp::emu::mnemonic(id);
+    }
+  }
+  EXPECT_GT(accesses, 40);  // the table has its loads and stores
 }
 
 TEST(Cache, AccessIfHitIsAHitOrNothing) {
