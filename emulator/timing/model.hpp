@@ -82,7 +82,7 @@ struct ScheduleVariant {
   struct Writes {
     std::vector<std::pair<uint8_t, uint32_t>> times;
     int cq_pos_after = 0;
-  } writes[6];
+  } writes[6];  // by queue position at entry: TimingModel::kCompletionQueue entries
   bool issues = false;  // false for a block that is a lone branch
   struct Exit {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
