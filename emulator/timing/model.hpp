@@ -371,4 +371,8 @@ class TimingModel {
   TimingStats stats_;
 };
 
+static_assert(sizeof ScheduleVariant::writes / sizeof(ScheduleVariant::Writes) ==
+                  TimingModel::kCompletionQueue,
+              "ScheduleVariant::writes: one list per completion-queue position");
+
 }  // namespace rp::emu::timing
