@@ -15,6 +15,7 @@
 
 #include "emulator/isa/decode.hpp"
 #include "emulator/isa/fpu.hpp"
+#include "emulator/isa/semantics.hpp"
 #include "emulator/timing/model.hpp"
 
 namespace rp::emu {
@@ -64,7 +65,10 @@ class Emulator::Impl final : public CpuEnvironment {
     cpu_.env = this;
     code_pages_.assign(size_t{1} << 17, 0);  // one bit per 4 KiB page of the 4 GiB guest space
     cpu_.code_pages = code_pages_.data();
-    if (options_.timing) model_ = std::make_unique<timing::TimingModel>(options_.profile);
+    if (options_.timing) {
+      model_ = std::make_unique<timing::TimingModel>(options_.profile);
+      cpu_.access_filter = model_->dcache_filter();
+    }
     if (!options_.trace_path.empty()) {
       trace_ = std::fopen(options_.trace_path.c_str(), "w");
       if (!trace_) throw std::runtime_error("cannot write trace file " + options_.trace_path);
@@ -253,7 +257,7 @@ class Emulator::Impl final : public CpuEnvironment {
   }
 
   void report_fault() {
-    const DecodedOp* op = current_op_;
+    const DecodedOp* op = cpu_.fault_op;
     // Instructions after the faulting one in its block did not retire (nor did it).
     auto it = blocks_.find(cpu_.pc);
     if (op && it != blocks_.end()) {
@@ -298,11 +302,18 @@ class Emulator::Impl final : public CpuEnvironment {
     while (block->ops.size() < kMaxBlockOps) {
       DecodedOp op = decode(memory_.read32(a), a);
       op.timing = timing::pack(op.id);
+      // With the model, a threaded run stops before each load and store that would not leave
+      // the D-cache as it is: the run loop times it (loop()).
+      if (model_) op.thread = threaded_semantics(op.id, true);
       block->ops.push_back(op);
       a += 4;
       // Reading the time base ends a block too, so that it sees the model's exact cycle count.
       if (ends_block(op.id) || reads_time_base(op)) break;
     }
+    // With the model, the run loop executes the last op itself (after handing back the
+    // dispatch state); without it, the last op's final form ends the threaded run.
+    DecodedOp& last = block->ops.back();
+    last.thread = model_ ? thread_stop : threaded_final(last.id);
     block->end = a;
     extend_code_range(pc, a);
     Block* raw = block.get();
@@ -397,10 +408,22 @@ class Emulator::Impl final : public CpuEnvironment {
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
         if (const auto* schedule = model->schedule_for(*b, d)) {
-          for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
-            current_op_ = op;
-            op->exec(cpu_, *op);
-            if (kTrace) trace(*op);
+          if (kTrace) {
+            for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
+              cpu_.fault_op = op;
+              op->exec(cpu_, *op);
+              trace(*op);
+            }
+          } else {
+            // Threaded up to each load or store that is not an MRU hit (decode_block), which
+            // runs here after its D-cache check.
+            for (;;) {
+              op = op->thread(cpu_, op);
+              if (op == &last || !model->hits_dcache(*op, cpu_)) break;
+              cpu_.fault_op = op;
+              op->exec(cpu_, *op);
+              ++op;
+            }
           }
           // op: the last instruction, or the first access that missed the D-cache.
           scheduled = op == &last && model->hits_dcache(last, cpu_);
@@ -411,19 +434,23 @@ class Emulator::Impl final : public CpuEnvironment {
           }
         }
       }
-      if (!scheduled) {
-        for (; op != &last; ++op) {
-          if (kTiming) model->issue_next(d, *op, cpu_);
-          current_op_ = op;  // for the fault report: one store, no branch
-          op->exec(cpu_, *op);
-          if (kTrace) trace(*op);
+      if (!kTiming && !kTrace) {
+        ops->thread(cpu_, ops);  // the whole block threaded, its last op in its final form
+      } else {
+        if (!scheduled) {
+          for (; op != &last; ++op) {
+            if (kTiming) model->issue_next(d, *op, cpu_);
+            cpu_.fault_op = op;  // for the fault report: one store, no branch
+            op->exec(cpu_, *op);
+            if (kTrace) trace(*op);
+          }
+          if (kTiming) model->issue_next(d, last, cpu_);
         }
-        if (kTiming) model->issue_next(d, last, cpu_);
+        if (kTiming) model->set_dispatch_state(d);
+        cpu_.fault_op = &last;
+        last.exec(cpu_, last);
+        if (kTrace) trace(last);
       }
-      if (kTiming) model->set_dispatch_state(d);
-      current_op_ = &last;
-      last.exec(cpu_, last);
-      if (kTrace) trace(last);
       if (kTiming && is_branch(last.id)) {
         model->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
       }
@@ -546,7 +573,6 @@ class Emulator::Impl final : public CpuEnvironment {
   timing::TimingModel::Checkpoint checkpoint_{};  // the model at the current block's entry
   uint64_t check_at_ = 0;  // instructions_ at which the loop next polls limits and signals
   int stop_signal_ = 0;
-  const DecodedOp* volatile current_op_ = nullptr;
 };
 
 Emulator::Emulator(EmulatorOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}

@@ -1,5 +1,7 @@
 #include "emulator/timing/model.hpp"
 
+#include <emmintrin.h>
+
 #include <cstring>
 #include <memory>
 
@@ -35,6 +37,7 @@ TimingModel::TimingModel(const TimingProfile& profile)
       next_flush_(profile.cache_flush_interval_cycles ? profile.cache_flush_interval_cycles
                                                       : UINT64_MAX) {
   std::memset(bht_, 1, sizeof bht_);  // assumption: counters start weakly not-taken
+  for (auto& set : btic_) std::fill(std::begin(set), std::end(set), 1u);
   for (int i = 0; i < kInsnCount; ++i) {
     schedules_exact_ &= rows_[i].latency >= 1 && rows_[i].repeat <= rows_[i].latency;
   }
@@ -184,15 +187,25 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
     }
     v.effects.push_back(e);
   }
+  std::vector<std::pair<uint8_t, uint32_t>> times;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) v.ready.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+    if (written[r]) times.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) v.unit_free.emplace_back(static_cast<uint8_t>(u), rel(sb.unit_free[u]));
+    if (used[u]) times.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));
   }
-  const size_t kept = std::min<size_t>(completions.size(), kCompletionQueue);
-  v.queue.assign(completions.end() - kept, completions.end());
-  v.queue_skip = static_cast<int>((completions.size() - kept) % kCompletionQueue);
+  // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
+  // share an entry the last stays.
+  const size_t n = completions.size();
+  for (int pos = 0; pos < kCompletionQueue; ++pos) {
+    ScheduleVariant::Writes& w = v.writes[pos];
+    w.times = times;
+    for (size_t i = n - std::min<size_t>(n, kCompletionQueue); i < n; ++i) {
+      const int entry = static_cast<int>((pos + i) % kCompletionQueue);
+      w.times.emplace_back(static_cast<uint8_t>(kQueueTimes + entry), completions[i]);
+    }
+    w.cq_pos_after = static_cast<int>((pos + n) % kCompletionQueue);
+  }
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at
@@ -315,11 +328,13 @@ void TimingModel::fetch_line(uint32_t line) {
 // A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target.
 void TimingModel::taken_redirect(uint32_t pc) {
   const uint32_t set = (pc >> 2) & 15;
-  bool hit = false;
-  for (auto& e : btic_[set]) hit |= e.pc == pc;
+  // The set's four tags in one SSE2 compare (taken branches are a sixth of the instructions).
+  const __m128i tags = _mm_loadu_si128(reinterpret_cast<const __m128i*>(btic_[set]));
+  const bool hit =
+      _mm_movemask_epi8(_mm_cmpeq_epi32(tags, _mm_set1_epi32(static_cast<int>(pc)))) != 0;
   if (!hit) {
     ++stats_.btic_misses;
-    btic_[set][btic_next_[set]].pc = pc;
+    btic_[set][btic_next_[set]] = pc;
     btic_next_[set] = (btic_next_[set] + 1) & 3;
   }
   cycle_ += 1 + (hit ? 0 : profile_.btic_miss_cycles);

@@ -11,6 +11,7 @@
 // is free; completion is in order, 2 per cycle, from a 6-entry queue. Caches, BHT and BTIC as in
 // FACTS.md section 6.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -73,13 +74,15 @@ struct ScheduleVariant {
   std::vector<std::pair<uint32_t, uint32_t>> entry;
   uint64_t entry_hash = 0;
   std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
-  // The whole block's effect, each time written once (relative to the entry cycle): the last
-  // ready time of each resource written, the last free time of each unit used, the block's last
-  // min(issued, 6) completion-queue entries (written from the queue position plus queue_skip),
-  // and the dispatch state after the block's last issued instruction.
-  std::vector<std::pair<uint8_t, uint32_t>> ready, unit_free;
-  std::vector<uint32_t> queue;
-  int queue_skip = 0;
+  // The whole block's effect, each time written once (relative to the entry cycle), by the
+  // completion-queue position at entry: the last ready time of each resource written, the last
+  // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
+  // one list indexed as Scoreboard::times() is, and the queue position after the block; then the
+  // dispatch state after the block's last issued instruction.
+  struct Writes {
+    std::vector<std::pair<uint8_t, uint32_t>> times;
+    int cq_pos_after = 0;
+  } writes[6];  // by queue position at entry: TimingModel::kCompletionQueue entries
   bool issues = false;  // false for a block that is a lone branch
   struct Exit {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
@@ -111,7 +114,7 @@ class TimingModel {
   // Called by the run loop before an instruction executes: the value the model will need.
   static uint32_t capture(const DecodedOp& op, const Cpu& c) {
     if (op.timing & packed::kCaptureAddress) return effective_address(op, c);
-    if (op.timing & packed::kCaptureRb) return c.gpr[op.w.rb()];
+    if (op.timing & packed::kCaptureRb) return c.gpr[op.rb];
     return 0;
   }
 
@@ -130,7 +133,14 @@ class TimingModel {
     uint64_t ready[kResourceCount] = {};
     uint64_t unit_free[kUnitCount] = {};
     uint64_t completion_queue[kCompletionQueue] = {};
+    // ready, unit_free and completion_queue as one array (unit u at kResourceCount + u, queue
+    // entry j at kQueueTimes + j), for a schedule's replay.
+    uint64_t* times() { return ready; }
   };
+  static constexpr int kQueueTimes = kResourceCount + kUnitCount;
+  static_assert(offsetof(Scoreboard, unit_free) == kResourceCount * sizeof(uint64_t) &&
+                    offsetof(Scoreboard, completion_queue) == kQueueTimes * sizeof(uint64_t),
+                "Scoreboard::times(): one array");
 
   // The dispatch state, held by the run loop in locals while it times a block (so the model's
   // members are not stored and reloaded around every call to the semantics) and handed back
@@ -194,20 +204,21 @@ class TimingModel {
     const bool is_store = op.timing & kStore;
     return dcache_.is_mru(line, is_store) || dcache_.access_if_hit(line, is_store);
   }
+  // The D-cache lines whose access leaves the cache as it is (each set's MRU line): a
+  // threaded run's filter (Cpu::access_filter), as hits_dcache() checks first.
+  Cpu::AccessFilter dcache_filter() const {
+    return {dcache_.mru_lines(), dcache_.mru_dirty(), dcache_.set_mask()};
+  }
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
     const uint64_t entry = d.cycle;
     chain_ = &v;
     chain_entry_ = entry;
-    for (const auto& [r, t] : v.ready) sb_.ready[r] = entry + t;
-    for (const auto& [u, t] : v.unit_free) sb_.unit_free[u] = entry + t;
-    int pos = d.cq_pos + v.queue_skip;
-    if (pos >= kCompletionQueue) pos -= kCompletionQueue;
-    for (uint32_t t : v.queue) {
-      sb_.completion_queue[pos] = entry + t;
-      pos = pos == kCompletionQueue - 1 ? 0 : pos + 1;
-    }
-    d.cq_pos = pos;
+    uint64_t* const times = sb_.times();
+    const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
+#pragma GCC unroll 4
+    for (const auto& [i, t] : w.times) times[i] = entry + t;
+    d.cq_pos = w.cq_pos_after;
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
     d.slot = v.exit.slot;
@@ -253,10 +264,7 @@ class TimingModel {
 
  private:
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
-    const uint32_t base = op.w.ra() ? c.gpr[op.w.ra()] : 0;
-    // D-forms (primary opcodes 32..55) add the displacement, X-forms (31) add RB; lswi none.
-    if (op.id == Insn::lswi || op.id == Insn::stswi) return base;
-    return base + (op.w.opcd() == 31 ? c.gpr[op.w.rb()] : op.imm);
+    return op.effective_address(c);
   }
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
@@ -358,11 +366,13 @@ class TimingModel {
   uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
   uint64_t next_flush_;      // cycle of the next cache flush (never when the interval is 0)
   uint8_t bht_[512];         // 2-bit counters
-  struct BticEntry {
-    uint32_t pc = 1;
-  } btic_[16][4];  // 64 entries, 4-way
+  uint32_t btic_[16][4];     // 64 entries, 4-way: the branch addresses (odd: empty)
   uint8_t btic_next_[16] = {};
   TimingStats stats_;
 };
+
+static_assert(sizeof ScheduleVariant::writes / sizeof(ScheduleVariant::Writes) ==
+                  TimingModel::kCompletionQueue,
+              "ScheduleVariant::writes: one list per completion-queue position");
 
 }  // namespace rp::emu::timing
