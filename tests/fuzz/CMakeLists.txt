@@ -48,7 +48,8 @@ target_link_libraries(fz_ground PUBLIC fz_codec yaml-cpp opencv_core opencv_imgp
   nlohmann_json::nlohmann_json SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
-file(GLOB FZ_ISA_SOURCES ${ROOT}/emulator/isa/*.cpp)
+# The decoder and the semantics (isa/semantics.cpp includes the isa/sem_*.cpp handlers).
+set(FZ_ISA_SOURCES ${ROOT}/emulator/isa/decode.cpp ${ROOT}/emulator/isa/semantics.cpp)
 add_library(fz_emulator STATIC ${FZ_ISA_SOURCES} ${ROOT}/emulator/mem/memory.cpp
   ${ROOT}/emulator/os/elf_loader.cpp)
 target_include_directories(fz_emulator PUBLIC ${ROOT})
