@@ -1,8 +1,8 @@
 // roverpil budget RESULT_DIR|SUITE_DIR [--expect FILE] [--out DIR]
-// roverpil budget --sweep SCENARIO [--clock-mhz LO:HI] [--share LO:HI] [--jobs N] [--out DIR]
-// Timing budget verification (docs/validation.md, "Timing budgets"): re-checks stored runs'
-// budgets from their cycles.csv, writes a Markdown report with figures; or finds the minimum
-// clock and CPU share that still meet every budget (tools/budget/sweep.hpp).
+// roverpil budget --sweep SCENARIO [--clock-mhz LO:HI] [--share LO:HI] [--jobs N | --slurm
+// [--partition P]] [--out DIR] Timing budget verification (docs/validation.md, "Timing budgets"):
+// re-checks stored runs' budgets from their cycles.csv, writes a Markdown report with figures; or
+// finds the minimum clock and CPU share that still meet every budget (tools/budget/sweep.hpp).
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -100,7 +100,8 @@ int report(const std::string& dir, const std::string& expect, std::string out) {
 }
 
 int cmd_budget(int argc, char** argv) {
-  std::string dir, expect, out, sweep, clock_text = "100:200", share_text = "0.05:1";
+  std::string dir, expect, out, sweep, partition, clock_text = "100:200", share_text = "0.05:1";
+  bool slurm = false;
   double jobs = 2, clock_step_mhz = 5, share_step = 0.02;
   rp::tools::Cli cli(
       "budget",
@@ -131,7 +132,13 @@ int cmd_budget(int argc, char** argv) {
       ->capture_default_str();
   cli.number("--share-step", share_step, 0.001, 1,
              "--sweep: stop when the share is bracketed this closely");
-  cli.number("--jobs", jobs, 1, 64, "--sweep: runs at a time", true);
+  cli.number("--jobs", jobs, 1, 64, "--sweep: runs at a time (here, not under Slurm)", true);
+  auto* slurm_flag = app.add_flag("--slurm", slurm,
+                                  "--sweep: each round's runs as one Slurm job array, waited for "
+                                  "(the sweep folder must be on a filesystem the nodes share)");
+  app.add_option("--partition", partition, "Slurm partition (with --slurm)")
+      ->type_name("P")
+      ->needs(slurm_flag);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
     if (!sweep.empty()) {
@@ -140,6 +147,8 @@ int cmd_budget(int argc, char** argv) {
       o.scenario = sweep;
       o.out = out;
       o.jobs = static_cast<int>(jobs);
+      o.slurm = slurm;
+      o.partition = partition;
       range("--clock-mhz", clock_text, o.clock_lo_hz, o.clock_hi_hz, 1e6);
       range("--share", share_text, o.share_lo, o.share_hi, 1);
       if (o.share_hi > 1) throw rp::tools::UsageError{"--share: a share is at most 1"};
@@ -147,6 +156,7 @@ int cmd_budget(int argc, char** argv) {
       o.share_resolution = share_step;
       return budget::sweep(o);
     }
+    if (slurm) throw rp::tools::UsageError{"--slurm runs a --sweep's runs; a DIR is only read"};
     if (dir.empty()) throw rp::tools::UsageError{"give a DIR, or --sweep SCENARIO"};
     return report(dir, expect, out);
   } catch (const rp::tools::UsageError& e) {

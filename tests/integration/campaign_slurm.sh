@@ -145,4 +145,29 @@ grep -q '"complete": true' "$work/s/campaign.json" || fail "campaign incomplete 
 "$cli" campaign "$work/mini.yaml" --out "$work/local" --jobs 2 >/dev/null 2>&1 || fail "local run"
 cmp "$work/local/trials.csv" "$work/s/trials.csv" || fail "trials.csv differs from the local run"
 cmp "$work/local/campaign.json" "$work/s/campaign.json" || fail "campaign.json differs"
-echo "campaign_slurm: 4 checks passed"
+# 5. roverpil budget --sweep --slurm: each round one array, waited for; the same sweep.json as
+# the same sweep run here (a 3 m emulated drive whose planning max must stay within 4.4 s, 1.5 times
+# its 200 MHz value of 2.96 s: the bracket lands between 100 and 200 MHz).
+cat > "$work/sweep.yaml" <<'YAML'
+version: 1
+name: slurm_sweep
+seed: 5
+flight: emulated
+terrain: flat
+sequence:
+  - autonav_to: {x: 3, y: 0}
+expect:
+  outcome: reached_goal
+  budgets:
+    planning: {max_s: 4.4}
+YAML
+sweep_args=(--clock-mhz 100:200 --clock-step-mhz 40 --share 0.1:1 --share-step 0.4)
+"$cli" budget --sweep "$work/sweep.yaml" "${sweep_args[@]}" --slurm --partition campaigns \
+  --out "$work/sw_slurm" > "$work/sweep_slurm.txt" 2>&1 ||
+  { cat "$work/sweep_slurm.txt"; fail "sweep under Slurm exited $?"; }
+grep -q "as a Slurm job array" "$work/sweep_slurm.txt" || fail "the sweep did not go through Slurm"
+ls "$work"/sw_slurm/slurm/submit-*/array.sh >/dev/null 2>&1 || fail "no array script"
+"$cli" budget --sweep "$work/sweep.yaml" "${sweep_args[@]}" --jobs 2 --out "$work/sw_local" \
+  > /dev/null 2>&1 || fail "local sweep exited $?"
+cmp "$work/sw_local/sweep.json" "$work/sw_slurm/sweep.json" || fail "sweep.json differs from the local sweep"
+echo "campaign_slurm: 5 checks passed"

@@ -15,6 +15,7 @@
 #include "ground/ops/run_timing.hpp"
 #include "ground/ops/scenario.hpp"
 #include "ground/ops/strict_yaml.hpp"
+#include "tools/campaign/slurm.hpp"
 #include "tools/command.hpp"
 #include "tools/run_pool.hpp"
 
@@ -132,10 +133,22 @@ class Sweep {
     }
     std::vector<PoolRun> fresh;
     for (std::size_t i : to_run) fresh.push_back(pool[i]);
-    run_all(fresh, "emulated", o_.jobs, [&](int done, int running, int waiting) {
-      std::fprintf(stderr, "sweep %s: %zu runs done, %d running, %d to go\n", sc_.name.c_str(),
-                   all_.size() + done, running, waiting);
-    });
+    if (o_.slurm) {
+      campaign::SlurmOptions so;
+      so.out_dir = o_.out;
+      so.name = "sweep-" + sc_.name;
+      so.partition = o_.partition;
+      so.cpus_per_task = 2;  // emulated: the ground and the emulator are both busy
+      std::fprintf(stderr, "sweep %s: %zu runs as a Slurm job array, waiting for it\n",
+                   sc_.name.c_str(), fresh.size());
+      if (campaign::run_and_wait_on_slurm(fresh, "emulated", so) != kOk)
+        throw std::runtime_error("Slurm did not run the sweep's runs (see above)");
+    } else {
+      run_all(fresh, "emulated", o_.jobs, [&](int done, int running, int waiting) {
+        std::fprintf(stderr, "sweep %s: %zu runs done, %d running, %d to go\n", sc_.name.c_str(),
+                     all_.size() + done, running, waiting);
+      });
+    }
     for (std::size_t k = 0; k < to_run.size(); ++k) {
       Point& p = points[to_run[k]];
       p.exit_code = fresh[k].exit_code;

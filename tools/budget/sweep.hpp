@@ -18,7 +18,9 @@ struct SweepOptions {
   double clock_lo_hz = 100e6, clock_hi_hz = 200e6;
   double clock_resolution_hz = 5e6;  // bisection stops at this bracket
   double share_lo = 0.05, share_hi = 1.0, share_resolution = 0.02;
-  int jobs = 2;
+  int jobs = 2;           // runs at a time here (without slurm)
+  bool slurm = false;     // each round's runs as one Slurm job array, waited for (docs/slurm.md)
+  std::string partition;  // with slurm: "" = the cluster's default
 };
 
 // Returns the exit code: 0 the sweep ran and decisions stayed identical, 1 the scenario fails at

@@ -97,17 +97,32 @@ int job_id(const std::string& parsable) {
   }
 }
 
+// A fresh OUT/slurm/submit-N folder for one submission (N = 1, 2, ...).
+fs::path new_submission(const fs::path& out) {
+  const fs::path slurm_dir = out / "slurm";
+  fs::create_directories(slurm_dir);
+  int k = 1;
+  while (fs::exists(slurm_dir / ("submit-" + std::to_string(k)))) ++k;
+  const fs::path sub = slurm_dir / ("submit-" + std::to_string(k));
+  fs::create_directories(sub);
+  return sub;
+}
+
+int sbatch_missing(const char* who) {
+  std::fprintf(stderr,
+               "roverpil %s: sbatch not found: run on a Slurm submit host (Debian slurm-client; "
+               "docs/slurm.md)\n",
+               who);
+  return kInfrastructure;
+}
+
 }  // namespace
 
 int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names) {
   const fs::path out = fs::absolute(o.out_dir).lexically_normal();
   const fs::path slurm_dir = out / "slurm";
-  fs::create_directories(slurm_dir);
-  int k = 1;
-  while (fs::exists(slurm_dir / ("submit-" + std::to_string(k)))) ++k;
-  const std::string submission = "submit-" + std::to_string(k);
-  const fs::path sub = slurm_dir / submission;
-  fs::create_directories(sub);
+  const fs::path sub = new_submission(out);
+  const std::string submission = sub.filename().string();
   const std::size_t n = names.size();
   const std::size_t chunk = o.chunk > 0 ? o.chunk : (n + 999) / 1000;
   std::string tasks;
@@ -128,12 +143,7 @@ int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names
           " " + quoted((sub / "array.sh").string()),
       rc);
   const int array = job_id(array_out);
-  if (rc == 127) {
-    std::fprintf(stderr,
-                 "roverpil campaign: sbatch not found: run on a Slurm submit host (Debian "
-                 "slurm-client; docs/slurm.md)\n");
-    return kInfrastructure;
-  }
+  if (rc == 127) return sbatch_missing("campaign");
   if (rc != 0 || array < 0) {
     std::fprintf(stderr, "roverpil campaign: sbatch refused the array (exit %d): %s\n", rc,
                  array_out.c_str());
@@ -159,6 +169,66 @@ int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names
       "campaign %s: %zu trials as job array %d (%zu tasks of up to %zu), collect job %d; "
       "squeue -j %d,%d to watch; results in %s/campaign.json\n",
       o.name.c_str(), n, array, task_count, chunk, collect, array, collect, out.c_str());
+  return kOk;
+}
+
+namespace {
+
+// The array task script of run_and_wait_on_slurm: task i runs runs[i], its arguments written out
+// quoted, and records the exit code atomically in the run's folder.
+std::string wait_script(const std::vector<PoolRun>& runs, const std::string& flight,
+                        const std::string& name) {
+  std::ostringstream s;
+  s << "#!/bin/bash\n# roverpil " << name
+    << ": array task $SLURM_ARRAY_TASK_ID runs the run of that index (written by roverpil).\n"
+    << "set -u\ncase \"$SLURM_ARRAY_TASK_ID\" in\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PoolRun& r = runs[i];
+    s << "  " << i << ") out=" << quoted(fs::absolute(r.out).string()) << "; set -- "
+      << quoted(fs::absolute(r.scenario).string()) << " --out \"$out\" --quiet";
+    if (!flight.empty()) s << " --flight " << quoted(flight);
+    for (const std::string& a : r.args) s << ' ' << quoted(a);
+    s << " ;;\n";
+  }
+  s << "  *) exit 3 ;;\nesac\n"
+    << "rm -f \"$out/exit_code\"\n"
+    << quoted(self_executable()) << " run \"$@\" >/dev/null\n"
+    << "rc=$?\n"
+    << "mkdir -p \"$out\" && echo $rc > \"$out/exit_code.partial\" &&\n"
+    << "  mv -f \"$out/exit_code.partial\" \"$out/exit_code\"\n"
+    << "if [ $rc -gt 1 ]; then exit $rc; fi\n";
+  return s.str();
+}
+
+}  // namespace
+
+int run_and_wait_on_slurm(std::vector<PoolRun>& runs, const std::string& flight,
+                          const SlurmOptions& o) {
+  if (runs.empty()) return kOk;
+  const fs::path sub = new_submission(fs::absolute(o.out_dir).lexically_normal());
+  ground::write_atomically((sub / "array.sh").string(), wait_script(runs, flight, o.name));
+  const std::string partition = o.partition.empty() ? "" : " --partition=" + quoted(o.partition);
+  int rc = 0;
+  // --wait returns when every task has ended; its status is the array's worst, which the runs'
+  // own exit codes below say better.
+  const std::string array_out = capture(
+      "sbatch --wait --parsable --job-name=" + quoted("rp-" + o.name) + partition +
+          " --cpus-per-task=" + std::to_string(o.cpus_per_task) + " --array=0-" +
+          std::to_string(runs.size() - 1) + " --output=" + quoted((sub / "task-%a.out").string()) +
+          " " + quoted((sub / "array.sh").string()),
+      rc);
+  if (rc == 127) return sbatch_missing("budget");
+  if (job_id(array_out) < 0) {
+    std::fprintf(stderr, "roverpil budget: sbatch refused the array (exit %d): %s\n", rc,
+                 array_out.c_str());
+    return kInfrastructure;
+  }
+  for (PoolRun& r : runs) {
+    std::ifstream code(fs::path(r.out) / "exit_code");
+    if (!(code >> r.exit_code)) r.exit_code = kInfrastructure;  // the task died before writing it
+    std::ifstream f(fs::path(r.out) / "summary.json");
+    r.summary = nlohmann::json::parse(f, nullptr, false);
+  }
   return kOk;
 }
 

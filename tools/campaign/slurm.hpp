@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/run_pool.hpp"
+
 namespace rp::tools::campaign {
 
 struct SlurmOptions {
@@ -24,5 +26,15 @@ std::string active_slurm_jobs(const std::string& out_dir);
 
 // Submits `names` (trials not finished); prints the job ids and returns a tools::Exit code.
 int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names);
+
+// Runs `runs` as one job array and waits for it to end (sbatch --wait), for a caller that needs
+// the results before it can go on (the budget sweep's rounds): task i runs `roverpil run` on
+// runs[i] (its scenario, folder and options; `flight` overrides the flight mode unless empty) and
+// records its exit code in the run's folder, as a campaign's tasks do; then each run's exit_code
+// and summary are read back from its folder (3 when a task left none). The scripts and logs go
+// to o.out_dir/slurm/submit-N. Returns a tools::Exit code: kInfrastructure when sbatch is not
+// there or refuses the array.
+int run_and_wait_on_slurm(std::vector<PoolRun>& runs, const std::string& flight,
+                          const SlurmOptions& o);
 
 }  // namespace rp::tools::campaign
