@@ -60,11 +60,14 @@ long long Unet::multiply_adds() const {
 // ci, ky, kx in order, so the tiling does not change a bit.
 void Unet::conv3(Buf& in, int c0, int cin, const ConvTensor& t, Buf& out, int o0) {
   const int n = in.n, stride = n + 2;
-  for (int co = 0; co < t.cout; co += 2) {
-    float* dst0 = out.plane(o0 + co);
-    float* dst1 = out.plane(o0 + co + 1);
-    const float b0 = t.bias[co], b1 = t.bias[co + 1];
-    for (int y = 0; y < n; ++y) {
+  // Row by row, every output channel pair in turn: the three input rows of all channels a row
+  // reads stay in the 750's 32 KB data cache across the pairs (pair by pair, the whole input
+  // went through the cache once per pair).
+  for (int y = 0; y < n; ++y) {
+    for (int co = 0; co < t.cout; co += 2) {
+      float* dst0 = out.plane(o0 + co);
+      float* dst1 = out.plane(o0 + co + 1);
+      const float b0 = t.bias[co], b1 = t.bias[co + 1];
       for (int x = 0; x < n; x += 4) {
         float a0 = b0, a1 = b0, a2 = b0, a3 = b0;
         float c0a = b1, c1a = b1, c2a = b1, c3a = b1;
