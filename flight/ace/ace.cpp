@@ -271,21 +271,15 @@ void scan_plane(const Heightmap& map, const PlaneFrame& f, double px, double py,
   }
 }
 
-// floor(x) as an int, for |x| < 2^31, without a libm call in the belly's inner loop.
-int floor_int(double x) {
-  const int t = static_cast<int>(x);
-  return t - (x < t ? 1 : 0);
-}
-
 // floor(a / d), the quotient rounded as a division rounds it, from a multiply by inv = 1 / d: the
 // product lies within a few ulps of that quotient, so their floors can differ only next to an
 // integer, where the division decides (divisions cost the belly's binning more than its loads).
 int floor_quotient(double a, double d, double inv) {
   const double q = a * inv;
-  const int k = floor_int(q);
+  const int k = floor_to_int(q);
   const double frac = q - k;
   if (frac > 1e-9 && frac < 1.0 - 1e-9) return k;
-  return floor_int(a / d);
+  return floor_to_int(a / d);
 }
 
 // i clamped to [0, n − 1].

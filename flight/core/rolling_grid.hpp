@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "flight/core/types.hpp"
+
 namespace rp::flight {
 
 template <class T>
@@ -24,8 +26,8 @@ class RollingGrid {
   double cell_y(int iy) const { return (origin_iy_ + iy + 0.5) * cell_; }
   double min_x() const { return origin_ix_ * cell_; }
   double min_y() const { return origin_iy_ * cell_; }
-  int index_x(double x_m) const { return static_cast<int>(std::floor(x_m / cell_)) - origin_ix_; }
-  int index_y(double y_m) const { return static_cast<int>(std::floor(y_m / cell_)) - origin_iy_; }
+  int index_x(double x_m) const { return floor_to_int(x_m / cell_) - origin_ix_; }
+  int index_y(double y_m) const { return floor_to_int(y_m / cell_) - origin_iy_; }
   bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < n_ && iy < n_; }
   T& at(int ix, int iy) { return v_[ix + iy * n_]; }
   const T& at(int ix, int iy) const { return v_[ix + iy * n_]; }
@@ -39,8 +41,8 @@ class RollingGrid {
   // Rolls so that (x, y) lies within `slack_m` of the centre (first call: places the grid).
   // Returns true if the grid moved.
   bool recentre(double x_m, double y_m, double slack_m) {
-    const auto want_ix = static_cast<std::int32_t>(std::floor(x_m / cell_)) - n_ / 2;
-    const auto want_iy = static_cast<std::int32_t>(std::floor(y_m / cell_)) - n_ / 2;
+    const auto want_ix = floor_to_int(x_m / cell_) - n_ / 2;
+    const auto want_iy = floor_to_int(y_m / cell_) - n_ / 2;
     if (!placed_) {
       origin_ix_ = want_ix;
       origin_iy_ = want_iy;

@@ -90,4 +90,11 @@ template <class T>
 constexpr T greater(T a, T b) {
   return a < b ? b : a;
 }
+// floor(x) as an int, for |x| < 2^31: the same value as static_cast<int>(std::floor(x)) without
+// the library call (glibc's PowerPC floor switches rounding modes: about 50 cycles on the 750,
+// and the heightmap's fold calls it twice a point).
+constexpr int floor_to_int(double x) {
+  const int t = static_cast<int>(x);
+  return t - (x < t ? 1 : 0);
+}
 }  // namespace rp::flight

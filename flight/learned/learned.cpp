@@ -55,7 +55,7 @@ float sigmoid(float logit) {
   if (x > 40.0) return 0.f;
   if (x < -40.0) return 1.f;
   const double t = x * 1.4426950408889634 + 0.5;
-  const int k = static_cast<int>(t) - (t < static_cast<int>(t) ? 1 : 0);      // floor, |t| < 59
+  const int k = floor_to_int(t);                                              // |t| < 59
   const double r = (x - k * 0.693145751953125) - k * 1.4286068203094172e-06;  // ln 2, split
   double p = 1.0, term = 1.0;
   for (int i = 1; i <= 13; ++i) {
@@ -236,13 +236,13 @@ void LearnedLayer::infer(const Heightmap& map) {
 
 float LearnedLayer::probability(double x_m, double y_m, double heading_rad) const {
   const double cell = 2 * cell_;
-  const int jx = static_cast<int>(std::floor((x_m - x0_) / cell));
-  const int jy = static_cast<int>(std::floor((y_m - y0_) / cell));
+  const int jx = floor_to_int((x_m - x0_) / cell);
+  const int jy = floor_to_int((y_m - y0_) / cell);
   if (jx < 0 || jy < 0 || jx >= grid_ || jy >= grid_) return 0.f;
   const int i = jx + jy * grid_;
   if (!known_[i]) return 0.f;
   double h = heading_rad / (0.25 * fm::kPi);
-  h -= 8.0 * std::floor(h / 8.0);  // [0, 8)
+  h -= 8.0 * floor_to_int(h / 8.0);  // [0, 8)
   int k0 = static_cast<int>(h);
   if (k0 > 7) k0 = 7;
   const double f = h - k0;
@@ -258,10 +258,10 @@ double LearnedLayer::mean_probability(double x0, double y0, double x1, double y1
   int n = 0;
   // Candidate rows and columns (one cell of slack each side; the centre test decides).
   auto first = [&](double lo, double origin) {
-    return greater(0, static_cast<int>(std::floor((lo - origin) / cell - 0.5)));
+    return greater(0, floor_to_int((lo - origin) / cell - 0.5));
   };
   auto last = [&](double hi, double origin) {
-    return lesser(grid_ - 1, static_cast<int>(std::floor((hi - origin) / cell + 0.5)));
+    return lesser(grid_ - 1, floor_to_int((hi - origin) / cell + 0.5));
   };
   for (int jy = first(y0, y0_); jy <= last(y1, y0_); ++jy) {
     const double cy = y0_ + (jy + 0.5) * cell;
