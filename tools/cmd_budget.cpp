@@ -111,7 +111,9 @@ int cmd_budget(int argc, char** argv) {
       "slack histogram) and the worst case of each budget across the runs. With --sweep "
       "SCENARIO: reruns the scenario under the emulator, bisecting the core clock and the "
       "navigation's CPU share for the lowest that still meets every expectation, and checks "
-      "that the decisions stay identical. Exit 0 met, 1 a budget failed (or decisions changed), "
+      "that the decisions, the poses and the emulator's counts stay identical (only time may "
+      "change); --slurm runs each round as a Slurm job array. Exit 0 met, 1 a budget failed (or "
+      "decisions changed), "
       "2 bad input, 3 a run or a figure could not be made.");
   auto& app = cli.app();
   app.add_option("dir", dir, "a run's output folder, or a suite's")->type_name("DIR");
