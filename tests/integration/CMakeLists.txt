@@ -79,6 +79,13 @@ add_test(NAME integration.report
                  ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/campaign_small
                  ${CMAKE_CURRENT_BINARY_DIR}/report)
 set_tests_properties(integration.report PROPERTIES TIMEOUT 120)
+# Issue 11: the measurements behind docs/experiments.md's differences from the paper, on a
+# hand-made campaign folder.
+add_test(NAME integration.paper_differences
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_differences.sh
+                 ${PROJECT_SOURCE_DIR}/tools/report/paper_differences.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/paper_differences)
+set_tests_properties(integration.paper_differences PROPERTIES TIMEOUT 60)
 
 # The learned heuristic: the dataset generator on one short run, and a one-epoch training on the
 # repository's fixture round-tripped through the flight (docs/learned.md).
