@@ -12,6 +12,7 @@ Markdown tables for one terrain class (default complex), over the trials that ra
      (driven length over the start-to-goal distance, minus one); what the excess length is made of;
   2. ACE evaluations per cycle by how many a cycle needed (share of cycles and of evaluations),
      and the pooled mean per terrain slope and CFA bin;
+     how many paths ACE tried in a cycle and how often the first-ranked one passed;
   3. the trials that timed out: cycles, turns in place, and where their time went.
 docs/experiments.md, "Differences from the paper, measured", shows and reads these tables.
 --figure draws the per-trial ACE evaluations per cycle against slope and the cumulative share of
@@ -204,6 +205,21 @@ def ace_distribution_table(variants, trials):
     return out
 
 
+def paths_tried_table(variants, trials):
+    out = ["| variant | cycles that found a path | paths ACE tried, p50 / p90 | first-ranked path "
+           "feasible | ≤ 10 paths tried | ended in a turn in place |", "|---|---|---|---|---|---|"]
+    for v in variants:
+        found = [c for t in trials if t.variant == v for c in t.cycles if c["outcome"] == "path_found"]
+        tried = sorted(int(c["paths_evaluated"]) for c in found)
+        q = lambda p: tried[int(p * (len(tried) - 1))]
+        share = lambda f: pct(sum(map(f, found)) / len(found))
+        out.append(f"| {v} | {len(found)} | {q(0.5)} / {q(0.9)} | "
+                   f"{share(lambda c: int(c['paths_evaluated']) == 1)} | "
+                   f"{share(lambda c: int(c['paths_evaluated']) <= 10)} | "
+                   f"{share(lambda c: c['maneuver'] == 'turn')} |")
+    return out
+
+
 def terrain_bin_table(variants, trials):
     out = ["| terrain | trials | baseline reached | " + " | ".join(f"{v} ACE / cycle" for v in variants)
            + f" | baseline cycles ≥ {TAIL} | baseline inefficiency (ours) | mean weight |",
@@ -329,6 +345,7 @@ def main(argv):
     sections = [("Path inefficiency, successful trials", inefficiency_table(variants, trials, goal_m)),
                 ("ACE evaluations per cycle, by how many a cycle needed",
                  ace_distribution_table(variants, trials)),
+                ("Paths ACE tried per cycle", paths_tried_table(variants, trials)),
                 ("By terrain (pooled over cycles; CFA and slope bins overlap)",
                  terrain_bin_table(variants, trials)),
                 ("ACE evaluations per cycle by the steepest slope admitted (trials in brackets)",
