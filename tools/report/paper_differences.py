@@ -206,8 +206,8 @@ def ace_distribution_table(variants, trials):
 
 
 def paths_tried_table(variants, trials):
-    out = ["| variant | cycles that found a path | paths ACE tried, p50 / p90 | first-ranked path "
-           "feasible | ≤ 10 paths tried | ended in a turn in place |", "|---|---|---|---|---|---|"]
+    out = ["| variant | cycles that found a path | paths ACE tried, p50 / p90 | only the first-ranked "
+           "path tried | ≤ 10 paths tried | ended in a turn in place |", "|---|---|---|---|---|---|"]
     for v in variants:
         found = [c for t in trials if t.variant == v for c in t.cycles if c["outcome"] == "path_found"]
         tried = sorted(int(c["paths_evaluated"]) for c in found)
