@@ -51,18 +51,19 @@ class Trial:
     """One trial that ran: its trials.csv row, summary, cycles and trajectory."""
 
     def __init__(self, campaign_dir, row):
-        self.row = row
         self.variant, self.index = row["variant"], int(row["trial"])
         self.cfa, self.slope, self.weight = (float(row[k]) for k in ("cfa", "slope_deg", "weight"))
-        folder = os.path.join(campaign_dir, "trials", f"{row['class']}_{row['trial']}_{self.variant}")
+        name = f"{row['class']}_{row['trial']}_{self.variant}"
+        folder = os.path.join(campaign_dir, "trials", name)
         try:
             with open(os.path.join(folder, "summary.json")) as f:
                 self.summary = json.load(f)
         except (OSError, ValueError) as e:
             raise BadInput(f"{folder}/summary.json: {e}")
         self.cycles = read_csv(os.path.join(folder, "cycles.csv"))
-        self.trajectory = [(float(t["t_s"]), float(t["x_m"]), float(t["y_m"]),
-                            float(t["heading_deg"])) for t in read_csv(os.path.join(folder, "trajectory.csv"))]
+        self.trajectory = [
+            (float(t["t_s"]), float(t["x_m"]), float(t["y_m"]), float(t["heading_deg"]))
+            for t in read_csv(os.path.join(folder, "trajectory.csv"))]
         self.ace = [int(c["ace_evaluations"]) for c in self.cycles]
         self.outcome = self.summary["outcome"]
         self.success = self.summary["success"]
@@ -115,9 +116,11 @@ class Trial:
 def load(campaign_dir, cls):
     rows = read_csv(os.path.join(campaign_dir, "trials.csv"))
     if rows and "variant" not in rows[0]:
-        raise BadInput(f"{campaign_dir}/trials.csv: no 'variant' column (not a campaign's trials.csv)")
+        raise BadInput(f"{campaign_dir}/trials.csv: no 'variant' column "
+                       "(not a campaign's trials.csv)")
     variants = list(dict.fromkeys(r["variant"] for r in rows if r["class"] == cls))
-    trials = [Trial(campaign_dir, r) for r in rows if r["class"] == cls and r["outcome"] != "not_run"]
+    trials = [Trial(campaign_dir, r) for r in rows
+              if r["class"] == cls and r["outcome"] != "not_run"]
     if not trials:
         raise BadInput(f"{campaign_dir}/trials.csv: no trial of class '{cls}' has run")
     with open(os.path.join(campaign_dir, "campaign.json")) as f:
@@ -172,21 +175,25 @@ def inefficiency_table(variants, trials, goal_m):
         w_ours = wmean([(t.weight, x) for t, x in zip(ok, ours)])
         w_line = wmean([(t.weight, x) for t, x in zip(ok, line)])
         motion = [t.motion() for t in ok]
+        weaving = [t.below_chord_m() / t.summary["straight_line_reached_m"] for t in ok]
         turns = sum(len(t.turn_cycles()) for t in ok) / sum(len(t.cycles) for t in ok)
         out.append(f"| {v} | {len(ok)} of {len(vt)} | {pct(mean(ours))} | {pct(mean(line))} | "
                    f"{pct(w_ours)} / {pct(w_line)} | {pct(statistics.median(ours))} | "
                    f"{sum(x > 0.10 for x in ours)} / {sum(x > 0.25 for x in ours)} | "
-                   f"{pct(mean([t.below_chord_m() / t.summary['straight_line_reached_m'] for t in ok]))} | "
+                   f"{pct(mean(weaving))} | "
                    f"{mean([m[3] for m in motion]):.1f} m | {mean([m[2] for m in motion]):.2f} m | "
                    f"{pct(turns)} |")
     return out
 
 
 def ace_distribution_table(variants, trials):
-    label = lambda lo, hi: f"≥ {lo}" if hi is None else (f"< {hi}" if lo == 0 else f"{lo}–{hi - 1}")
+    def label(lo, hi):
+        return f"≥ {lo}" if hi is None else (f"< {hi}" if lo == 0 else f"{lo}–{hi - 1}")
+
     head = " | ".join(f"{label(lo, hi)}: cycles / evaluations" for lo, hi in ACE_BINS)
-    out = [f"| variant | cycles | mean | p50 | p90 | p99 | {head} | tail (≥ {TAIL}): paths tried, "
-           "turns in place |", "|---|---|---|---|---|---|" + "---|" * len(ACE_BINS) + "---|"]
+    out = [f"| variant | cycles | mean | p50 | p90 | p99 | {head} | "
+           f"tail (≥ {TAIL}): paths tried, turns in place |",
+           "|---|---|---|---|---|---|" + "---|" * len(ACE_BINS) + "---|"]
     for v in variants:
         vt = [t for t in trials if t.variant == v]
         ace = sorted(a for t in vt for a in t.ace)
@@ -206,10 +213,12 @@ def ace_distribution_table(variants, trials):
 
 
 def paths_tried_table(variants, trials):
-    out = ["| variant | cycles that found a path | paths ACE tried, p50 / p90 | only the first-ranked "
-           "path tried | ≤ 10 paths tried | ended in a turn in place |", "|---|---|---|---|---|---|"]
+    out = ["| variant | cycles that found a path | paths ACE tried, p50 / p90 | only the "
+           "first-ranked path tried | ≤ 10 paths tried | ended in a turn in place |",
+           "|---|---|---|---|---|---|"]
     for v in variants:
-        found = [c for t in trials if t.variant == v for c in t.cycles if c["outcome"] == "path_found"]
+        found = [c for t in trials if t.variant == v
+                 for c in t.cycles if c["outcome"] == "path_found"]
         tried = sorted(int(c["paths_evaluated"]) for c in found)
         q = lambda p: tried[int(p * (len(tried) - 1))]
         share = lambda f: pct(sum(map(f, found)) / len(found))
@@ -221,10 +230,11 @@ def paths_tried_table(variants, trials):
 
 
 def terrain_bin_table(variants, trials):
-    out = ["| terrain | trials | baseline reached | " + " | ".join(f"{v} ACE / cycle" for v in variants)
-           + f" | baseline cycles ≥ {TAIL} | baseline inefficiency (ours) | mean weight |",
+    base = variants[0]  # the campaign file's first variant (experiments.yaml: baseline)
+    out = [f"| terrain | trials | {base} reached | "
+           + " | ".join(f"{v} ACE / cycle" for v in variants)
+           + f" | {base} cycles ≥ {TAIL} | {base} inefficiency (ours) | mean weight |",
            "|---|---|---|" + "---|" * len(variants) + "---|---|---|"]
-    base = variants[0]
     bins = [("slope", lo, hi, "°", 1.0) for lo, hi in SLOPE_BINS] + \
            [("cfa", lo, hi, " %", 100.0) for lo, hi in CFA_BINS]
     for key, lo, hi, unit, scale in bins:
@@ -233,7 +243,8 @@ def terrain_bin_table(variants, trials):
         if not b:
             continue
         cyc = [a for t in b for a in t.ace]
-        cells = " | ".join(f"{pooled_ace([t for t in sel if t.variant == v]):.0f}" for v in variants)
+        cells = " | ".join(f"{pooled_ace([t for t in sel if t.variant == v]):.0f}"
+                           for v in variants)
         ok = [t.summary["path_inefficiency"] for t in b if t.success]
         out.append(f"| {key} {bin_name(lo, hi, unit, scale)} | {len(b)} | "
                    f"{sum(t.success for t in b)} | {cells} | "
@@ -342,7 +353,8 @@ def main(argv):
     n = len(trials)
     print(f"# {args[0]}: class {cls}, {n} trials that ran, {len(set(t.index for t in trials))} "
           f"terrains, goal {goal_m:g} m\n")
-    sections = [("Path inefficiency, successful trials", inefficiency_table(variants, trials, goal_m)),
+    sections = [("Path inefficiency, successful trials",
+                 inefficiency_table(variants, trials, goal_m)),
                 ("ACE evaluations per cycle, by how many a cycle needed",
                  ace_distribution_table(variants, trials)),
                 ("Paths ACE tried per cycle", paths_tried_table(variants, trials)),
