@@ -13,20 +13,25 @@ c = sys.argv[1]
 os.makedirs(c + "/trials")
 json.dump({"goal_m": 80}, open(c + "/campaign.json", "w"))
 head = "class,trial,variant,terrain,cfa,slope_deg,weight,exit_code,outcome\n"
-rows = [("0", "baseline", 0.10, 10, 0.5, "reached_goal"), ("1", "baseline", 0.05, 22, 0.25, "timeout"),
-        ("0", "first", 0.10, 10, 0.5, "reached_goal"), ("1", "first", 0.05, 22, 0.25, "no_feasible_path"),
+rows = [("0", "baseline", 0.10, 10, 0.5, "reached_goal"),
+        ("1", "baseline", 0.05, 22, 0.25, "timeout"),
+        ("0", "first", 0.10, 10, 0.5, "reached_goal"),
+        ("1", "first", 0.05, 22, 0.25, "no_feasible_path"),
         ("2", "baseline", 0.12, 5, 0.4, "not_run")]  # not run: no folder, must be skipped
 with open(c + "/trials.csv", "w") as f:
-    f.write(head + "".join(f"complex,{i},{v},random,{cfa},{s},{w},0,{o}\n" for i, v, cfa, s, w, o in rows))
+    f.write(head + "".join(f"complex,{i},{v},random,{cfa},{s},{w},0,{o}\n"
+                           for i, v, cfa, s, w, o in rows))
 cyc_head = "cycle,ace_evaluations,paths_evaluated,outcome,maneuver,turn_deg,x_m\n"
 def trial(name, length, reached, success, outcome, stopped, cycles, traj):
     d = f"{c}/trials/{name}"
     os.makedirs(d)
     json.dump({"outcome": outcome, "success": success, "path_length_m": length,
                "straight_line_reached_m": reached, "stopped_time_s": stopped,
-               "path_inefficiency": length / reached - 1 if success else None}, open(d + "/summary.json", "w"))
+               "path_inefficiency": length / reached - 1 if success else None},
+              open(d + "/summary.json", "w"))
     with open(d + "/cycles.csv", "w") as f:
-        f.write(cyc_head + "".join(f"{k + 1},{a},{p},{o},{m},{t},0\n" for k, (a, p, o, m, t) in enumerate(cycles)))
+        f.write(cyc_head + "".join(f"{k + 1},{a},{p},{o},{m},{t},0\n"
+                                   for k, (a, p, o, m, t) in enumerate(cycles)))
     with open(d + "/trajectory.csv", "w") as f:
         f.write("t_s,x_m,y_m,heading_deg\n" + "".join(f"{t},{x},0,{h}\n" for t, x, h in traj))
 arc = lambda a, p=10: (a, p, "path_found", "arc", 0)
@@ -38,8 +43,10 @@ trial("complex_0_baseline", 84, 80, True, "reached_goal", 0,
       [(t, x, 0) for t, x in enumerate(xs)])
 # Three turns in place, +30, -30, +30 (two reversals), 1 s each; 100 s waiting for plans.
 trial("complex_1_baseline", 0, 0, False, "timeout", 100,
-      [turn(3000, 30), turn(2000, -30), turn(1000, 30)], [(0, 0, 0), (1, 0, 30), (2, 0, 0), (3, 0, 30)])
-trial("complex_0_first", 82, 79, True, "reached_goal", 0, [arc(24), arc(56), (0, 0, "goal_reached", "none", 0)],
+      [turn(3000, 30), turn(2000, -30), turn(1000, 30)],
+      [(0, 0, 0), (1, 0, 30), (2, 0, 0), (3, 0, 30)])
+trial("complex_0_first", 82, 79, True, "reached_goal", 0,
+      [arc(24), arc(56), (0, 0, "goal_reached", "none", 0)],
       [(t, x, 0) for t, x in enumerate(range(0, 80))])
 trial("complex_1_first", 3, 0, False, "no_feasible_path", 0,
       [arc(500), (700, 1694, "no_feasible_path", "none", 0)], [(0, 0, 0), (3, 3, 0)])
@@ -52,7 +59,8 @@ want = [
     "class complex, 4 trials that ran, 2 terrains, goal 80 m",
     # 84/80 - 1 both ways (it stopped on the goal line); weighted the same (one trial);
     # 4 m of 80 below the chords; 2 m driven backwards; no turn-in-place cycle.
-    "| baseline | 1 of 2 | 5.0 % | 5.0 % | 5.0 % / 5.0 % | 5.0 % | 0 / 0 | 5.0 % | 0.0 m | 2.00 m | 0.0 % |",
+    "| baseline | 1 of 2 | 5.0 % | 5.0 % | 5.0 % / 5.0 % | 5.0 % | 0 / 0 | 5.0 % | 0.0 m | 2.00 m "
+    "| 0.0 % |",
     # 82/79 - 1 = 3.8 % to where it stopped, 82/80 - 1 = 2.5 % to the goal.
     "| first | 1 of 2 | 3.8 % | 2.5 % | 3.8 % / 2.5 % |",
     # baseline cycles 250, 350, 1400, 0 | 3000, 2000, 1000: 8000 evaluations in 7 cycles.
