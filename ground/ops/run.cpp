@@ -53,6 +53,10 @@ struct Run : RunRecord {
   const std::vector<StereoCamera>* panorama = nullptr;
   PoseEstimator* estimator = nullptr;  // visual odometry: the pose the flight is told
   double last_z = 0;                   // settled body height at the last sample
+  // The last sample's settled state, if it settled: the NavCam frame is taken where the rover
+  // stopped, at that sample's pose, and settling is a function of the pose alone.
+  bool last_settled = false;
+  SettledState last_state;
   std::ofstream* frame_log = nullptr;  // RunOptions::record_frames
   // The sequence state: zones and settings in force, as the flight receives them with each frame.
   msg::Goal sequence_state;
@@ -85,12 +89,29 @@ std::string zone_violation(const Run& r, double x, double y) {
   return "";
 }
 
+void remember_settled(Run& r, const TrajectorySample& s) {
+  r.last_settled = s.settled;
+  if (s.settled) r.last_state = s.state;
+}
+
+// The settled state at the rover's pose: the last sample's where it stands there (as it does
+// after every maneuver), else settled anew (the same result: a settle depends on nothing else).
+SettledState settled_here(const Run& r) {
+  const Pose2 here{r.pose.x, r.pose.y, r.pose.h};
+  const Pose2& last = r.last_state.pose;
+  if (r.last_settled && last.x_m == here.x_m && last.y_m == here.y_m &&
+      last.heading_rad == here.heading_rad)
+    return r.last_state;
+  return r.settler->settle(r.terrain, here);
+}
+
 // Drives a maneuver with the dynamics, feeding every sample to the trajectory, the referee and
 // the operator-zone check. Returns false at a safety violation (the run's outcome is then set).
 bool drive(Run& r, const ground::Maneuver& m) {
   bool safe = true;
   r.motion->execute(m, [&](const TrajectorySample& s) {
     if (s.settled) r.last_z = s.state.z_m;
+    remember_settled(r, s);
     // The driven length: the body origin's true path, slip included (as `roverpil drive`
     // reports it), not the commanded maneuver lengths.
     if (!r.trajectory.empty())
@@ -193,7 +214,7 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     f.goal.y_m = goal.y_m;
     f.goal.tolerance_m = goal.tolerance_m;
     f.current_curvature = executing.kind == 2 ? executing.curvature : 0.0;
-    const SettledState at = r.settler->settle(r.terrain, {r.pose.x, r.pose.y, r.pose.h});
+    const SettledState at = settled_here(r);
     for (const auto& p : r.camera->capture(r.terrain, at, row.cycle).points)
       f.points.push_back({p.x, p.y, p.z});
     if (first) {
@@ -332,6 +353,7 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   r.referee = &referee;
   r.camera = &camera;
   motion.reset({r.pose.x, r.pose.y, r.pose.h}, 0.0, [&](const TrajectorySample& s) {
+    remember_settled(r, s);
     r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad, 0, 0,
                             s.settled ? s.state.belly_clearance_m : 0.0, 0, s.settled});
     return referee.check(s).empty();

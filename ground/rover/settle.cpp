@@ -204,7 +204,7 @@ void golden_refine(F gap_at, double lo, double hi, int iterations, SliceContact&
 
 // The coarse samples' angles over the lower half circle, centred on its world-lowest point:
 // the same for every slice of every wheel at one attitude, so their sines and cosines are taken
-// once per wheel.
+// once per attitude.
 struct ArcSamples {
   double step, alpha0;
   int half, n;
@@ -254,11 +254,11 @@ void slice_contacts(const SettleParams& p, const HeightGrid& terrain, const Vect
 }
 
 // Vertical gap between one wheel (a cylinder, axis along body y) and the terrain: the minimum over
-// slices across the width of each slice's lowest point above the terrain.
+// slices across the width of each slice's lowest point above the terrain. `arc`: the body
+// attitude's coarse samples (ArcSamples(p, rot)), shared by the six wheels.
 WheelGap wheel_gap(const RoverGeometry& g, const SettleParams& p, const HeightGrid& terrain,
-                   const Vector3d& axle, const Matrix3d& rot) {
+                   const Vector3d& axle, const Matrix3d& rot, const ArcSamples& arc) {
   WheelGap out;
-  const ArcSamples arc(p, rot);
   for (int j = 0; j < p.width_samples; ++j) {
     const double off =
         p.width_samples > 1
@@ -425,9 +425,10 @@ std::array<WheelGap, kWheels> all_gaps(const RoverGeometry& g, const SettleParam
                                        const SuspensionState& q) {
   const Matrix3d rot = body_rotation(pose.heading_rad, q.pitch_rad, q.roll_rad);
   const Vector3d t(pose.x_m, pose.y_m, q.z_m);
+  const ArcSamples arc(p, rot);
   std::array<WheelGap, kWheels> out;
   for (int w = 0; w < kWheels; ++w)
-    out[w] = wheel_gap(g, p, terrain, t + rot * axle_body(g, w, q), rot);
+    out[w] = wheel_gap(g, p, terrain, t + rot * axle_body(g, w, q), rot, arc);
   return out;
 }
 
@@ -452,15 +453,44 @@ int residual(N_Vector uu, N_Vector ff, void* data) {
   return 0;
 }
 
-// Gap of one slice with its deciding point held fixed on the wheel and the terrain replaced by its
-// tangent plane there (gradient gx, gy). By the envelope theorem its derivative is that of the
-// slice's true gap (a min over the circle).
-double linearised_gap(const RoverGeometry& g, const Pose2& pose, const double* u, int w,
-                      const SliceContact& c, double gx, double gy) {
-  const SuspensionState q = from_vector(u);
-  const Matrix3d rot = body_rotation(pose.heading_rad, q.pitch_rad, q.roll_rad);
-  const Vector3d axle = Vector3d(pose.x_m, pose.y_m, q.z_m) + rot * axle_body(g, w, q);
-  const Vector3d pt = circle_point(axle, rot, g.wheel_radius_m, c.offset_m, c.alpha_rad);
+// The body at one point of the Jacobian's central differences: its attitude and axle centres.
+struct BodyAt {
+  Matrix3d rot;
+  std::array<Vector3d, kWheels> axle;
+  void set(const RoverGeometry& g, const Pose2& pose, const double* u) {
+    const SuspensionState q = from_vector(u);
+    rot = body_rotation(pose.heading_rad, q.pitch_rad, q.roll_rad);
+    for (int w = 0; w < kWheels; ++w)
+      axle[w] = Vector3d(pose.x_m, pose.y_m, q.z_m) + rot * axle_body(g, w, q);
+  }
+};
+
+// The state u and each unknown moved by ±kStep: the same thirteen bodies for every wheel and
+// every candidate contact, so they are computed once per Jacobian.
+constexpr double kStep = 1e-6;  // [m] or [rad]; the kinematics are smooth
+struct DifferenceBodies {
+  BodyAt at;
+  std::array<BodyAt, kUnknowns> plus, minus;
+  DifferenceBodies(const RoverGeometry& g, const Pose2& pose, const double* u) {
+    at.set(g, pose, u);
+    for (int k = 0; k < kUnknowns; ++k) {
+      double up[kUnknowns], um[kUnknowns];
+      std::copy(u, u + kUnknowns, up);
+      std::copy(u, u + kUnknowns, um);
+      up[k] += kStep, um[k] -= kStep;
+      plus[k].set(g, pose, up);
+      minus[k].set(g, pose, um);
+    }
+  }
+};
+
+// Gap of one slice with its deciding point (on the circle at sin_a, cos_a) held fixed on the
+// wheel and the terrain replaced by its tangent plane there (gradient gx, gy). By the envelope
+// theorem its derivative is that of the slice's true gap (a min over the circle).
+double linearised_gap(const RoverGeometry& g, const BodyAt& body, int w, const SliceContact& c,
+                      double sin_a, double cos_a, double gx, double gy) {
+  const Vector3d pt =
+      circle_point(body.axle[w], body.rot, g.wheel_radius_m, c.offset_m, sin_a, cos_a);
   return pt.z() - gx * pt.x() - gy * pt.y();
 }
 
@@ -470,30 +500,23 @@ double linearised_gap(const RoverGeometry& g, const Pose2& pose, const double* u
 // exp(-(gap_j - gap_min) / blend) gives a continuous Jacobian in the convex hull of the two, with
 // which the iteration settles onto the kink.
 void wheel_jacobian_row(const RoverGeometry& g, const SettleParams& p, const HeightGrid& terrain,
-                        const Pose2& pose, const double* u, int w, const WheelGap& wg,
-                        double* row) {
+                        const DifferenceBodies& bodies, int w, const WheelGap& wg, double* row) {
   std::fill(row, row + kUnknowns, 0.0);
   double wsum = 0;
   for (int j = 0; j < wg.count; ++j) {
     const SliceContact& c = wg.cand[j];
     const double weight = std::exp(-(c.gap_m - wg.gap_m) / p.jacobian_blend_m);
     if (weight < 1e-9) continue;
-    const SuspensionState q = from_vector(u);
-    const Matrix3d rot = body_rotation(pose.heading_rad, q.pitch_rad, q.roll_rad);
-    const Vector3d axle = Vector3d(pose.x_m, pose.y_m, q.z_m) + rot * axle_body(g, w, q);
-    const Vector3d pt = circle_point(axle, rot, g.wheel_radius_m, c.offset_m, c.alpha_rad);
+    const double sin_a = std::sin(c.alpha_rad), cos_a = std::cos(c.alpha_rad);
+    const Vector3d pt =
+        circle_point(bodies.at.axle[w], bodies.at.rot, g.wheel_radius_m, c.offset_m, sin_a, cos_a);
     double gx = 0, gy = 0;
     terrain_gradient(terrain, pt.x(), pt.y(), &gx, &gy);
-    constexpr double kStep = 1e-6;  // [m] or [rad]; the kinematics are smooth
     for (int k = 0; k < kUnknowns; ++k) {
-      double up[kUnknowns], um[kUnknowns];
-      std::copy(u, u + kUnknowns, up);
-      std::copy(u, u + kUnknowns, um);
-      up[k] += kStep, um[k] -= kStep;
-      row[k] +=
-          weight *
-          (linearised_gap(g, pose, up, w, c, gx, gy) - linearised_gap(g, pose, um, w, c, gx, gy)) /
-          (2 * kStep);
+      row[k] += weight *
+                (linearised_gap(g, bodies.plus[k], w, c, sin_a, cos_a, gx, gy) -
+                 linearised_gap(g, bodies.minus[k], w, c, sin_a, cos_a, gx, gy)) /
+                (2 * kStep);
     }
     wsum += weight;
   }
@@ -505,9 +528,10 @@ int jacobian(N_Vector uu, N_Vector, SUNMatrix jac, void* data, N_Vector, N_Vecto
   const RoverGeometry& g = k->self->geometry();
   const double* u = N_VGetArrayPointer(uu);
   const auto& gaps = gaps_at(*k, u);
+  const DifferenceBodies bodies(g, k->pose, u);
   for (int w = 0; w < kWheels; ++w) {
     double row[kUnknowns];
-    wheel_jacobian_row(g, k->self->params(), *k->terrain, k->pose, u, w, gaps[w], row);
+    wheel_jacobian_row(g, k->self->params(), *k->terrain, bodies, w, gaps[w], row);
     for (int j = 0; j < kUnknowns; ++j) SM_ELEMENT_D(jac, w, j) = row[j];
   }
   return 0;
@@ -658,10 +682,13 @@ SettledState RoverSettler::solve_from(const HeightGrid& terrain, const Pose2& po
   const Matrix3d rot = body_rotation(pose.heading_rad, q.pitch_rad, q.roll_rad);
   const auto axles = axle_positions(geometry_, pose, q);
   const LocalPlane plane = fit_local_plane(terrain, pose.x_m, pose.y_m);
+  // KINSOL's last residual was almost always evaluated at the iterate it returns: those gaps are
+  // the ones all_gaps computes here (the same axles and attitude), so they are reused.
+  const auto& gaps = gaps_at(k, u);
   double worst = 0;
   int worst_wheel = 0;
   for (int w = 0; w < kWheels; ++w) {
-    const WheelGap wg = wheel_gap(geometry_, params_, terrain, v(axles[w]), rot);
+    const WheelGap& wg = gaps[w];
     const SliceContact& c = wg.cand[wg.best];
     out.axle_m[w] = axles[w], out.gap_m[w] = wg.gap_m;
     out.contact_m[w] =
