@@ -131,6 +131,22 @@ class HeightBounds {
   Level level_[kLevels];
 };
 
+// The crossing between a point above the terrain (a, gap fa > 0) and one at or below it (b,
+// fb <= 0) along a ray whose gap is gap(t): `halvings` bisections, then one secant step, which is
+// exact where the terrain is planar between the two brackets.
+template <class Gap>
+double crossing(const Gap& gap, double a, double b, double fa, double fb, int halvings) {
+  for (int i = 0; i < halvings; ++i) {
+    const double mid = 0.5 * (a + b), fm = gap(mid);
+    if (fm > 0) {
+      a = mid, fa = fm;
+    } else {
+      b = mid, fb = fm;
+    }
+  }
+  return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+}
+
 // Finds where rays first pass below the terrain: fine steps of half a cell where the terrain may
 // be near, whole blocks where the bounds say it cannot be.
 class Marcher {
@@ -178,19 +194,10 @@ class Marcher {
     if (!g_.contains(x, y)) return NAN;
     return o.z + t * d.z - g_.height_m(x, y);
   }
-  // The crossing between an above (a) and a below (b) sample: 8 halvings, then one secant step,
-  // which is exact where the terrain is planar between the two brackets (~0.1 mm otherwise).
+  // The crossing between an above (a) and a below (b) sample: 8 halvings, then the secant step
+  // (~0.1 mm).
   double refine(V3 o, V3 d, double a, double b) const {
-    double fa = gap(o, d, a), fb = gap(o, d, b);
-    for (int i = 0; i < 8; ++i) {
-      const double m = 0.5 * (a + b), fm = gap(o, d, m);
-      if (fm > 0) {
-        a = m, fa = fm;
-      } else {
-        b = m, fb = fm;
-      }
-    }
-    return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+    return crossing([&](double t) { return gap(o, d, t); }, a, b, gap(o, d, a), gap(o, d, b), 8);
   }
   const HeightGrid& g_;
   double step_;
@@ -292,17 +299,8 @@ class PlaneWalk {
   }
   // The crossing between an above (a, gap fa > 0) and a below (b, fb <= 0) point, as
   // Marcher::refine but with 4 halvings: the secant step on 1/16 of the 2.5 cm sample spacing.
-  static constexpr int kHalvings = 4;
   double refine(double m, double a, double b, double fa, double fb) const {
-    for (int i = 0; i < kHalvings; ++i) {
-      const double mid = 0.5 * (a + b), fm = gap(m, mid);
-      if (fm > 0) {
-        a = mid, fa = fm;
-      } else {
-        b = mid, fb = fm;
-      }
-    }
-    return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+    return crossing([&](double t) { return gap(m, t); }, a, b, fa, fb, 4);
   }
   const HeightGrid& g_;
   double step_;
