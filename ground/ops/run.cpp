@@ -215,8 +215,9 @@ bool autonav(Run& r, const SequenceStep& goal, link::Writer& frames, link::Reade
     f.goal.tolerance_m = goal.tolerance_m;
     f.current_curvature = executing.kind == 2 ? executing.curvature : 0.0;
     const SettledState at = settled_here(r);
-    for (const auto& p : r.camera->capture(r.terrain, at, row.cycle).points)
-      f.points.push_back({p.x, p.y, p.z});
+    const StereoFrame frame = r.camera->capture(r.terrain, at, row.cycle);
+    f.points.reserve(frame.points.size());
+    for (const auto& p : frame.points) f.points.push_back({p.x, p.y, p.z});
     if (first) {
       // Standing at the start of a segment the rover takes a NavCam panorama, and it knows the
       // ground it stands on (the cameras cannot see under the body): without them every first

@@ -562,6 +562,8 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
   StereoFrame out;
   out.rays = static_cast<int>(n);
   out.points.reserve(n);
+  out.sigma_z_m.reserve(n);
+  out.pixel.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const V3 d = dir[i];
     const double t = t_hit[i];
