@@ -133,9 +133,11 @@ class HeightBounds {
 
 // The crossing between a point above the terrain (a, gap fa > 0) and one at or below it (b,
 // fb <= 0) along a ray whose gap is gap(t): `halvings` bisections, then one secant step, which is
-// exact where the terrain is planar between the two brackets.
+// exact where the terrain is planar between the two brackets. Inlined: in the plane walk's loop a
+// call costs ~1 % of a frame.
 template <class Gap>
-double crossing(const Gap& gap, double a, double b, double fa, double fb, int halvings) {
+[[gnu::always_inline]] inline double crossing(const Gap& gap, double a, double b, double fa,
+                                              double fb, int halvings) {
   for (int i = 0; i < halvings; ++i) {
     const double mid = 0.5 * (a + b), fm = gap(mid);
     if (fm > 0) {
