@@ -23,6 +23,29 @@ void expect_all_in_contact(const rg::SettledState& s) {
   }
 }
 
+// Every field bit for bit (exact comparisons on purpose).
+void expect_same_state(const rg::SettledState& a, const rg::SettledState& b, int i) {
+  EXPECT_EQ(a.z_m, b.z_m) << i;
+  EXPECT_EQ(a.roll_rad, b.roll_rad) << i;
+  EXPECT_EQ(a.pitch_rad, b.pitch_rad) << i;
+  EXPECT_EQ(a.tilt_rad, b.tilt_rad) << i;
+  EXPECT_EQ(a.rocker_diff_rad, b.rocker_diff_rad) << i;
+  EXPECT_EQ(a.bogie_left_rad, b.bogie_left_rad) << i;
+  EXPECT_EQ(a.bogie_right_rad, b.bogie_right_rad) << i;
+  EXPECT_EQ(a.belly_clearance_m, b.belly_clearance_m) << i;
+  EXPECT_EQ(a.iterations, b.iterations) << i;
+  for (int w = 0; w < rg::kWheels; ++w) {
+    EXPECT_EQ(a.axle_m[w].x, b.axle_m[w].x) << i;
+    EXPECT_EQ(a.axle_m[w].z, b.axle_m[w].z) << i;
+    EXPECT_EQ(a.contact_m[w].x, b.contact_m[w].x) << i;
+    EXPECT_EQ(a.contact_m[w].y, b.contact_m[w].y) << i;
+    EXPECT_EQ(a.contact_m[w].z, b.contact_m[w].z) << i;
+    EXPECT_EQ(a.gap_m[w], b.gap_m[w]) << i;
+    EXPECT_EQ(a.in_contact[w], b.in_contact[w]) << i;
+    EXPECT_EQ(a.wheel_drop_m[w], b.wheel_drop_m[w]) << i;
+  }
+}
+
 }  // namespace
 
 TEST(RoverGeometry, LinkLengthsMatchFacts) {
@@ -236,14 +259,17 @@ TEST(RoverSettle, RandomPosesOnComplexTerrainSettle) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return static_cast<double>(state >> 11) / 9007199254740992.0;
   };
+  rg::SettledState previous;
   for (int i = 0; i < 200; ++i) {
     const rg::Pose2 pose{3 + 24 * next(), -7 + 14 * next(), 6.283185307179586 * next()};
     const rg::SettledState s = settler.settle(g, pose);
     for (int w = 0; w < rg::kWheels; ++w) ASSERT_LE(std::fabs(s.gap_m[w]), 1e-7) << i;
     ASSERT_LT(s.tilt_rad, 45 * kDeg);
-    const rg::SettledState again = settler.settle(g, pose);
-    ASSERT_EQ(s.z_m, again.z_m);
-    ASSERT_EQ(s.bogie_left_rad, again.bogie_left_rad);
+    // A settle depends on the pose and the terrain alone, not on what was settled before (a run
+    // hands the last sample's state to the NavCam frame taken there): the previous pose, settled
+    // again after this one, gives the same bits.
+    if (i > 0) expect_same_state(previous, settler.settle(g, previous.pose), i);
+    previous = s;
   }
 }
 
