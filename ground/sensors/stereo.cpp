@@ -264,7 +264,7 @@ class PlaneWalk {
   }
   // The terrain at horizontal distance s along the plane, NaN off the grid; (fx, fy) its grid
   // coordinates.
-  double terrain_at(double s, double* fx, double* fy) const {
+  [[gnu::always_inline]] double terrain_at(double s, double* fx, double* fy) const {
     const double xs = x(s), ys = y(s);
     if (!g_.contains(xs, ys)) return NAN;
     *fx = (xs - g_.x0_m()) / g_.res_m(), *fy = (ys - g_.y0_m()) / g_.res_m();
@@ -295,7 +295,7 @@ class PlaneWalk {
     while (l > 0 && !clears(l)) --l;
     return std::max(1L, static_cast<long>(bounds_.block_m(l) / step_));
   }
-  double gap(double m, double s) const {
+  [[gnu::always_inline]] double gap(double m, double s) const {
     double fx, fy;
     return o_.z + s * m - terrain_at(s, &fx, &fy);
   }
