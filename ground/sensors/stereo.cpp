@@ -523,8 +523,16 @@ double StereoParams::ifov_rad() const {
   return hfov_deg * kDeg / width_px;
 }
 
+namespace {
+// FACTS §4: sigma_Z = Z² sigma_d / (f b), with f b given: a frame takes it once, not with each of
+// its ~100k points (two divisions each).
+double depth_sigma(double z, double sigma_d_px, double f_times_b) {
+  return z * z * sigma_d_px / f_times_b;
+}
+}  // namespace
+
 double StereoParams::depth_sigma_m(double z) const {
-  return z * z * disparity_sigma_px / (focal_px() * baseline_m);
+  return depth_sigma(z, disparity_sigma_px, focal_px() * baseline_m);
 }
 
 StereoCamera::StereoCamera(const StereoParams& params, std::uint64_t seed)
@@ -560,6 +568,7 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
   const std::vector<double>& t_hit = w.t_hit;
   const std::vector<char>& hidden = w.hidden;
   GaussianRng rng(hash_combine(seed_, frame));
+  const double f_times_b = p_.focal_px() * p_.baseline_m;
   const double ch = std::cos(rover.pose.heading_rad), sh = std::sin(rover.pose.heading_rad);
   StereoFrame out;
   out.rays = static_cast<int>(n);
@@ -578,7 +587,8 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
       continue;
     }
     // Range error along the ray from the depth error of FACTS §4.
-    const double depth = t * dot(d, fwd), sigma = p_.depth_sigma_m(depth);
+    const double depth = t * dot(d, fwd),
+                 sigma = depth_sigma(depth, p_.disparity_sigma_px, f_times_b);
     const double t_noisy = t * (depth + sigma * rng.normal()) / depth;
     const V3 q = left + t_noisy * d;
     const double dx = q.x - origin.x, dy = q.y - origin.y;
