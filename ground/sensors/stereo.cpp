@@ -131,6 +131,24 @@ class HeightBounds {
   Level level_[kLevels];
 };
 
+// The crossing between a point above the terrain (a, gap fa > 0) and one at or below it (b,
+// fb <= 0) along a ray whose gap is gap(t): `halvings` bisections, then one secant step, which is
+// exact where the terrain is planar between the two brackets. Inlined: in the plane walk's loop a
+// call costs ~1 % of a frame.
+template <class Gap>
+[[gnu::always_inline]] inline double crossing(const Gap& gap, double a, double b, double fa,
+                                              double fb, int halvings) {
+  for (int i = 0; i < halvings; ++i) {
+    const double mid = 0.5 * (a + b), fm = gap(mid);
+    if (fm > 0) {
+      a = mid, fa = fm;
+    } else {
+      b = mid, fb = fm;
+    }
+  }
+  return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+}
+
 // Finds where rays first pass below the terrain: fine steps of half a cell where the terrain may
 // be near, whole blocks where the bounds say it cannot be.
 class Marcher {
@@ -178,19 +196,10 @@ class Marcher {
     if (!g_.contains(x, y)) return NAN;
     return o.z + t * d.z - g_.height_m(x, y);
   }
-  // The crossing between an above (a) and a below (b) sample: 8 halvings, then one secant step,
-  // which is exact where the terrain is planar between the two brackets (~0.1 mm otherwise).
+  // The crossing between an above (a) and a below (b) sample: 8 halvings, then the secant step
+  // (~0.1 mm).
   double refine(V3 o, V3 d, double a, double b) const {
-    double fa = gap(o, d, a), fb = gap(o, d, b);
-    for (int i = 0; i < 8; ++i) {
-      const double m = 0.5 * (a + b), fm = gap(o, d, m);
-      if (fm > 0) {
-        a = m, fa = fm;
-      } else {
-        b = m, fb = fm;
-      }
-    }
-    return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+    return crossing([&](double t) { return gap(o, d, t); }, a, b, gap(o, d, a), gap(o, d, b), 8);
   }
   const HeightGrid& g_;
   double step_;
@@ -255,7 +264,7 @@ class PlaneWalk {
   }
   // The terrain at horizontal distance s along the plane, NaN off the grid; (fx, fy) its grid
   // coordinates.
-  double terrain_at(double s, double* fx, double* fy) const {
+  [[gnu::always_inline]] double terrain_at(double s, double* fx, double* fy) const {
     const double xs = x(s), ys = y(s);
     if (!g_.contains(xs, ys)) return NAN;
     *fx = (xs - g_.x0_m()) / g_.res_m(), *fy = (ys - g_.y0_m()) / g_.res_m();
@@ -286,23 +295,14 @@ class PlaneWalk {
     while (l > 0 && !clears(l)) --l;
     return std::max(1L, static_cast<long>(bounds_.block_m(l) / step_));
   }
-  double gap(double m, double s) const {
+  [[gnu::always_inline]] double gap(double m, double s) const {
     double fx, fy;
     return o_.z + s * m - terrain_at(s, &fx, &fy);
   }
   // The crossing between an above (a, gap fa > 0) and a below (b, fb <= 0) point, as
   // Marcher::refine but with 4 halvings: the secant step on 1/16 of the 2.5 cm sample spacing.
-  static constexpr int kHalvings = 4;
   double refine(double m, double a, double b, double fa, double fb) const {
-    for (int i = 0; i < kHalvings; ++i) {
-      const double mid = 0.5 * (a + b), fm = gap(m, mid);
-      if (fm > 0) {
-        a = mid, fa = fm;
-      } else {
-        b = mid, fb = fm;
-      }
-    }
-    return fa - fb > 0 ? a + (b - a) * fa / (fa - fb) : b;
+    return crossing([&](double t) { return gap(m, t); }, a, b, fa, fb, 4);
   }
   const HeightGrid& g_;
   double step_;
@@ -523,8 +523,16 @@ double StereoParams::ifov_rad() const {
   return hfov_deg * kDeg / width_px;
 }
 
+namespace {
+// FACTS §4: sigma_Z = Z² sigma_d / (f b), with f b given: a frame takes it once, not with each of
+// its ~100k points (two divisions each).
+double depth_sigma(double z, double sigma_d_px, double f_times_b) {
+  return z * z * sigma_d_px / f_times_b;
+}
+}  // namespace
+
 double StereoParams::depth_sigma_m(double z) const {
-  return z * z * disparity_sigma_px / (focal_px() * baseline_m);
+  return depth_sigma(z, disparity_sigma_px, focal_px() * baseline_m);
 }
 
 StereoCamera::StereoCamera(const StereoParams& params, std::uint64_t seed)
@@ -560,10 +568,13 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
   const std::vector<double>& t_hit = w.t_hit;
   const std::vector<char>& hidden = w.hidden;
   GaussianRng rng(hash_combine(seed_, frame));
+  const double f_times_b = p_.focal_px() * p_.baseline_m;
   const double ch = std::cos(rover.pose.heading_rad), sh = std::sin(rover.pose.heading_rad);
   StereoFrame out;
   out.rays = static_cast<int>(n);
   out.points.reserve(n);
+  out.sigma_z_m.reserve(n);
+  out.pixel.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const V3 d = dir[i];
     const double t = t_hit[i];
@@ -576,7 +587,8 @@ StereoFrame StereoCamera::capture(const HeightGrid& terrain, const SettledState&
       continue;
     }
     // Range error along the ray from the depth error of FACTS §4.
-    const double depth = t * dot(d, fwd), sigma = p_.depth_sigma_m(depth);
+    const double depth = t * dot(d, fwd),
+                 sigma = depth_sigma(depth, p_.disparity_sigma_px, f_times_b);
     const double t_noisy = t * (depth + sigma * rng.normal()) / depth;
     const V3 q = left + t_noisy * d;
     const double dx = q.x - origin.x, dy = q.y - origin.y;
