@@ -303,8 +303,12 @@ class Emulator::Impl final : public CpuEnvironment {
       DecodedOp op = decode(memory_.read32(a), a);
       op.timing = timing::pack(op.id);
       // With the model, a threaded run stops before each load and store that would not leave
-      // the D-cache as it is: the run loop times it (loop()).
-      if (model_) op.thread = threaded_semantics(op.id, true);
+      // the D-cache as it is, and before each instruction whose timing depends on an operand
+      // (multiply early exit, dcbz): the run loop times it (loop()).
+      if (model_) {
+        op.thread =
+            (op.timing & timing::packed::kSlow) ? thread_stop : threaded_semantics(op.id, true);
+      }
       block->ops.push_back(op);
       a += 4;
       // Reading the time base ends a block too, so that it sees the model's exact cycle count.
@@ -408,18 +412,21 @@ class Emulator::Impl final : public CpuEnvironment {
         checkpoint_ = model->checkpoint();
         d = model->dispatch_state();
         if (const auto* schedule = model->schedule_for(*b, d)) {
+          uint64_t latencies = 0;  // of the block's multiplies (TimingModel::note_slow)
           if (kTrace) {
             for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
+              if (op->timing & timing::packed::kSlow) model->note_slow(*op, cpu_, latencies);
               cpu_.fault_op = op;
               op->exec(cpu_, *op);
               trace(*op);
             }
           } else {
-            // Threaded up to each load or store that is not an MRU hit (decode_block), which
-            // runs here after its D-cache check.
+            // Threaded up to each load or store that is not an MRU hit and each multiply or
+            // dcbz (decode_block), which runs here after the model has seen it.
             for (;;) {
               op = op->thread(cpu_, op);
               if (op == &last || !model->hits_dcache(*op, cpu_)) break;
+              if (op->timing & timing::packed::kSlow) model->note_slow(*op, cpu_, latencies);
               cpu_.fault_op = op;
               op->exec(cpu_, *op);
               ++op;
@@ -427,10 +434,15 @@ class Emulator::Impl final : public CpuEnvironment {
           }
           // op: the last instruction, or the first access that missed the D-cache.
           scheduled = op == &last && model->hits_dcache(last, cpu_);
+          if (scheduled && (last.timing & timing::packed::kSlow)) {
+            model->note_slow(last, cpu_, latencies);
+          }
+          const size_t executed = static_cast<size_t>(op - ops) + scheduled;
+          const timing::ScheduleVariant& timed = model->resolve(*schedule, *b, latencies, executed);
           if (scheduled) {
-            model->replay(*schedule, d);
+            model->replay(timed, d);
           } else {
-            model->replay_prefix(*schedule, static_cast<size_t>(op - ops), d);
+            model->replay_prefix(timed, static_cast<size_t>(op - ops), d);
           }
         }
       }

@@ -10,9 +10,11 @@ namespace rp::emu::timing {
 namespace {
 constexpr uint32_t kBoIgnoreCr = 0x10, kBoKeepCtr = 0x04;
 
+}  // namespace
+
 // mullw/mulhw(u) exit early on small multipliers (FACTS.md section 6: 2-5 cycles, 2-6 for mulhwu,
 // "by operand size [unconfirmed per size]"). Assumption: one cycle per significant byte of RB.
-uint32_t multiply_latency(Insn id, uint32_t rb) {
+uint32_t TimingModel::multiply_latency(Insn id, uint32_t rb) {
   const bool is_unsigned = id == Insn::mulhwu;
   const int32_t s = static_cast<int32_t>(rb);
   auto fits = [&](int bits) {
@@ -25,8 +27,6 @@ uint32_t multiply_latency(Insn id, uint32_t rb) {
   if (fits(24)) return 4;
   return is_unsigned ? 6 : 5;
 }
-
-}  // namespace
 
 TimingModel::TimingModel(const TimingProfile& profile)
     : profile_(profile),
@@ -43,37 +43,118 @@ TimingModel::TimingModel(const TimingProfile& profile)
   }
 }
 
-// Only blocks without early-exit multiplies, multiple/string moves or dcbz (kSlow: their timing
-// depends on operand values) have schedules.
+// Blocks with multiple/string moves (whose timing depends on the cache lines they touch) and
+// blocks with more than kMaxMultiplies early-exit multiplies have no schedules.
 BlockSchedule* TimingModel::new_schedule(Block& b) const {
   auto s = std::make_shared<BlockSchedule>();
   s->eligible = schedules_exact_;
-  for (const DecodedOp& op : b.ops) s->eligible &= !(op.timing & packed::kSlow);
+  for (const DecodedOp& op : b.ops) {
+    if (!(op.timing & packed::kSlow)) continue;
+    const Behaviour how = rows_[static_cast<int>(op.id)].behaviour;
+    s->multiplies += how == Behaviour::MulByOperandSize;
+    s->eligible &= how == Behaviour::MulByOperandSize || how == Behaviour::CacheLine;
+  }
+  s->eligible &= s->multiplies <= kMaxMultiplies;
+  if (s->eligible) find_live_in(b, *s);
   b.schedule = s;
   return s.get();
 }
 
+// What issue() reads of the entry state in b: every other time on the scoreboard is overwritten
+// by the block before it is read, or never read in it.
+void TimingModel::find_live_in(const Block& b, BlockSchedule& s) {
+  bool written[kResourceCount] = {}, read[kQueueTimes] = {};
+  int issued = 0;
+  for (const DecodedOp& op : b.ops) {
+    if (op.timing & packed::kBranch) continue;  // timed by branch(), on the live scoreboard
+    for (uint8_t r : op.use.src) {
+      if (r != kNoSource && !written[r]) read[r] = true;
+    }
+    written[op.use.dst[0]] = written[op.use.dst[1]] = true;
+    const auto unit = static_cast<Unit>((op.timing >> packed::kUnitShift) & 0xF);
+    if (unit == Unit::AnyIU) {
+      s.picks_iu = true;
+      read[kResourceCount + int(Unit::IU1)] = read[kResourceCount + int(Unit::IU2)] = true;
+    } else {
+      read[kResourceCount + int(unit)] = true;
+    }
+    ++issued;
+  }
+  for (int i = 0; i < kQueueTimes; ++i) {
+    if (read[i] && i != kNoDest) s.live_times.push_back(static_cast<uint8_t>(i));
+  }
+  s.queue_reads = std::min(issued, kCompletionQueue);
+  s.key_length = static_cast<int>(s.live_times.size()) + s.queue_reads + 4;
+}
+
+// A live-in entry through the block's cache of recent ones: the entry state as a fixed-length
+// key (each time after the entry cycle, 0 at or before it; the last completion and how many
+// completed in its cycle, 0 when at or before; the slot; 1 + IU2-first when both integer units
+// are free and the block picks one, else 0), hashed, compared word by word. A key not cached
+// is looked up (or its schedule built) by variant_for_entry().
+const ScheduleVariant* TimingModel::live_in_variant(const Block& b, BlockSchedule& s,
+                                                    const Dispatch& d) {
+  constexpr int kMaxKey = 64;
+  if (s.key_length > kMaxKey) return variant_for_entry(b, s, d, true);
+  const uint64_t e = d.cycle;
+  uint32_t key[kMaxKey];
+  auto rel = [e](uint64_t t) { return t > e ? static_cast<uint32_t>(t - e) : 0u; };
+  const uint64_t* const times = sb_.times();
+  int n = 0;
+  for (uint8_t i : s.live_times) key[n++] = rel(times[i]);
+  for (int j = 0, q = d.cq_pos; j < s.queue_reads; ++j, q = q == kCompletionQueue - 1 ? 0 : q + 1) {
+    key[n++] = rel(sb_.completion_queue[q]);
+  }
+  const bool pending = d.last_complete > e;
+  key[n++] = rel(d.last_complete);
+  key[n++] = pending ? d.completed_in_cycle : 0;
+  key[n++] = d.slot;
+  const uint64_t iu1 = sb_.unit_free[int(Unit::IU1)], iu2 = sb_.unit_free[int(Unit::IU2)];
+  key[n++] = s.picks_iu && iu1 <= e && iu2 <= e ? 1 + (iu2 < iu1) : 0;
+  uint64_t hash = 0xcbf29ce484222325u;
+  for (int i = 0; i < n; ++i) hash = (hash ^ key[i]) * 0x100000001b3u;
+  const int slot = static_cast<int>(hash >> 60) & (BlockSchedule::kLiveSlots - 1);
+  if (s.live_keys.empty()) s.live_keys.resize(size_t{BlockSchedule::kLiveSlots} * n);
+  uint32_t* const cached = s.live_keys.data() + size_t(slot) * n;
+  if (s.live_variant[slot] && s.live_hash[slot] == hash && std::equal(key, key + n, cached)) {
+    return s.live_variant[slot];
+  }
+  const ScheduleVariant* v = variant_for_entry(b, s, d, true);
+  if (v) {
+    s.live_hash[slot] = hash;
+    s.live_variant[slot] = v;
+    std::copy(key, key + n, cached);
+  }
+  return v;
+}
+
 // schedule_for() when the previous schedule has no link to b in this entry state: a new link
-// (the entry state read from the scoreboard), or a drained entry.
+// (the entry state read from the scoreboard), a drained entry, or else a live-in entry: the
+// entry state read only where this block reads it (BlockSchedule::live_times). The latter
+// times the block as exactly, but says nothing of the rest of the scoreboard, so the next block
+// is not chained to it.
 const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch& d,
                                                        const ScheduleVariant* previous) {
   BlockSchedule* s = b.schedule.get();
   if (!s) s = new_schedule(b);
   if (!s->eligible) return nullptr;
+  chainable_ = true;
   if (previous) {
-    const ScheduleVariant* v = variant_for_entry(b, *s, d);
+    const ScheduleVariant* v = variant_for_entry(b, *s, d, false);
     if (v) {
       auto& next = const_cast<ScheduleVariant*>(previous)->next;
       std::copy_backward(next, next + 3, next + 4);
       next[0] = {&b, d.cycle - chain_entry_, d.slot, v};
+      return v;
     }
-    return v;
+  } else if (d.last_complete <= d.cycle && sb_.ready[kLr] <= d.cycle) {
+    const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
+    const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
+    if (!v) v = variant_for_entry(b, *s, d, false);
+    if (v) return v;
   }
-  if (d.last_complete > d.cycle || sb_.ready[kLr] > d.cycle) return nullptr;
-  const int iu2_first = sb_.unit_free[int(Unit::IU2)] < sb_.unit_free[int(Unit::IU1)];
-  const ScheduleVariant*& v = s->drained[d.slot * 2 + iu2_first];
-  if (!v) v = variant_for_entry(b, *s, d);
-  return v;
+  chainable_ = false;
+  return live_in_variant(b, *s, d);
 }
 
 namespace {
@@ -91,11 +172,13 @@ enum EntryKey : uint32_t {
 };
 }  // namespace
 
-// The entry state of b relative to d.cycle, read from the scoreboard, and the schedule for it
-// (built the first time it is seen; null once the block has 16).
+// The entry state of b relative to d.cycle, read from the scoreboard (the whole of it, or with
+// live_in_only what the block reads), and the schedule for it (built the first time it is seen;
+// null once the block has 64). The keys of both kinds are in the same order, so a live-in entry
+// state that equals a whole one is the same schedule.
 const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSchedule& s,
-                                                      const Dispatch& d) {
-  constexpr size_t kMaxVariants = 16;
+                                                      const Dispatch& d, bool live_in_only) {
+  constexpr size_t kMaxVariants = 64;
   if (s.full) return nullptr;
   const uint64_t e = d.cycle;
   std::vector<std::pair<uint32_t, uint32_t>>& entry = entry_scratch_;
@@ -103,9 +186,17 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   auto after_entry = [&](uint32_t key, uint64_t t) {
     if (t > e) entry.emplace_back(key, static_cast<uint32_t>(t - e));
   };
-  for (uint32_t r = 0; r < kNoDest; ++r) after_entry(kReady + r, sb_.ready[r]);
-  for (uint32_t u = 0; u < kUnitCount; ++u) after_entry(kUnitFree + u, sb_.unit_free[u]);
-  for (int j = 0; j < kCompletionQueue; ++j) {
+  const uint64_t* const times = sb_.times();
+  int queue_reads = kCompletionQueue;
+  if (live_in_only) {
+    // kReady + r and kUnitFree + u are the times() indices themselves.
+    for (uint8_t i : s.live_times) after_entry(i, times[i]);
+    queue_reads = s.queue_reads;
+  } else {
+    for (uint32_t r = 0; r < kNoDest; ++r) after_entry(kReady + r, times[r]);
+    for (uint32_t u = 0; u < kUnitCount; ++u) after_entry(kUnitFree + u, times[kUnitFree + u]);
+  }
+  for (int j = 0; j < queue_reads; ++j) {
     after_entry(kQueue + j, sb_.completion_queue[(d.cq_pos + j) % kCompletionQueue]);
   }
   if (d.last_complete > e) {
@@ -114,7 +205,9 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   }
   entry.emplace_back(kSlot, d.slot);
   const uint64_t iu1 = sb_.unit_free[int(Unit::IU1)], iu2 = sb_.unit_free[int(Unit::IU2)];
-  if (iu1 <= e && iu2 <= e) entry.emplace_back(kIu2First, iu2 < iu1);
+  if ((!live_in_only || s.picks_iu) && iu1 <= e && iu2 <= e) {
+    entry.emplace_back(kIu2First, iu2 < iu1);
+  }
   uint64_t hash = 0;
   for (const auto& [key, value] : entry)
     hash = (hash ^ (uint64_t{key} << 32 | value)) * 0x100000001b3u;
@@ -128,15 +221,36 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   auto v = std::make_unique<ScheduleVariant>();
   v->entry = entry;
   v->entry_hash = hash;
-  build_schedule(b, *v);
+  v->multiplies = s.multiplies;
+  if (!v->multiplies) build_schedule(b, *v, 0);
   s.variants.push_back(std::move(v));
   return s.variants.back().get();
 }
 
+// The schedule of a block with multiplies, for this entry state and these latencies: built the
+// first time they are seen (every sequence seen is kept, at most 64 per entry state; beyond
+// that the last one is replaced).
+const ScheduleVariant& TimingModel::resolve_multiplies(const ScheduleVariant& v, const Block& b,
+                                                       uint64_t code, size_t executed) {
+  int noted = 0;
+  for (size_t i = 0; i < executed; ++i) noted += (b.ops[i].timing & packed::kCaptureRb) != 0;
+  for (int i = noted; i < v.multiplies; ++i) code = code << 3 | 1;  // latency 2
+  for (const auto& [c, schedule] : v.by_latency) {
+    if (c == code) return *schedule;
+  }
+  auto schedule = std::make_unique<ScheduleVariant>();
+  schedule->entry = v.entry;
+  schedule->entry_hash = v.entry_hash;
+  build_schedule(b, *schedule, code);
+  if (v.by_latency.size() == 64) v.by_latency.pop_back();
+  v.by_latency.emplace_back(code, std::move(schedule));
+  return *v.by_latency.back().second;
+}
+
 // issue() itself on a scratch scoreboard holding the entry state: every time left out of it is
 // the entry cycle (anything at or before it delays nothing), IU2 one cycle earlier when it is
-// the first free integer unit.
-void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
+// the first free integer unit. latencies: the block's multiplies' (resolve()'s code).
+void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t latencies) {
   constexpr uint64_t kEntry = 1u << 20;
   Scoreboard sb;
   std::fill(std::begin(sb.ready), std::end(sb.ready), kEntry);
@@ -164,11 +278,17 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v) {
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
   std::vector<uint32_t> completions;
+  int multiplies_left = 0;
+  for (const DecodedOp& op : b.ops) multiplies_left += (op.timing & packed::kCaptureRb) != 0;
   for (const DecodedOp& op : b.ops) {
     OpEffect e{};
     if (!(op.timing & packed::kBranch)) {
       const int cq = d.cq_pos;
-      const int unit = issue<true>(d, sb, op, unused);
+      uint32_t latency = 0;
+      if (op.timing & packed::kCaptureRb) {
+        latency = static_cast<uint32_t>(latencies >> (3 * --multiplies_left) & 7) + 1;
+      }
+      const int unit = issue<true>(d, sb, op, unused, latency);
       e = {op.use.dst[0],
            op.use.dst[1],
            static_cast<uint8_t>(unit),

@@ -82,7 +82,7 @@ struct ScheduleVariant {
   struct Writes {
     std::vector<std::pair<uint8_t, uint32_t>> times;
     int cq_pos_after = 0;
-  } writes[6];  // by queue position at entry: TimingModel::kCompletionQueue entries
+  } writes[6];          // by queue position at entry: TimingModel::kCompletionQueue entries
   bool issues = false;  // false for a block that is a lone branch
   struct Exit {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
@@ -95,12 +95,31 @@ struct ScheduleVariant {
     uint32_t slot = 0;
     const ScheduleVariant* variant = nullptr;
   } next[4];
+  // A block with early-exit multiplies: this entry state's schedules, one per sequence of their
+  // latencies (TimingModel::resolve()); the entry state alone does not time the block.
+  int multiplies = 0;
+  mutable std::vector<std::pair<uint64_t, std::unique_ptr<ScheduleVariant>>> by_latency;
 };
 struct BlockSchedule {
   bool eligible = false;
-  bool full = false;  // a 17th entry state was seen: entry states are no longer read
+  int multiplies = 0;  // early-exit multiplies (at most TimingModel::kMaxMultiplies)
+  bool full = false;   // a 65th entry state was seen: entry states are no longer read
   const ScheduleVariant* drained[6] = {};  // by entry slot (0-2) x IU2 free before IU1
-  std::vector<std::unique_ptr<ScheduleVariant>> variants;  // every entry state seen, at most 16
+  std::vector<std::unique_ptr<ScheduleVariant>> variants;  // every entry state seen, at most 64
+  // What issue() reads of the entry state in this block (a live-in entry, TimingModel::
+  // first_schedule_for): the scoreboard times (Scoreboard::times() indices, ascending) of the
+  // resources read before the block writes them and of the units it uses, how many queue entries
+  // its first instructions take, and whether it picks the first free integer unit.
+  std::vector<uint8_t> live_times;
+  int queue_reads = 0;
+  bool picks_iu = false;
+  // The live-in entry states met most recently, direct-mapped by their hash: each as its key
+  // (TimingModel::live_in_key(), key_length words at slot * key_length in keys) and schedule.
+  static constexpr int kLiveSlots = 16;
+  int key_length = 0;
+  uint64_t live_hash[kLiveSlots] = {};
+  const ScheduleVariant* live_variant[kLiveSlots] = {};
+  std::vector<uint32_t> live_keys;
 };
 
 class TimingModel {
@@ -190,7 +209,10 @@ class TimingModel {
     if (previous) {
       const uint64_t delta = d.cycle - chain_entry_;
       for (const auto& n : previous->next) {
-        if (n.block == &b && n.delta == delta && n.slot == d.slot) return n.variant;
+        if (n.block == &b && n.delta == delta && n.slot == d.slot) {
+          chainable_ = true;
+          return n.variant;
+        }
       }
     }
     return first_schedule_for(b, d, previous);
@@ -209,10 +231,32 @@ class TimingModel {
   Cpu::AccessFilter dcache_filter() const {
     return {dcache_.mru_lines(), dcache_.mru_dirty(), dcache_.set_mask()};
   }
+  // The two operand-dependent instructions a schedule times, met by the run loop in a scheduled
+  // block before they execute: an early-exit multiply appends its latency (from its multiplier,
+  // as issue() reads it) to code, three bits each; dcbz establishes its line in the D-cache as
+  // issue() would (its own time does not depend on the cache).
+  void note_slow(const DecodedOp& op, const Cpu& c, uint64_t& code) {
+    if (op.timing & packed::kCaptureRb) {
+      code = code << 3 | (multiply_latency(op.id, c.gpr[op.rb]) - 1);
+    } else {
+      dcache_.access(op.effective_address(c) >> 5, true);
+    }
+  }
+  // The schedule to replay: v itself, or for a block with multiplies the one for their latencies
+  // in code (noted by note_slow() for the first `executed` ops; the rest, after a D-cache miss
+  // the full model times, are taken as the shortest).
+  const ScheduleVariant& resolve(const ScheduleVariant& v, const Block& b, uint64_t code,
+                                 size_t executed) {
+    if (__builtin_expect(!v.multiplies, 1)) return v;
+    return resolve_multiplies(v, b, code, executed);
+  }
+  static uint32_t multiply_latency(Insn id, uint32_t rb);
+  static constexpr int kMaxMultiplies = 21;  // 3 bits each in resolve()'s code
+
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
     const uint64_t entry = d.cycle;
-    chain_ = &v;
+    chain_ = chainable_ ? &v : nullptr;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
     const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
@@ -255,12 +299,20 @@ class TimingModel {
   }
 
   // Decoded code was dropped (and with it every schedule).
-  void forget_schedules() { chain_ = nullptr; }
+  void forget_schedules() {
+    chain_ = nullptr;
+  }
 
   // Cycles until everything issued so far has completed.
-  uint64_t cycles() const { return std::max(cycle_, last_complete_); }
-  const TimingStats& stats() const { return stats_; }
-  const TimingProfile& profile() const { return profile_; }
+  uint64_t cycles() const {
+    return std::max(cycle_, last_complete_);
+  }
+  const TimingStats& stats() const {
+    return stats_;
+  }
+  const TimingProfile& profile() const {
+    return profile_;
+  }
 
  private:
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
@@ -271,9 +323,10 @@ class TimingModel {
   // that uses it: the registers are those just before the instruction executes either way. With
   // kAssumeHit (building a block schedule, below) every load and store hits its set's MRU line
   // and no kSlow op is passed in: the scoreboard sb is then a scratch copy, never the model's.
+  // fixed_latency (kAssumeHit only): a multiply's early-exit latency, from resolve()'s code.
   template <bool kAssumeHit = false>
   __attribute__((always_inline)) int issue(Dispatch& d, Scoreboard& sb, const DecodedOp& op,
-                                           const Cpu& c) {
+                                           const Cpu& c, uint32_t fixed_latency = 0) {
     using namespace packed;
     const uint32_t tw = op.timing;
     const uint64_t operands = std::max(std::max(sb.ready[op.use.src[0]], sb.ready[op.use.src[1]]),
@@ -296,6 +349,7 @@ class TimingModel {
     }
     ++d.slot;
     uint32_t latency = tw & kLatencyMask, repeat = (tw >> kRepeatShift) & 0xFF;
+    if (kAssumeHit && fixed_latency) latency = repeat = fixed_latency;
     if (!kAssumeHit && (tw & (kLoad | kStore | kSlow))) {
       if (tw & kLoad) {
         latency += data_access(effective_address(op, c), false, start);
@@ -337,8 +391,13 @@ class TimingModel {
   const ScheduleVariant* first_schedule_for(Block& b, const Dispatch& d,
                                             const ScheduleVariant* previous);
   BlockSchedule* new_schedule(Block& b) const;
-  const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d);
-  void build_schedule(const Block& b, ScheduleVariant& v);
+  const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d,
+                                           bool live_in_only);
+  static void find_live_in(const Block& b, BlockSchedule& s);
+  const ScheduleVariant* live_in_variant(const Block& b, BlockSchedule& s, const Dispatch& d);
+  void build_schedule(const Block& b, ScheduleVariant& v, uint64_t latencies);
+  const ScheduleVariant& resolve_multiplies(const ScheduleVariant& v, const Block& b, uint64_t code,
+                                            size_t executed);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
               uint64_t start, uint32_t& latency, uint32_t& repeat);
@@ -354,7 +413,11 @@ class TimingModel {
   // table): checked once, at construction.
   bool schedules_exact_ = true;
   const ScheduleVariant* chain_ = nullptr;  // the schedule that timed the last block to its end
-  uint64_t chain_entry_ = 0;                // that block's entry cycle
+  // The schedule schedule_for() returned was found by the whole entry state (chained or
+  // drained), so the successor's entry state is known after its replay; false for a live-in
+  // entry.
+  bool chainable_ = false;
+  uint64_t chain_entry_ = 0;                                  // that block's entry cycle
   std::vector<std::pair<uint32_t, uint32_t>> entry_scratch_;  // variant_for_entry's
   uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
   uint32_t slot_ = 0;   // instructions dispatched in cycle_
