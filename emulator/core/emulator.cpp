@@ -434,15 +434,14 @@ class Emulator::Impl final : public CpuEnvironment {
           }
           // op: the last instruction, or the first access that missed the D-cache.
           scheduled = op == &last && model->hits_dcache(last, cpu_);
-          if (scheduled && (last.timing & timing::packed::kSlow)) {
-            model->note_slow(last, cpu_, latencies);
+          const size_t executed = static_cast<size_t>(op - ops);
+          if (__builtin_expect(schedule->multiplies != 0, 0)) {
+            schedule = &model->resolve(*schedule, *b, latencies, executed);
           }
-          const size_t executed = static_cast<size_t>(op - ops) + scheduled;
-          const timing::ScheduleVariant& timed = model->resolve(*schedule, *b, latencies, executed);
           if (scheduled) {
-            model->replay(timed, d);
+            model->replay(*schedule, d);
           } else {
-            model->replay_prefix(timed, static_cast<size_t>(op - ops), d);
+            model->replay_prefix(*schedule, executed, d);
           }
         }
       }

@@ -28,6 +28,14 @@ uint32_t TimingModel::multiply_latency(Insn id, uint32_t rb) {
   return is_unsigned ? 6 : 5;
 }
 
+void TimingModel::note_slow(const DecodedOp& op, const Cpu& c, uint64_t& code) {
+  if (op.timing & packed::kCaptureRb) {
+    code = code << 3 | (multiply_latency(op.id, c.gpr[op.rb]) - 1);
+  } else {
+    dcache_.access(op.effective_address(c) >> 5, true);  // dcbz, as adjust() does
+  }
+}
+
 TimingModel::TimingModel(const TimingProfile& profile)
     : profile_(profile),
       rows_(timing_rows()),
@@ -54,7 +62,9 @@ BlockSchedule* TimingModel::new_schedule(Block& b) const {
     s->multiplies += how == Behaviour::MulByOperandSize;
     s->eligible &= how == Behaviour::MulByOperandSize || how == Behaviour::CacheLine;
   }
-  s->eligible &= s->multiplies <= kMaxMultiplies;
+  // The run loop notes a multiply or dcbz before it executes, which for a block's last op is after
+  // the replay (a block ends so only when it reaches its length limit).
+  s->eligible &= s->multiplies <= kMaxMultiplies && !(b.ops.back().timing & packed::kSlow);
   if (s->eligible) find_live_in(b, *s);
   b.schedule = s;
   return s.get();
@@ -230,8 +240,8 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
 // The schedule of a block with multiplies, for this entry state and these latencies: built the
 // first time they are seen (every sequence seen is kept, at most 64 per entry state; beyond
 // that the last one is replaced).
-const ScheduleVariant& TimingModel::resolve_multiplies(const ScheduleVariant& v, const Block& b,
-                                                       uint64_t code, size_t executed) {
+const ScheduleVariant& TimingModel::resolve(const ScheduleVariant& v, const Block& b, uint64_t code,
+                                            size_t executed) {
   int noted = 0;
   for (size_t i = 0; i < executed; ++i) noted += (b.ops[i].timing & packed::kCaptureRb) != 0;
   for (int i = noted; i < v.multiplies; ++i) code = code << 3 | 1;  // latency 2

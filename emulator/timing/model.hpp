@@ -219,7 +219,7 @@ class TimingModel {
   }
   // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
   // answer. A hit outside the set's MRU line updates the cache as issue() would.
-  bool hits_dcache(const DecodedOp& op, const Cpu& c) {
+  __attribute__((always_inline)) bool hits_dcache(const DecodedOp& op, const Cpu& c) {
     using namespace packed;
     if (!(op.timing & (kLoad | kStore))) return true;
     const uint32_t line = effective_address(op, c) >> 5;
@@ -235,21 +235,12 @@ class TimingModel {
   // block before they execute: an early-exit multiply appends its latency (from its multiplier,
   // as issue() reads it) to code, three bits each; dcbz establishes its line in the D-cache as
   // issue() would (its own time does not depend on the cache).
-  void note_slow(const DecodedOp& op, const Cpu& c, uint64_t& code) {
-    if (op.timing & packed::kCaptureRb) {
-      code = code << 3 | (multiply_latency(op.id, c.gpr[op.rb]) - 1);
-    } else {
-      dcache_.access(op.effective_address(c) >> 5, true);
-    }
-  }
-  // The schedule to replay: v itself, or for a block with multiplies the one for their latencies
-  // in code (noted by note_slow() for the first `executed` ops; the rest, after a D-cache miss
-  // the full model times, are taken as the shortest).
+  void note_slow(const DecodedOp& op, const Cpu& c, uint64_t& code);  // out of line: rare
+  // For a block with multiplies (v.multiplies), the schedule for their latencies in code, noted
+  // by note_slow() for the ops before `executed` (the rest, after a D-cache miss the full model
+  // times, are taken as the shortest).
   const ScheduleVariant& resolve(const ScheduleVariant& v, const Block& b, uint64_t code,
-                                 size_t executed) {
-    if (__builtin_expect(!v.multiplies, 1)) return v;
-    return resolve_multiplies(v, b, code, executed);
-  }
+                                 size_t executed);
   static uint32_t multiply_latency(Insn id, uint32_t rb);
   static constexpr int kMaxMultiplies = 21;  // 3 bits each in resolve()'s code
 
@@ -396,8 +387,6 @@ class TimingModel {
   static void find_live_in(const Block& b, BlockSchedule& s);
   const ScheduleVariant* live_in_variant(const Block& b, BlockSchedule& s, const Dispatch& d);
   void build_schedule(const Block& b, ScheduleVariant& v, uint64_t latencies);
-  const ScheduleVariant& resolve_multiplies(const ScheduleVariant& v, const Block& b, uint64_t code,
-                                            size_t executed);
   uint32_t data_access_slow(uint32_t line, bool is_store, uint64_t start);
   void adjust(const DecodedOp& op, uint32_t input, const Cpu& c, const InsnTiming& t,
               uint64_t start, uint32_t& latency, uint32_t& repeat);

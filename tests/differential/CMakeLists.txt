@@ -39,7 +39,8 @@ endif()
 # ---- the corpus: compared with qemu-ppc -cpu 750 ---------------------------------------------
 set(RP_QEMU_CORPUS int_edge cr_xer fp_arith printf_doubles strings malloc_heavy setjmp_longjmp
     asm_misc self_modifying segfault random_ops bench_integer bench_fp
-    sys_files sys_fds sys_process)  # the file, descriptor and process calls of issue 12
+    sys_files sys_fds sys_process  # the file, descriptor and process calls of issue 12
+    mul_mixed)  # multiplies, dcbz and live-in entries in block schedules (issue 12)
 set(RP_QEMU_CORPUS_CXX cpp_exceptions cpp_virtual stl_containers eigen_small)
 foreach(name ${RP_QEMU_CORPUS})
   rp_guest(${name} ${RP_HERE}/programs/${name}.c)
