@@ -9,7 +9,6 @@ namespace rp::emu::timing {
 
 namespace {
 constexpr uint32_t kBoIgnoreCr = 0x10, kBoKeepCtr = 0x04;
-
 }  // namespace
 
 // mullw/mulhw(u) exit early on small multipliers (FACTS.md section 6: 2-5 cycles, 2-6 for mulhwu,
@@ -141,8 +140,8 @@ const ScheduleVariant* TimingModel::live_in_variant(const Block& b, BlockSchedul
 // schedule_for() when the previous schedule has no link to b in this entry state: a new link
 // (the entry state read from the scoreboard), a drained entry, or else a live-in entry: the
 // entry state read only where this block reads it (BlockSchedule::live_times). The latter
-// times the block as exactly, but says nothing of the rest of the scoreboard, so the next block
-// is not chained to it.
+// times the block just as exactly, but says nothing of the rest of the scoreboard, so the next
+// block is not chained to it.
 const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch& d,
                                                        const ScheduleVariant* previous) {
   BlockSchedule* s = b.schedule.get();
@@ -259,7 +258,7 @@ const ScheduleVariant& TimingModel::resolve(const ScheduleVariant& v, const Bloc
 
 // issue() itself on a scratch scoreboard holding the entry state: every time left out of it is
 // the entry cycle (anything at or before it delays nothing), IU2 one cycle earlier when it is
-// the first free integer unit. latencies: the block's multiplies' (resolve()'s code).
+// the first free integer unit. latencies: those of the block's multiplies (the code of resolve()).
 void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t latencies) {
   constexpr uint64_t kEntry = 1u << 20;
   Scoreboard sb;

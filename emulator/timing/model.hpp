@@ -114,7 +114,7 @@ struct BlockSchedule {
   int queue_reads = 0;
   bool picks_iu = false;
   // The live-in entry states met most recently, direct-mapped by their hash: each as its key
-  // (TimingModel::live_in_key(), key_length words at slot * key_length in keys) and schedule.
+  // (TimingModel::live_in_variant(), key_length words at slot * key_length in keys) and schedule.
   static constexpr int kLiveSlots = 16;
   int key_length = 0;
   uint64_t live_hash[kLiveSlots] = {};
@@ -242,7 +242,7 @@ class TimingModel {
   const ScheduleVariant& resolve(const ScheduleVariant& v, const Block& b, uint64_t code,
                                  size_t executed);
   static uint32_t multiply_latency(Insn id, uint32_t rb);
-  static constexpr int kMaxMultiplies = 21;  // 3 bits each in resolve()'s code
+  static constexpr int kMaxMultiplies = 21;  // 3 bits each in the code of resolve()
 
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
@@ -314,7 +314,8 @@ class TimingModel {
   // that uses it: the registers are those just before the instruction executes either way. With
   // kAssumeHit (building a block schedule, below) every load and store hits its set's MRU line
   // and no kSlow op is passed in: the scoreboard sb is then a scratch copy, never the model's.
-  // fixed_latency (kAssumeHit only): a multiply's early-exit latency, from resolve()'s code.
+  // fixed_latency (kAssumeHit only): the early-exit latency of a multiply, from the code of
+  // resolve().
   template <bool kAssumeHit = false>
   __attribute__((always_inline)) int issue(Dispatch& d, Scoreboard& sb, const DecodedOp& op,
                                            const Cpu& c, uint32_t fixed_latency = 0) {
@@ -402,11 +403,11 @@ class TimingModel {
   // table): checked once, at construction.
   bool schedules_exact_ = true;
   const ScheduleVariant* chain_ = nullptr;  // the schedule that timed the last block to its end
+  uint64_t chain_entry_ = 0;                // that block's entry cycle
   // The schedule schedule_for() returned was found by the whole entry state (chained or
   // drained), so the successor's entry state is known after its replay; false for a live-in
   // entry.
   bool chainable_ = false;
-  uint64_t chain_entry_ = 0;                                  // that block's entry cycle
   std::vector<std::pair<uint32_t, uint32_t>> entry_scratch_;  // variant_for_entry's
   uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
   uint32_t slot_ = 0;   // instructions dispatched in cycle_
