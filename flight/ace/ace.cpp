@@ -331,27 +331,25 @@ void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shap
   const double h = map.cell_m();
   const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
   const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
-  double hx[2], hy[2], ix_in[2], iy_in[2];
+  double hx[Ace::kTravelLevels], hy[Ace::kTravelLevels], ix_in[Ace::kTravelLevels],
+      iy_in[Ace::kTravelLevels];
+  // The sums live in a local array, not in `out`: stores through it could alias the map's
+  // heights and would keep the compiler from holding them in registers across the scan.
+  BoxHeights acc[Ace::kTravelLevels];
   const float inf = std::numeric_limits<float>::infinity();
   for (int k = 0; k < count; ++k) {
     hx[k] = shapes[k].half_x + gu, hy[k] = shapes[k].half_y + gv;
     ix_in[k] = shapes[k].inner_half_x - gu, iy_in[k] = shapes[k].inner_half_y - gv;
-    out[k] = BoxHeights{inf, -inf, -inf, 0, 0};
+    acc[k] = BoxHeights{inf, -inf, -inf, 0, 0};
   }
-  // Ground w off the plane lies w·n away, horizontally, from the plane point it is measured at.
-  const double ex = std::fabs(f.ex[0]) * outer.half_x + std::fabs(f.ey[0]) * outer.half_y +
-                    std::fabs(f.n[0]) * relief_m;
-  const double ey = std::fabs(f.ex[1]) * outer.half_x + std::fabs(f.ey[1]) * outer.half_y +
-                    std::fabs(f.n[1]) * relief_m;
-  auto add = [](BoxHeights& b, float z, float w, bool inner) {
-    ++b.total;
-    if (z != z) return;
-    ++b.known;
-    b.lo = lesser(b.lo, w);
-    b.hi = greater(b.hi, w);
-    if (inner) b.inner_hi = greater(b.inner_hi, w);
-  };
+  // The window holds the outer box grown by a cell's span, as the test below takes it (without
+  // the span it missed cells at the box's edge). Ground w off the plane lies w·n away,
+  // horizontally, from the plane point it is measured at.
   const int last = count - 1;
+  const double ex =
+      std::fabs(f.ex[0]) * hx[last] + std::fabs(f.ey[0]) * hy[last] + std::fabs(f.n[0]) * relief_m;
+  const double ey =
+      std::fabs(f.ex[1]) * hx[last] + std::fabs(f.ey[1]) * hy[last] + std::fabs(f.n[1]) * relief_m;
   const ScanWindow window{map.index_x(px - ex),
                           map.index_x(px + ex),
                           map.index_y(py - ey),
@@ -360,12 +358,22 @@ void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shap
                           hx[last],
                           0.0,
                           hy[last]};
+  auto add = [](BoxHeights& b, float z, float w, bool inner) {
+    ++b.total;
+    if (z != z) return;
+    ++b.known;
+    b.lo = lesser(b.lo, w);
+    b.hi = greater(b.hi, w);
+    if (inner) b.inner_hi = greater(b.inner_hi, w);
+  };
   scan_plane(map, f, px, py, pz, window, [&](float z, double u, double v, float w) {
     const double lu = std::fabs(u), lv = std::fabs(v);
-    add(out[last], z, w, lu <= ix_in[last] && lv <= iy_in[last]);
-    if (last == 1 && lu <= hx[0] && lv <= hy[0])
-      add(out[0], z, w, lu <= ix_in[0] && lv <= iy_in[0]);
+    add(acc[last], z, w, lu <= ix_in[last] && lv <= iy_in[last]);
+    // The boxes nest: a cell outside one is outside every narrower one.
+    for (int k = last - 1; k >= 0 && lu <= hx[k] && lv <= hy[k]; --k)
+      add(acc[k], z, w, lu <= ix_in[k] && lv <= iy_in[k]);
   });
+  for (int k = 0; k < count; ++k) out[k] = acc[k];
 }
 
 // ---- ACE -------------------------------------------------------------------------------------
@@ -443,8 +451,9 @@ bool Ace::belly_ground(const Heightmap& map, const PlaneFrame& f, double grow_u,
   bins.kv = static_cast<int>(std::ceil(grow_v / bins.dv));
   const int nu = patch_nu_, nv = patch_nv_;
   const double uc = 0.5 * (patch_u_[0] + patch_u_[nu]), vc = 0.5 * (patch_v_[0] + patch_v_[nv]);
-  const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]) + grow_u;
-  const double hv = 0.5 * (patch_v_[nv] - patch_v_[0]) + grow_v;
+  // Grown by a cell's span, as the test takes it (the window missed cells at the edge without it).
+  const double hu = 0.5 * (patch_u_[nu] - patch_u_[0]) + grow_u + bins.gu;
+  const double hv = 0.5 * (patch_v_[nv] - patch_v_[0]) + grow_v + bins.gv;
   const double cx = f.ox + uc * f.ex[0] + vc * f.ey[0], cy = f.oy + uc * f.ex[1] + vc * f.ey[1];
   const double ex =
       std::fabs(f.ex[0]) * hu + std::fabs(f.ey[0]) * hv + std::fabs(f.n[0]) * p_.max_relief_m;
@@ -455,26 +464,30 @@ bool Ace::belly_ground(const Heightmap& map, const PlaneFrame& f, double grow_u,
                           map.index_y(cy - ey),
                           map.index_y(cy + ey),
                           uc,
-                          hu + bins.gu,
+                          hu,
                           vc,
-                          hv + bins.gv};
+                          hv};
   g->window = window;
-  g->total = g->known = g->kept = 0;
-  g->top = -std::numeric_limits<float>::infinity();
-  g->top_patch = -1;
+  // Counts and the highest ground live in locals while scanning: stores through `g` could alias
+  // the map's heights and would keep the compiler from holding them in registers.
+  int total = 0, known = 0, kept = 0, top_patch = -1;
+  float top = -std::numeric_limits<float>::infinity();
+  BellyGround::Cell* cells = g->cell;
   scan_plane(map, f, f.ox, f.oy, f.oz, window, [&](float z, double u, double v, float w) {
-    ++g->total;
+    ++total;
     if (z != z) return;
-    ++g->known;
-    if (g->kept < kBellyCells) g->cell[g->kept++] = {u, v, w};
+    ++known;
+    if (kept < kBellyCells) cells[kept++] = {u, v, w};
 
-    if (w < g->top) return;
+    if (w < top) return;
     // The first patch (in index order) the highest ground reaches.
     const PatchBins::Span sp = bins.spread(bins.span(u, v));
     const int first = sp.i0 + sp.j0 * nu;
-    if (w > g->top || first < g->top_patch) g->top_patch = first;
-    g->top = w;
+    if (w > top || first < top_patch) top_patch = first;
+    top = w;
   });
+  g->total = total, g->known = known, g->kept = kept;
+  g->top = top, g->top_patch = top_patch;
   return g->known > 0 && g->total - g->known <= p_.max_unknown_fraction * g->total;
 }
 
@@ -621,27 +634,39 @@ double min_clearance(const Combination* combo, const BellyGround& g, const Heigh
 }
 }  // namespace
 
+// Planes tilted by 12° or more (n_z below cos 12°) scan three articulation ranges at once: on
+// rough terrain at 12–21° of tilt, 72–81 % of poses needed the third range; below 12°, 0–16 % did
+// (docs/performance.md, "ACE").
+constexpr double kSteepCos = 0.9781476007338057;
+
 AceResult Ace::evaluate(const Heightmap& map, const TerrainPlane& plane, const Pose2& pose) const {
   const PlaneFrame f(plane, pose);
   AceResult r;
   // Boxes of the narrowest articulation range first; a wider range only where the bounds the
   // narrower boxes give leave it (a verdict of infeasible is final at any range: wider boxes only
   // widen the bounds).
-  // Two ranges share a scan (most poses need the second narrowest, docs/performance.md).
-  BoxHeights boxes[2][6];
+  // Ranges share scans: the first scan holds the narrowest two, or three on a plane tilted by
+  // 12° or more, where most poses need the third (docs/performance.md, "ACE"); the second
+  // the rest. A scan of nested boxes finds in each what a scan of its own would, so the grouping
+  // changes the cost, not the bounds, for ground within max_relief_m of the plane
+  // (host.Ace.BoxScansFindEveryCellWhoseSpanMeetsTheBox).
+  BoxHeights boxes[kTravelLevels][6];
+  const int first_scan = f.n[2] < kSteepCos ? 3 : 2;
+  int scanned = 0;  // ranges whose boxes are filled
   for (int level = 0; level < kTravelLevels; ++level) {
-    if (level % 2 == 0) {
-      const int count = level + 1 < kTravelLevels ? 2 : 1;
+    if (level == scanned) {
+      const int count = level == 0 ? first_scan : kTravelLevels - level;
       for (int k = 0; k < 6; ++k) {
-        BoxShape shapes[2];
-        BoxHeights heights[2];
+        BoxShape shapes[kTravelLevels];
+        BoxHeights heights[kTravelLevels];
         for (int c = 0; c < count; ++c) shapes[c] = wheel_box(f, travel_[level + c], k / 3, k % 3);
         box_heights(map, f, shapes, count, p_.max_relief_m, heights);
-        for (int c = 0; c < count; ++c) boxes[c][k] = heights[c];
+        for (int c = 0; c < count; ++c) boxes[level + c][k] = heights[c];
       }
+      scanned += count;
     }
     r = AceResult{};
-    if (evaluate_at(map, f, travel_[level], boxes[level % 2], r)) return r;
+    if (evaluate_at(map, f, travel_[level], boxes[level], r)) return r;
   }
   return infeasible(r, AceVerdict::kGeometry);  // beyond the widest range the boxes hold
 }

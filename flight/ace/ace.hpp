@@ -211,8 +211,8 @@ class Ace {
   double track_m_;  // lateral distance between the left and right wheel lines (mean)
 };
 
-// Heights in `count` (1 or 2) concentric boxes in one scan: shapes[1], when given, must contain
-// shapes[0] (an articulation range and the next wider one), out[k] for shapes[k].
+// Heights in `count` (1 to Ace::kTravelLevels) concentric boxes in one scan: each of shapes[1..]
+// must contain the one before (articulation ranges, narrowest first), out[k] for shapes[k].
 void box_heights(const Heightmap& map, const PlaneFrame& f, const BoxShape* shapes, int count,
                  double relief_m, BoxHeights* out);
 

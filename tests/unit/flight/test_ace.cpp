@@ -1,7 +1,9 @@
 // ACE against hand-computed cases (FACTS §2-3 geometry).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "flight/ace/ace.hpp"
 #include "flight/math/fmath.hpp"
@@ -275,6 +277,81 @@ TEST(Ace, BellyClearanceComesOutTheSameWhateverBuildsThePatches) {
   const AceResult on_fine = Ace(AceParams{}, kRover).evaluate(map, costmap.plane_at(0, 0), {});
   ASSERT_TRUE(on_fine.feasible()) << to_string(on_fine.verdict);
   EXPECT_NEAR(on_fine.clearance_min_m, expected, 0.01);
+}
+
+// box_heights against every cell of the map: on ground within max_relief_m of the plane, a scan
+// must find exactly the cells whose span meets each box, whatever the heading and slope, and
+// nested boxes scanned together (as ACE scans three articulation ranges) must come out as each
+// scanned alone. The window once missed cells at a box's edge (centre outside the box, span over
+// it): 221 of these checks failed on that code.
+TEST(Ace, BoxScansFindEveryCellWhoseSpanMeetsTheBox) {
+  Heightmap map(MapParams{});
+  test::fill(map, [](double x, double y) {
+    return 0.04 * x - 0.02 * y + 0.12 * fm::sin(3.1 * x) * fm::cos(2.3 * y);
+  });
+  map.at(75, 83) = Heightmap::unknown();  // unknown cells count at the plane point's height
+  const double relief = AceParams{}.max_relief_m;
+  const double h = map.cell_m();
+  int checked = 0;
+  for (int i = 0; i < 96; ++i) {
+    const Pose2 pose{0.3 * fm::sin(1.7 * i), 0.2 * fm::cos(2.9 * i), 0.37 * i};
+    // Level planes too: there the window has no relief margin to hide a short edge in.
+    const double sx = i % 2 == 0 ? 0.0 : 0.04 * fm::cos(0.9 * i), sy = i % 3 == 0 ? 0.0 : -0.02;
+    const TerrainPlane plane{sx * pose.x + sy * pose.y, sx, sy};
+    const PlaneFrame f(plane, pose);
+    // Box centres at many places against the grid.
+    const double cu = 0.6 + 0.013 * i, cv = -0.5 + 0.029 * (i % 7);
+    BoxShape shapes[3];
+    for (int k = 0; k < 3; ++k)
+      shapes[k] = {cu, cv, 0.30 + 0.06 * k, 0.20 + 0.05 * k, 0.18 - 0.03 * k, 0.10 - 0.03 * k};
+    BoxHeights together[3];
+    box_heights(map, f, shapes, 3, relief, together);
+    // The reference: every cell, its place from the box's centre on the plane, the same sums.
+    const double px = f.ox + cu * f.ex[0] + cv * f.ey[0];
+    const double py = f.oy + cu * f.ex[1] + cv * f.ey[1];
+    const double pz = f.oz + cu * f.ex[2] + cv * f.ey[2];
+    const double gu = 0.5 * h * (std::fabs(f.ex[0]) + std::fabs(f.ex[1]));
+    const double gv = 0.5 * h * (std::fabs(f.ey[0]) + std::fabs(f.ey[1]));
+    for (int k = 0; k < 3; ++k) {
+      BoxHeights alone;
+      box_heights(map, f, &shapes[k], 1, relief, &alone);
+      const float inf = std::numeric_limits<float>::infinity();
+      BoxHeights want{inf, -inf, -inf, 0, 0};
+      for (int iy = 0; iy < map.size(); ++iy)
+        for (int ix = 0; ix < map.size(); ++ix) {
+          const float z = map.height(ix, iy);
+          const double dx = map.cell_x(ix) - px, dy = map.cell_y(iy) - py;
+          const double dz = z == z ? double(z) - pz : 0.0;
+          const double u = dx * f.ex[0] + dy * f.ex[1] + dz * f.ex[2];
+          const double v = dx * f.ey[0] + dy * f.ey[1] + dz * f.ey[2];
+          const float w = static_cast<float>(dx * f.n[0] + dy * f.n[1] + dz * f.n[2]);
+          // Ground farther off the plane is outside what a scan promises (max_relief_m).
+          if (std::fabs(w) > relief) {
+            ASSERT_GT(dx * dx + dy * dy, 9.0);  // none of it within 3 m of the boxes
+            continue;
+          }
+          if (std::fabs(u) > shapes[k].half_x + gu || std::fabs(v) > shapes[k].half_y + gv)
+            continue;
+          ++want.total;
+          if (z != z) continue;
+          ++want.known;
+          want.lo = std::min(want.lo, w);
+          want.hi = std::max(want.hi, w);
+          if (std::fabs(u) <= shapes[k].inner_half_x - gu &&
+              std::fabs(v) <= shapes[k].inner_half_y - gv)
+            want.inner_hi = std::max(want.inner_hi, w);
+        }
+      for (const BoxHeights& got : {alone, together[k]}) {
+        EXPECT_EQ(got.total, want.total) << "pose " << i << " box " << k;
+        EXPECT_EQ(got.known, want.known) << "pose " << i << " box " << k;
+        EXPECT_EQ(got.lo, want.lo) << "pose " << i << " box " << k;
+        EXPECT_EQ(got.hi, want.hi) << "pose " << i << " box " << k;
+        EXPECT_EQ(got.inner_hi, want.inner_hi) << "pose " << i << " box " << k;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 288);
 }
 
 TEST(Ace, GroundJustBeyondThePansEdgeCountsWhereThePanCanMoveOverIt) {
