@@ -66,14 +66,17 @@ int collect(const Campaign& c, const std::vector<Trial>& trials,
 }
 
 // Runs the unfinished trials here, `jobs` at a time, recording each one as it ends.
+// With `record_frames`, each run also records its SensorFrames in its folder (frames.rpfr), for
+// `roverpil replay`.
 void run_here(const Campaign& c, const std::vector<std::string>& names, int kept,
-              const TrialStore& store, int jobs) {
+              const TrialStore& store, int jobs, bool record_frames) {
   std::vector<rp::tools::PoolRun> runs;
   for (const std::string& name : names) {
     rp::tools::PoolRun r;
     r.name = name;
     r.scenario = store.scenario_path(name);
     r.out = store.run_dir(name);
+    if (record_frames) r.record_frames = r.out + "/frames.rpfr";
     runs.push_back(r);
   }
   std::fprintf(stderr, "campaign %s: %zu runs to go, %d kept, %d at a time\n", c.name.c_str(),
@@ -87,7 +90,7 @@ void run_here(const Campaign& c, const std::vector<std::string>& names, int kept
 int cmd_campaign(int argc, char** argv) {
   std::string path, out, partition;
   double jobs_arg = 2, chunk = 0;
-  bool slurm = false, collect_only = false;
+  bool slurm = false, collect_only = false, record_frames = false;
   rp::tools::Cli cli("campaign",
                      "Monte Carlo trials per terrain class and planner variant, as the paper's "
                      "experiments: writes OUT/trials.csv and OUT/campaign.json (success rate with "
@@ -107,9 +110,15 @@ int cmd_campaign(int argc, char** argv) {
   cli.number("--chunk", chunk, 1, 1e6, "trials per Slurm array task (with --slurm)", true)
       ->default_str("as few as keep the array at 1000 tasks")
       ->needs(slurm_flag);
-  app.add_flag("--collect", collect_only,
-               "run nothing: aggregate the trials that finished into campaign.json")
-      ->excludes(slurm_flag);
+  auto* collect_flag =
+      app.add_flag("--collect", collect_only,
+                   "run nothing: aggregate the trials that finished into campaign.json")
+          ->excludes(slurm_flag);
+  app.add_flag("--record-frames", record_frames,
+               "each trial run here also records its SensorFrames (RUN/frames.rpfr, about 40 MB "
+               "a run) for roverpil replay")
+      ->excludes(slurm_flag)
+      ->excludes(collect_flag);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
     const Campaign c = rp::ground::load_campaign(path);
@@ -144,7 +153,7 @@ int cmd_campaign(int argc, char** argv) {
       o.cpus_per_task = c.flight == "emulated" ? 2 : 1;  // ground + emulator both busy
       return rp::tools::campaign::submit_to_slurm(o, to_run);
     }
-    if (!collect_only) run_here(c, to_run, kept, store, static_cast<int>(jobs_arg));
+    if (!collect_only) run_here(c, to_run, kept, store, static_cast<int>(jobs_arg), record_frames);
     return collect(c, trials, scenarios, store, out);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "roverpil campaign: %s\n", e.what.c_str());

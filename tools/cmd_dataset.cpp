@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "flight/ace/ace.hpp"
 #include "ground/ops/campaign_file.hpp"
 #include "ground/ops/run_files.hpp"
 #include "ground/ops/scenario.hpp"
@@ -67,6 +68,7 @@ nlohmann::ordered_json manifest(const rp::ground::Campaign& c, const std::string
   j["goal_m"] = c.goal_m;
   j["flight"] = c.flight;
   j["maps_per_terrain"] = maps;
+  j["ace_revision"] = rp::flight::kAceRevision;  // the labels' ACE (flight/ace/ace.hpp)
   j["terrains"] = terrains;
   j["split"] = "by terrain: trial index % 5 == 0 of each class is validation";
   j["headings_deg"] = {0, 45, 90, 135, 180, 225, 270, 315};
@@ -128,10 +130,10 @@ int cmd_dataset(int argc, char** argv) {
     const auto want = manifest(c, campaign_text, maps, trials.size());
     if (fs::exists(out + "/dataset.json")) {
       auto have = nlohmann::ordered_json::parse(file_text(out + "/dataset.json"), nullptr, false);
-      for (const char* k : {"version", "campaign_crc32", "maps_per_terrain"})
+      for (const char* k : {"version", "campaign_crc32", "maps_per_terrain", "ace_revision"})
         if (have.is_discarded() || have[k] != want[k])
-          throw UsageError{out + "/dataset.json: made from another campaign or --maps (key '" + k +
-                           "'); use a new --out"};
+          throw UsageError{out + "/dataset.json: made from another campaign, --maps or ACE " +
+                           "revision (key '" + k + "'); use a new --out"};
     }
     rp::ground::write_atomically(out + "/dataset.json", want.dump(2) + "\n");
     std::vector<Job> todo;

@@ -16,7 +16,7 @@ namespace {
 
 int cmd_train(int argc, char** argv) {
   std::string dataset, out;
-  double epochs = 30, seed = 1, max_terrains = 0;
+  double epochs = 30, seed = 1, max_terrains = 0, ace_revision = 0;
   rp::tools::Cli cli("train",
                      "Trains the learned heuristic's U-Net on a roverpil dataset folder "
                      "(PyTorch, /usr/bin/python3); writes the flight's weight file MODEL, its "
@@ -27,6 +27,10 @@ int cmd_train(int argc, char** argv) {
   cli.number("--epochs", epochs, 1, 10000, "passes over the training split", true);
   cli.number("--seed", seed, 0, 2147483647, "seeds the weights and the batch order", true);
   cli.number("--max-terrains", max_terrains, 0, 1e7, "use only the first K terrains (0: all)",
+             true);
+  cli.number("--ace-revision", ace_revision, 0, 65535,
+             "the ACE revision of a dataset whose dataset.json does not record it (0: take "
+             "dataset.json's)",
              true);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   const std::string script = ROVERPIL_LEARN_DIR "/train.py";
@@ -49,6 +53,9 @@ int cmd_train(int argc, char** argv) {
                                    std::to_string(static_cast<long>(max_terrains)),
                                    "--command",
                                    command};
+  if (ace_revision > 0)
+    args.insert(args.end() - 2,
+                {"--ace-revision", std::to_string(static_cast<long>(ace_revision))});
   std::vector<char*> cargs;
   for (auto& a : args) cargs.push_back(a.data());
   cargs.push_back(nullptr);

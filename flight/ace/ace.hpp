@@ -30,6 +30,12 @@ namespace rp::flight {
 
 constexpr int kMaxBellyPatches = 32;  // per side of the belly pan
 
+// ACE's code revision: raised by every change that can move a verdict (not by speed-ups that
+// keep every verdict). The learned heuristic's labels are ACE verdicts, so a model records the
+// revision it was trained on and the flight refuses one of another (flight/learned).
+//   1: the plane-frame ACE with the scan windows grown by a cell's span (main b473f96).
+constexpr std::uint16_t kAceRevision = 1;
+
 struct AceParams {
   double step_m = 0.25;                // FACTS §1: evaluation spacing along arcs
   double turn_step_deg = 10.0;         // FACTS §1: spacing along turns in place

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "flight/ace/ace.hpp"
 #include "flight/math/fmath.hpp"
 #include "flight/planner/planner.hpp"
 #include "interfaces/codec/codec.hpp"
@@ -120,6 +121,7 @@ bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expec
   m.cell_m = r.f64();
   m.map_cells = r.u16();
   m.ace_hash = r.u32();
+  m.ace_revision = r.u16();
   const std::uint32_t count = r.u32();
   if (!r.ok()) {
     error = "model file header truncated";
@@ -139,6 +141,14 @@ bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expec
                   "model trained for ACE parameters %08x; this flight's ACE is %08x (retrain: "
                   "roverpil dataset, roverpil train)",
                   m.ace_hash, expected_ace_hash);
+    error = what;
+    return false;
+  }
+  if (m.ace_revision != kAceRevision) {
+    std::snprintf(what, sizeof what,
+                  "model trained on verdicts of ACE revision %u; this flight's ACE is revision %u "
+                  "(retrain: roverpil dataset, roverpil train)",
+                  unsigned{m.ace_revision}, unsigned{kAceRevision});
     error = what;
     return false;
   }

@@ -7,8 +7,8 @@
 // ACE still judges every path: the layer only reorders them.
 //
 // The weights come from a model file (docs/learned.md, "Weight file") read at boot by the app;
-// load() refuses a file whose version, CRC, architecture, cell size or ACE hash do not match this
-// flight. All buffers are sized in load(); infer() allocates nothing.
+// load() refuses a file whose version, CRC, architecture, cell size, ACE hash or ACE revision do
+// not match this flight. All buffers are sized in load(); infer() allocates nothing.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -37,7 +37,7 @@ struct LearnedParams {
 };
 
 constexpr char kModelMagic[4] = {'R', 'P', 'L', 'H'};
-constexpr std::uint16_t kModelVersion = 1;
+constexpr std::uint16_t kModelVersion = 2;  // 2: the ACE revision after the ACE hash
 constexpr const char* kModelArchitecture = "unet3";
 
 // What ACE's verdicts — the labels — depend on: ACE's parameters, the rover geometry, the
@@ -51,12 +51,14 @@ struct LearnedModel {
   double cell_m = 0.10;  // heightmap cell the model was trained on
   int map_cells = 160;   // heightmap side
   std::uint32_t ace_hash = 0;
-  std::vector<float> storage;  // every tensor, in file order
+  std::uint16_t ace_revision = 0;  // ACE's code revision the labels came from (kAceRevision)
+  std::vector<float> storage;      // every tensor, in file order
   ConvTensor tensors[kUnetConvs];
 };
 
-// Parses a model file. `expected_ace_hash`, `cell_m` and `map_cells` are this flight's; on any
-// mismatch or damage, returns false and says what in `error`.
+// Parses a model file. `expected_ace_hash`, `cell_m` and `map_cells` are this flight's, and the
+// model's ACE revision must be this flight's kAceRevision; on any mismatch or damage, returns
+// false and says what in `error`.
 bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expected_ace_hash,
                  double cell_m, int map_cells, LearnedModel& out, std::string& error);
 

@@ -12,7 +12,7 @@ import numpy as np
 DATASET_MAGIC = b"RPDS"
 DATASET_VERSION = 1
 MODEL_MAGIC = b"RPLH"
-MODEL_VERSION = 1
+MODEL_VERSION = 2  # 2: the ACE revision after the ACE hash
 MODEL_ARCHITECTURE = "unet3"
 GOLDEN_MAGIC = b"RPGL"
 GOLDEN_VERSION = 1
@@ -120,13 +120,14 @@ def _put_string(out, s):
     out += struct.pack(">B", len(b)) + b
 
 
-def write_model(path, tensors, grid, widths, height_scale_m, cell_m, map_cells, ace_hash):
+def write_model(path, tensors, grid, widths, height_scale_m, cell_m, map_cells, ace_hash,
+                ace_revision):
     """tensors: list of (name, float32 array) in the flight's order (unet.py TENSOR_ORDER)."""
     out = bytearray(MODEL_MAGIC)
     out += struct.pack(">H", MODEL_VERSION)
     _put_string(out, MODEL_ARCHITECTURE)
-    out += struct.pack(">HHHHfdHII", grid, *widths, height_scale_m, cell_m, map_cells, ace_hash,
-                       len(tensors))
+    out += struct.pack(">HHHHfdHIHI", grid, *widths, height_scale_m, cell_m, map_cells, ace_hash,
+                       ace_revision, len(tensors))
     for name, a in tensors:
         _put_string(out, name)
         flat = np.ascontiguousarray(a, dtype=np.float32).reshape(-1)
@@ -167,8 +168,8 @@ def read_model(path):
     if version != MODEL_VERSION:
         raise FormatError(f"{path}: version {version}, this reader reads {MODEL_VERSION}")
     h = {"architecture": r.string()}
-    grid, w0, w1, w2, h["height_scale_m"], h["cell_m"], h["map_cells"], h["ace_hash"], count = \
-        r.unpack("HHHHfdHII")
+    (grid, w0, w1, w2, h["height_scale_m"], h["cell_m"], h["map_cells"], h["ace_hash"],
+     h["ace_revision"], count) = r.unpack("HHHHfdHIHI")
     h["grid"], h["widths"] = grid, (w0, w1, w2)
     tensors = []
     for _ in range(count):

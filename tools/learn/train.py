@@ -57,6 +57,26 @@ def load(dataset, scale, max_terrains):
     return split[False], split[True], header
 
 
+def ace_revision_of(dataset, given):
+    """The revision of the ACE whose verdicts are the labels: dataset.json's, or --ace-revision
+    for a dataset made before revisions were recorded. The flight refuses a model of another."""
+    path = os.path.join(dataset, "dataset.json")
+    try:
+        with open(path) as f:
+            have = json.load(f).get("ace_revision")
+    except (OSError, ValueError) as e:
+        raise rpformats.FormatError(f"{path}: {e}")
+    if have is None:
+        if given is None:
+            raise rpformats.FormatError(
+                f"{path}: no ace_revision (made before ACE revisions were recorded); give "
+                "--ace-revision R, the kAceRevision (flight/ace/ace.hpp) of the build that made it")
+        return given
+    if given is not None and given != have:
+        raise rpformats.FormatError(f"{path}: ace_revision {have}, but --ace-revision {given}")
+    return have
+
+
 def read_any(path):
     if path.endswith(".gz"):
         import tempfile
@@ -149,6 +169,9 @@ def main():
     ap.add_argument("--batch", type=int, default=8)
     ap.add_argument("--lr", type=float, default=2e-3)
     ap.add_argument("--widths", default="8,16,32")
+    ap.add_argument("--batch-norm", action="store_true",
+                    help="batch normalisation after each convolution (folded into the weights "
+                         "on export: the flight's network is unchanged)")
     ap.add_argument("--height-scale", type=float, default=0.25, help="input normalisation [m]")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--crops-per-map", type=int, default=4,
@@ -156,6 +179,8 @@ def main():
     ap.add_argument("--crop", type=int, default=40,
                     help="train on CROP x CROP label-cell windows (multiple of 4; 0: whole maps)")
     ap.add_argument("--max-terrains", type=int, default=0, help="use only the first N terrains")
+    ap.add_argument("--ace-revision", type=int, default=None,
+                    help="ACE revision of a dataset whose dataset.json does not record it")
     ap.add_argument("--command", default="", help="the command line recorded in the metadata")
     a = ap.parse_args()
     widths = tuple(int(w) for w in a.widths.split(","))
@@ -163,6 +188,7 @@ def main():
         print(f"train.py: --widths {a.widths}: three even widths, e.g. 8,16,32", file=sys.stderr)
         return 2
     try:
+        ace_revision = ace_revision_of(a.dataset, a.ace_revision)
         train, val, header = load(a.dataset, a.height_scale, a.max_terrains)
     except (rpformats.FormatError, OSError) as e:
         print(f"train.py: {e}", file=sys.stderr)
@@ -174,7 +200,7 @@ def main():
     torch.manual_seed(a.seed)
     torch.set_num_threads(a.threads)
     torch.use_deterministic_algorithms(True)
-    model = UNet3(widths)
+    model = UNet3(widths, a.batch_norm)
     # Start the head at the training split's prior, so that the first steps learn where rather
     # than how often (an all-safe start is already ~90 % accurate on this data).
     target, mask = rpformats.labels_of(train["v"])
@@ -220,7 +246,7 @@ def main():
     out = a.out
     stem = out[:-5] if out.endswith(".rplh") else out
     rpformats.write_model(out, tensors_for_export(model), grid, widths, a.height_scale, cell_m,
-                          map_cells, ace_hash)
+                          map_cells, ace_hash, ace_revision)
     golden_from = val if len(val["x"]) else train
     with torch.no_grad():
         model.eval()
@@ -234,11 +260,11 @@ def main():
         "model": os.path.basename(out), "format_version": rpformats.MODEL_VERSION,
         "architecture": rpformats.MODEL_ARCHITECTURE, "widths": list(widths), "grid": grid,
         "height_scale_m": a.height_scale, "cell_m": cell_m, "map_cells": map_cells,
-        "ace_hash": f"{ace_hash:08x}",
+        "ace_hash": f"{ace_hash:08x}", "ace_revision": ace_revision,
         "parameters": sum(p.numel() for p in model.parameters()),
         "multiply_adds": macs,
         "seed": a.seed, "epochs": a.epochs, "batch": a.batch, "lr": a.lr, "threads": a.threads,
-        "crop": a.crop, "crops_per_map": a.crops_per_map,
+        "crop": a.crop, "crops_per_map": a.crops_per_map, "batch_norm": a.batch_norm,
         "torch": torch.__version__,
         "dataset": {"terrains_train": train["terrains"], "terrains_validation": val["terrains"],
                     "samples_train": len(train["x"]), "samples_validation": len(val["x"]),

@@ -12,25 +12,30 @@ HEADINGS = 8
 
 
 class Block(nn.Module):
-    def __init__(self, cin, cout):
+    """Two 3x3 convolutions with ReLU; with batch_norm, each convolution is followed by a batch
+    normalisation, which training uses and export folds into the convolution's weights."""
+
+    def __init__(self, cin, cout, batch_norm=False):
         super().__init__()
         self.a = nn.Conv2d(cin, cout, 3, padding=1)
         self.b = nn.Conv2d(cout, cout, 3, padding=1)
+        self.na = nn.BatchNorm2d(cout) if batch_norm else nn.Identity()
+        self.nb = nn.BatchNorm2d(cout) if batch_norm else nn.Identity()
 
     def forward(self, x):
-        return torch.relu(self.b(torch.relu(self.a(x))))
+        return torch.relu(self.nb(self.b(torch.relu(self.na(self.a(x))))))
 
 
 class UNet3(nn.Module):
-    def __init__(self, widths=(8, 16, 32)):
+    def __init__(self, widths=(8, 16, 32), batch_norm=False):
         super().__init__()
         w0, w1, w2 = widths
         self.widths = tuple(widths)
-        self.enc1 = Block(IN_CHANNELS, w0)
-        self.enc2 = Block(w0, w1)
-        self.mid = Block(w1, w2)
-        self.dec2 = Block(w2 + w1, w1)
-        self.dec1 = Block(w1 + w0, w0)
+        self.enc1 = Block(IN_CHANNELS, w0, batch_norm)
+        self.enc2 = Block(w0, w1, batch_norm)
+        self.mid = Block(w1, w2, batch_norm)
+        self.dec2 = Block(w2 + w1, w1, batch_norm)
+        self.dec1 = Block(w1 + w0, w0, batch_norm)
         self.head = nn.Conv2d(w0, HEADINGS, 1)
 
     def forward(self, x):
@@ -51,6 +56,26 @@ TENSOR_ORDER = [f"{layer}.{part}"
                 for part in ("weight", "bias")]
 
 
+def folded(conv, norm):
+    """A convolution's (weight, bias) with the batch normalisation after it folded in (its
+    running statistics, as in evaluation): w * g / s and (b - mean) * g / s + beta."""
+    w, b = conv.weight.detach().double(), conv.bias.detach().double()
+    if isinstance(norm, nn.BatchNorm2d):
+        g = norm.weight.detach().double() / torch.sqrt(norm.running_var.double() + norm.eps)
+        w = w * g.reshape(-1, 1, 1, 1)
+        b = (b - norm.running_mean.double()) * g + norm.bias.detach().double()
+    return w.float().numpy(), b.float().numpy()
+
+
 def tensors_for_export(model):
-    state = model.state_dict()
-    return [(name, state[name].detach().cpu().numpy()) for name in TENSOR_ORDER]
+    out = []
+    for layer in TENSOR_ORDER[::2]:
+        name = layer[:-len(".weight")]
+        if name == "head":
+            w, b = folded(model.head, None)
+        else:
+            block, conv = name.split(".")
+            w, b = folded(getattr(model, block).__getattr__(conv),
+                          getattr(model, block).__getattr__("n" + conv))
+        out += [(name + ".weight", w), (name + ".bias", b)]
+    return out

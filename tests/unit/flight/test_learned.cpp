@@ -80,6 +80,20 @@ TEST(Learned, RefusesAModelTrainedForAnotherAce) {
   EXPECT_NE(error.find("ACE parameters"), std::string::npos) << error;
 }
 
+TEST(Learned, RefusesAModelTrainedOnAnotherAceRevision) {
+  PlannerParams p;
+  Planner planner(p);
+  auto b = model_bytes();
+  // magic 4, version 2, "unet3" 6, grid and widths 8, scale 4, cell 8, map cells 2, ACE hash 4:
+  // the revision's low byte is byte 39.
+  ASSERT_EQ(b[38] * 256 + b[39], kAceRevision);
+  b[39] ^= 0x01;
+  fix_crc(b);
+  std::string error;
+  EXPECT_FALSE(planner.load_model(b.data(), b.size(), error));
+  EXPECT_NE(error.find("ACE revision"), std::string::npos) << error;
+}
+
 TEST(Learned, AceHashFollowsWhatTheLabelsDependOnOnly) {
   PlannerParams a, b, c;
   b.ranking.steer_time_s = 3.0;  // ranking: labels unchanged
