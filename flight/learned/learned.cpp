@@ -1,5 +1,6 @@
 #include "flight/learned/learned.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -208,27 +209,55 @@ void LearnedLayer::load(LearnedModel&& model) {
   known_.assign(plane, 0);
 }
 
-void LearnedLayer::prepare_input(const Heightmap& map, float* in) const {
-  const int n = map.size(), g = n / 2;
+MapPlane fit_map_plane(const Heightmap& map) {
+  const int n = map.size();
+  const double c = 0.5 * (n - 1), cell = map.cell_m();
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atz = Eigen::Vector3d::Zero();
   double sum = 0.0;
   int known = 0;
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix)
       if (map.known(ix, iy)) {
-        sum += map.height(ix, iy);
+        const double z = map.height(ix, iy);
+        const Eigen::Vector3d row(1.0, (ix - c) * cell, (iy - c) * cell);
+        ata += row * row.transpose();
+        atz += row * z;
+        sum += z;
         ++known;
       }
-  const float mean = known > 0 ? static_cast<float>(sum / known) : 0.f;
-  const float scale = model_.shape.height_scale_m;
+  MapPlane p;
+  if (known == 0) return p;
+  p.z_m = sum / known;  // a level plane through the mean, unless the fit below is well posed
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
+  if (ldlt.info() != Eigen::Success ||
+      !(ldlt.vectorD().cwiseAbs().minCoeff() > 1e-9 * known * cell * cell))
+    return p;
+  const Eigen::Vector3d abc = ldlt.solve(atz);
+  p.z_m = abc[0];
+  p.slope_x = abc[1];
+  p.slope_y = abc[2];
+  return p;
+}
+
+void LearnedLayer::prepare_input(const Heightmap& map, float* in) const {
+  const int n = map.size(), g = n / 2;
+  const MapPlane p = fit_map_plane(map);
+  const double c = 0.5 * (n - 1), cell = map.cell_m(), scale = model_.shape.height_scale_m;
   const std::size_t plane = static_cast<std::size_t>(g) * g;
   for (int jy = 0; jy < g; ++jy)
-    for (int jx = 0; jx < g; ++jx)
+    for (int jx = 0; jx < g; ++jx) {
       for (int s = 0; s < 4; ++s) {
-        const float z = map.height(2 * jx + (s & 1), 2 * jy + (s >> 1));
+        const int ix = 2 * jx + (s & 1), iy = 2 * jy + (s >> 1);
+        const float z = map.height(ix, iy);
         const bool k = !std::isnan(z);
-        in[s * plane + jy * g + jx] = k ? (z - mean) / scale : 0.f;
+        const double off = p.z_m + p.slope_x * ((ix - c) * cell) + p.slope_y * ((iy - c) * cell);
+        in[s * plane + jy * g + jx] = k ? static_cast<float>((z - off) / scale) : 0.f;
         in[(4 + s) * plane + jy * g + jx] = k ? 1.f : 0.f;
       }
+      in[8 * plane + jy * g + jx] = static_cast<float>(p.slope_x);
+      in[9 * plane + jy * g + jx] = static_cast<float>(p.slope_y);
+    }
 }
 
 void LearnedLayer::infer(const Heightmap& map) {

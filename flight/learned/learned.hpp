@@ -62,6 +62,15 @@ struct LearnedModel {
 bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expected_ace_hash,
                  double cell_m, int map_cells, LearnedModel& out, std::string& error);
 
+// The heightmap's least-squares plane z = z_m + slope_x·dx + slope_y·dy over its known cells
+// (dx, dy from the map's centre, metres); level through the mean height when the fit is ill-posed,
+// zero when nothing is known. The network sees heights off this plane and its two slopes: the
+// whole map's slope, left in the heights, would swamp the local relief ACE judges.
+struct MapPlane {
+  double z_m = 0, slope_x = 0, slope_y = 0;
+};
+MapPlane fit_map_plane(const Heightmap& map);
+
 class LearnedLayer {
  public:
   LearnedLayer(const LearnedParams& params, const MapParams& map);

@@ -2,17 +2,18 @@
 // The learned heuristic's network (paper, "Learned Heuristic"; FACTS §9): a 3-level U-Net that
 // maps the heightmap to 8 heading channels, each a logit of P(ACE finds the pose infeasible).
 //
-// Input: the 0.10 m heightmap folded 2 x 2 into label cells of 0.20 m (channels 0-3: the four
-// sub-cell heights, (z - mean of known z) / height_scale_m, 0 where unknown; channels 4-7: 1 where
-// the sub-cell is known, else 0). Channel k of the output is the heading k · 45 deg,
-// counter-clockwise from world +x, for a pose at the label cell's centre.
+// Input: the 0.10 m heightmap folded 2 x 2 into label cells of 0.20 m (flight/learned/learned.hpp,
+// prepare_input): channels 0-3, the four sub-cell heights off the map's least-squares plane,
+// (z - plane) / height_scale_m, 0 where unknown; channels 4-7, 1 where the sub-cell is known,
+// else 0; channels 8-9, the plane's slopes dz/dx and dz/dy. Channel k of the output is the
+// heading k · 45 deg, counter-clockwise from world +x, for a pose at the label cell's centre.
 //
-//   enc1 = conv3(conv3(in))           W0 @ N        (conv3: 3 x 3, zero padding, ReLU)
-//   enc2 = conv3(conv3(pool(enc1)))   W1 @ N/2      (pool: 2 x 2 max)
-//   mid  = conv3(conv3(pool(enc2)))   W2 @ N/4
-//   dec2 = conv3(conv3([up(mid), enc2]))  W1 @ N/2  (up: nearest, x2; [a, b]: channels of a, then
-//   b) dec1 = conv3(conv3([up(dec2), enc1])) W0 @ N out  = conv1(dec1)                8 @ N (1 x 1,
-//   no ReLU: logits)
+//   enc1 = conv3(conv3(in))               W0 @ N    (conv3: 3 x 3, zero padding, ReLU)
+//   enc2 = conv3(conv3(pool(enc1)))       W1 @ N/2  (pool: 2 x 2 max)
+//   mid  = conv3(conv3(pool(enc2)))       W2 @ N/4
+//   dec2 = conv3(conv3([up(mid), enc2]))  W1 @ N/2  (up: nearest x2; [a, b]: a's channels, b's)
+//   dec1 = conv3(conv3([up(dec2), enc1])) W0 @ N
+//   out  = conv1(dec1)                    8 @ N     (1 x 1, no ReLU: logits)
 // The same network in PyTorch: tools/learn/unet.py. Every sum is a chain of fmaf in a fixed order
 // (bias, then input channel, kernel row, kernel column), so the host and the PowerPC 750 give the
 // same bits (both fuse in hardware). No heap after load().
@@ -23,7 +24,7 @@
 namespace rp::flight {
 
 constexpr int kLearnedHeadings = 8;
-constexpr int kLearnedInputChannels = 8;
+constexpr int kLearnedInputChannels = 10;
 constexpr int kLearnedLevels = 3;
 
 struct UnetShape {

@@ -1,5 +1,5 @@
 # The learned heuristic's cost on the emulated RAD750 (docs/validation.md, "Learned heuristic"):
-# the terrain of scenarios/benign.yaml, a 10 m leg, the flight on the emulator (rad750-200), ranking
+# the terrain of scenarios/benign.yaml, its 30 m leg, the flight on the emulator (rad750-200), ranking
 # with heuristic none. The four files differ only in class and heuristic.
 version: 1
 name: benign_none
@@ -11,4 +11,4 @@ planner: {heuristic: none, tree: baseline, min_evaluations: 250}
 timing: {watchdog_s: 900}
 time_limit_s: 3600
 sequence:
-  - autonav_to: {x: 10, y: 0, tolerance: 1.0}
+  - autonav_to: {x: 30, y: 0, tolerance: 1.0}

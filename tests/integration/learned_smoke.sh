@@ -23,7 +23,7 @@ for k in ("accuracy", "recall", "precision", "f1", "auc"):
 assert 0.0 <= v["accuracy"] <= 1.0 and v["cells"] > 0, v
 assert m["dataset"]["terrains_train"] == 1 and m["dataset"]["terrains_validation"] == 2, m["dataset"]
 assert len(m["curve"]) == 1 and m["command"].startswith("roverpil train"), m
-assert m["multiply_adds"] == 48332800, m["multiply_adds"]
+assert m["multiply_adds"] == 49254400, m["multiply_adds"]
 PY
 
 # 2. The flight's inference equals PyTorch's on the golden heightmap.

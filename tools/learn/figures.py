@@ -64,7 +64,7 @@ def channels(model_path, terrain_path, out, k):
     net.eval()
     t = rpformats.read_terrain(terrain_path)
     s = t["samples"][k]
-    x = rpformats.prepare_input(s["heights"], h["height_scale_m"])
+    x = rpformats.prepare_input(s["heights"], h["height_scale_m"], t["cell_m"])
     with torch.no_grad():
         p = torch.sigmoid(net(torch.from_numpy(x[None])))[0].numpy()
     target, mask = rpformats.labels_of(s["verdicts"])

@@ -88,24 +88,46 @@ def read_terrain(path):
     return t
 
 
-def prepare_input(heights, height_scale_m):
+def fit_map_plane(heights, cell_m):
+    """The heightmap's least-squares plane (z0, slope_x, slope_y) over its known cells, as
+    flight/learned/learned.cpp fit_map_plane: coordinates in metres from the map's centre; level
+    through the mean height when fewer than 3 cells are known or they lie in a line."""
+    n = heights.shape[0]
+    known = ~np.isnan(heights)
+    if not known.any():
+        return 0.0, 0.0, 0.0
+    iy, ix = np.nonzero(known)
+    c = 0.5 * (n - 1)
+    a = np.stack([np.ones(ix.size), (ix - c) * cell_m, (iy - c) * cell_m], axis=1)
+    z = heights[known].astype(np.float64)
+    ata, atz = a.T @ a, a.T @ z
+    if ix.size < 3 or np.linalg.matrix_rank(ata) < 3:
+        return float(z.sum() / z.size), 0.0, 0.0
+    z0, sx, sy = np.linalg.solve(ata, atz)
+    return float(z0), float(sx), float(sy)
+
+
+def prepare_input(heights, height_scale_m, cell_m):
     """The network input, exactly as flight/learned/learned.cpp prepare_input builds it.
 
     heights: (n, n) float32, row-major from the south-west (rows +y), NaN unknown.
-    Returns (8, n/2, n/2) float32: 4 sub-cell heights (z - mean known z) / scale, 0 unknown,
-    then 4 known masks; sub-cell s = 2 * (row parity) + (column parity).
+    Returns (10, n/2, n/2) float32: 4 sub-cell heights off the map's plane, (z - plane) / scale,
+    0 unknown; then 4 known masks; then the plane's slopes dz/dx, dz/dy (constant planes);
+    sub-cell s = 2 * (row parity) + (column parity).
     """
     n = heights.shape[0]
     g = n // 2
     known = ~np.isnan(heights)
-    # The flight sums in double, row by row; float64 here agrees to far below a float's ulp.
-    total = float(np.sum(heights[known], dtype=np.float64))
-    mean = np.float32(total / known.sum()) if known.any() else np.float32(0.0)
-    scale = np.float32(height_scale_m)
-    z = np.where(known, (heights - mean) / scale, np.float32(0.0)).astype(np.float32)
+    z0, sx, sy = fit_map_plane(heights, cell_m)
+    c = 0.5 * (n - 1)
+    iy, ix = np.mgrid[0:n, 0:n]
+    plane = z0 + sx * ((ix - c) * cell_m) + sy * ((iy - c) * cell_m)
+    z = np.where(known, (heights.astype(np.float64) - plane) / height_scale_m, 0.0)
+    z = z.astype(np.float32)
     blocks = z.reshape(g, 2, g, 2).transpose(1, 3, 0, 2).reshape(4, g, g)
     masks = known.reshape(g, 2, g, 2).transpose(1, 3, 0, 2).reshape(4, g, g).astype(np.float32)
-    return np.concatenate([blocks, masks], axis=0)
+    slopes = np.stack([np.full((g, g), sx, np.float32), np.full((g, g), sy, np.float32)])
+    return np.concatenate([blocks, masks, slopes], axis=0)
 
 
 def labels_of(verdicts):

@@ -48,7 +48,7 @@ def load(dataset, scale, max_terrains):
         s["terrains"] += 1
         s["classes"][t["class"]] = s["classes"].get(t["class"], 0) + len(t["samples"])
         for sample in t["samples"]:
-            s["x"].append(rpformats.prepare_input(sample["heights"], scale))
+            s["x"].append(rpformats.prepare_input(sample["heights"], scale, t["cell_m"]))
             s["v"].append(sample["verdicts"])
             s["heights"].append(sample["heights"])
     for s in split.values():
@@ -166,14 +166,16 @@ def main():
     ap.add_argument("--out", required=True, help="the model file to write (.rplh)")
     ap.add_argument("--epochs", type=int, default=30)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--batch", type=int, default=8)
+    ap.add_argument("--batch", type=int, default=32)
     ap.add_argument("--lr", type=float, default=2e-3)
     ap.add_argument("--widths", default="8,16,32")
-    ap.add_argument("--batch-norm", action="store_true",
-                    help="batch normalisation after each convolution (folded into the weights "
-                         "on export: the flight's network is unchanged)")
+    ap.add_argument("--no-batch-norm", dest="batch_norm", action="store_false",
+                    help="no batch normalisation after each convolution (by default there is "
+                         "one, folded into the weights on export: the flight's network is the "
+                         "same either way)")
     ap.add_argument("--height-scale", type=float, default=0.25, help="input normalisation [m]")
-    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=1,
+                    help="PyTorch threads (1: on a shared machine more threads spin and run slower)")
     ap.add_argument("--crops-per-map", type=int, default=4,
                     help="windows drawn from each training map per epoch")
     ap.add_argument("--crop", type=int, default=40,
@@ -255,13 +257,13 @@ def main():
     sides = {"enc1": grid, "enc2": grid // 2, "mid": grid // 4, "dec2": grid // 2,
              "dec1": grid, "head": grid}
     macs = sum(sides[n.split(".")[0]] ** 2 * p.numel()
-               for n, p in model.named_parameters() if n.endswith("weight"))
+               for n, p in model.named_parameters() if n.endswith("weight") and p.dim() == 4)
     meta = {
         "model": os.path.basename(out), "format_version": rpformats.MODEL_VERSION,
         "architecture": rpformats.MODEL_ARCHITECTURE, "widths": list(widths), "grid": grid,
         "height_scale_m": a.height_scale, "cell_m": cell_m, "map_cells": map_cells,
         "ace_hash": f"{ace_hash:08x}", "ace_revision": ace_revision,
-        "parameters": sum(p.numel() for p in model.parameters()),
+        "parameters": sum(a.size for _, a in tensors_for_export(model)),  # as the flight has them
         "multiply_adds": macs,
         "seed": a.seed, "epochs": a.epochs, "batch": a.batch, "lr": a.lr, "threads": a.threads,
         "crop": a.crop, "crops_per_map": a.crops_per_map, "batch_norm": a.batch_norm,

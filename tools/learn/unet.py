@@ -7,7 +7,7 @@ upsampling up, skips concatenated after the upsampled channels, and a 1x1 head g
 import torch
 from torch import nn
 
-IN_CHANNELS = 8
+IN_CHANNELS = 10  # flight/learned/unet.hpp kLearnedInputChannels
 HEADINGS = 8
 
 

@@ -237,5 +237,42 @@ TEST(Learned, ProbabilityBlendsTheTwoNearestHeadings) {
   EXPECT_EQ(layer.probability(map.min_x() - 1.0, y, 0.0), 0.f);  // off the grid
 }
 
+// The input takes the map's own plane out: on a tilted plane with a hole of unknown cells the fit
+// returns the plane, and with a bump added the heights the network sees are the bump alone.
+TEST(Learned, InputIsTheReliefOffTheMapsPlaneAndItsSlopes) {
+  PlannerParams p;
+  Heightmap map(p.map);
+  map.recentre(0.0, 0.0);
+  const int n = map.size();
+  const double c = 0.5 * (n - 1), cell = map.cell_m();
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      const double dx = (ix - c) * cell, dy = (iy - c) * cell;
+      const bool hole = ix >= 100 && ix < 120 && iy >= 30 && iy < 50;
+      map.data()[iy * n + ix] = hole ? NAN : static_cast<float>(3.0 + 0.25 * dx - 0.125 * dy);
+    }
+  const MapPlane fit = fit_map_plane(map);
+  EXPECT_NEAR(fit.slope_x, 0.25, 1e-6);
+  EXPECT_NEAR(fit.slope_y, -0.125, 1e-6);
+  EXPECT_NEAR(fit.z_m, 3.0, 1e-5);
+  map.data()[80 * n + 80] += 0.5f;  // a bump of 0.5 m in one cell
+  LearnedLayer layer(p.learned, p.map);
+  LearnedModel model;
+  const auto b = model_bytes();
+  std::string error;
+  ASSERT_TRUE(parse_model(b.data(), b.size(), ace_params_hash(p), 0.1, 160, model, error)) << error;
+  layer.load(std::move(model));
+  std::vector<float> in(std::size_t(kLearnedInputChannels) * 80 * 80);
+  layer.prepare_input(map, in.data());
+  const std::size_t plane = 80 * 80;
+  const float scale = layer.model().shape.height_scale_m;
+  EXPECT_NEAR(in[40 * 80 + 40], 0.5 / scale, 1e-3);  // label cell (40, 40), sub-cell 0: the bump
+  EXPECT_NEAR(in[plane + 20 * 80 + 20], 0.0, 1e-3);  // elsewhere flat
+  EXPECT_EQ(in[4 * plane + 20 * 80 + 55], 0.f);      // in the hole: unknown, and 0
+  EXPECT_EQ(in[20 * 80 + 55], 0.f);
+  EXPECT_NEAR(in[8 * plane + 7], 0.25, 1e-4);  // the slopes, the same at every cell
+  EXPECT_NEAR(in[9 * plane + 79 * 80 + 3], -0.125, 1e-4);
+}
+
 }  // namespace
 }  // namespace rp::flight
