@@ -26,6 +26,14 @@ assert len(m["curve"]) == 1 and m["command"].startswith("roverpil train"), m
 assert m["multiply_adds"] == 49254400, m["multiply_adds"]
 PY
 
+# A dataset whose dataset.json does not say which ACE labelled it trains only when told.
+mkdir -p "$work/norev" && cp -r "$fixture/terrains" "$work/norev/"
+/usr/bin/python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); del j["ace_revision"]; json.dump(j, open(sys.argv[2], "w"))' \
+  "$fixture/dataset.json" "$work/norev/dataset.json"
+rc=0; "$cli" train "$work/norev" --out "$work/norev.rplh" --epochs 1 >"$work/norev.txt" 2>&1 || rc=$?
+[ "$rc" -eq 2 ] && grep -q "no ace_revision" "$work/norev.txt" && [ ! -e "$work/norev.rplh" ] ||
+  fail "dataset without an ACE revision: exit $rc, $(cat "$work/norev.txt")"
+
 # 2. The flight's inference equals PyTorch's on the golden heightmap.
 "$golden" "$work/m.rplh" "$work/m.golden" >"$work/golden.txt" || fail "golden: $(cat "$work/golden.txt")"
 
