@@ -317,7 +317,7 @@ class Emulator::Impl final : public CpuEnvironment {
     // With the model, the run loop executes the last op itself (after handing back the
     // dispatch state); without it, the last op's final form ends the threaded run.
     DecodedOp& last = block->ops.back();
-    last.thread = model_ ? thread_stop : threaded_final(last.id);
+    last.thread = model_ ? thread_stop : threaded_final(last);
     block->end = a;
     extend_code_range(pc, a);
     Block* raw = block.get();

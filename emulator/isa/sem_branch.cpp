@@ -51,6 +51,51 @@ void exec_bc(Cpu& c, const DecodedOp& op) {
   if (ctr_ok && cr_condition(c, bo, op.ra)) c.next_pc = op.imm;
 }
 
+// bc with its BO and LK fixed at decode (bc_handler): the forms compilers emit, without the
+// generic handler's field decoding. kCr: 0 CR ignored, else the value the CR bit must have plus 1;
+// kCtr: 0 CTR kept, 1 branch while the decremented CTR is non-zero, 2 when it is zero.
+template <int kCr, int kCtr, bool kLk>
+void exec_bc_fixed(Cpu& c, const DecodedOp& op) {
+  bool ok = true;
+  if (kCtr) {
+    --c.ctr;
+    ok = (c.ctr == 0) == (kCtr == 2);
+  }
+  if (kLk) c.lr = op.pc + 4;
+  if (kCr) ok &= ((c.cr >> (31 - op.ra)) & 1) == static_cast<uint32_t>(kCr - 1);
+  if (ok) c.next_pc = op.imm;
+}
+
+// P::get<kCr, kCtr, kLk>() for bc's BO and LK: the one place that reads them for the fixed forms
+// (bc_handler() here, threaded_final() in semantics.cpp).
+template <typename P, int kCr, int kCtr>
+auto bc_pick(bool lk) {
+  return lk ? P::template get<kCr, kCtr, true>() : P::template get<kCr, kCtr, false>();
+}
+template <typename P, int kCr>
+auto bc_pick(uint32_t bo, bool lk) {
+  if (bo & kBoKeepCtr) return bc_pick<P, kCr, 0>(lk);
+  return (bo & kBoCtrZero) ? bc_pick<P, kCr, 2>(lk) : bc_pick<P, kCr, 1>(lk);
+}
+template <typename P>
+auto bc_pick(uint32_t bo, bool lk) {
+  if (bo & kBoIgnoreCr) return bc_pick<P, 0>(bo, lk);
+  return (bo & kBoCrValue) ? bc_pick<P, 2>(bo, lk) : bc_pick<P, 1>(bo, lk);
+}
+
+namespace {
+struct FixedBc {
+  template <int kCr, int kCtr, bool kLk>
+  static Handler get() {
+    return exec_bc_fixed<kCr, kCtr, kLk>;
+  }
+};
+}  // namespace
+
+Handler bc_handler(uint32_t bo, bool lk) {
+  return bc_pick<FixedBc>(bo, lk);
+}
+
 void exec_bclr(Cpu& c, const DecodedOp& op) {
   const uint32_t bo = op.rt;
   const uint32_t target = c.lr & ~3u;  // read before LK overwrites it

@@ -100,8 +100,18 @@ bool filters_access(Insn id) {
   return a == Access::Load || a == Access::Store;
 }
 
-ThreadedHandler threaded_final(Insn id) {
-  return kFinalForms[static_cast<int>(id)];
+namespace {
+struct FinalBc {
+  template <int kCr, int kCtr, bool kLk>
+  static ThreadedHandler get() {
+    return threaded_last<exec_bc_fixed<kCr, kCtr, kLk>, Access::None>;
+  }
+};
+}  // namespace
+
+ThreadedHandler threaded_final(const DecodedOp& op) {
+  if (op.id == Insn::bc) return bc_pick<FinalBc>(op.rt, op.w.lk());
+  return kFinalForms[static_cast<int>(op.id)];
 }
 
 const DecodedOp* thread_stop(Cpu&, const DecodedOp* op) {
