@@ -362,9 +362,9 @@ class Emulator::Impl final : public CpuEnvironment {
   // writes its code).
   void flush_code() {
     if (options_.profile_functions) fold_profile();  // the counters live in the blocks
-    if (model_) model_->forget_schedules();          // before the schedules go with their blocks
     blocks_.clear();
     lookup_.assign(kLookupSlots, {1, nullptr});
+    if (model_) model_->forget_schedules();
     cpu_.code_flush = false;
     cpu_.code_base = cpu_.code_span = 0;
     std::fill(code_pages_.begin(), code_pages_.end(), 0);

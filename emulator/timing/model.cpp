@@ -144,7 +144,6 @@ const ScheduleVariant* TimingModel::live_in_variant(const Block& b, BlockSchedul
 // block is not chained to it.
 const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch& d,
                                                        const ScheduleVariant* previous) {
-  settle();  // what follows reads the scoreboard
   BlockSchedule* s = b.schedule.get();
   if (!s) s = new_schedule(b);
   if (!s->eligible) return nullptr;
@@ -153,12 +152,8 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
     const ScheduleVariant* v = variant_for_entry(b, *s, d, false);
     if (v) {
       auto& next = const_cast<ScheduleVariant*>(previous)->next;
-      std::move_backward(next, next + 3, next + 4);
-      next[0].block = &b;
-      next[0].delta = d.cycle - chain_entry_;
-      next[0].slot = d.slot;
-      next[0].variant = v;
-      set_carry(*previous, next[0]);
+      std::copy_backward(next, next + 3, next + 4);
+      next[0] = {&b, d.cycle - chain_entry_, d.slot, v};
       return v;
     }
   } else if (d.last_complete <= d.cycle && sb_.ready[kLr] <= d.cycle) {
@@ -169,30 +164,6 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
   }
   chainable_ = false;
   return live_in_variant(b, *s, d);
-}
-
-// The link's carry (ScheduleVariant::Next): of from's pending writes, for each queue position
-// at from's entry, those that the successor does not overwrite (the rest would be dead before
-// anything reads them), then the successor's eager writes, shifted to from's entry.
-void TimingModel::set_carry(const ScheduleVariant& from, ScheduleVariant::Next& link) {
-  const ScheduleVariant& to = *link.variant;
-  link.carry.clear();
-  link.carries = !to.multiplies && link.delta < (uint64_t{1} << 30);
-  if (!link.carries) return;
-  for (int pos = 0; pos < kCompletionQueue; ++pos) {
-    link.carry_at[pos] = static_cast<uint16_t>(link.carry.size());
-    const ScheduleVariant::Writes& w = from.writes[pos];
-    bool overwritten[kQueueTimes + kCompletionQueue] = {};
-    for (const auto& [i, t] : to.eager) overwritten[i] = true;
-    for (const auto& [i, t] : to.writes[w.cq_pos_after].times) overwritten[i] = true;
-    for (const auto& write : w.times) {
-      if (!overwritten[write.first]) link.carry.push_back(write);
-    }
-    for (const auto& [i, t] : to.eager) {
-      link.carry.emplace_back(i, static_cast<uint32_t>(t + link.delta));
-    }
-  }
-  link.carry_at[kCompletionQueue] = static_cast<uint16_t>(link.carry.size());
 }
 
 namespace {
@@ -345,18 +316,9 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
     }
     v.effects.push_back(e);
   }
-  // Eager: the times the block's own branch reads (branch()) and LR, which a branch-and-link
-  // writes after the replay.
-  bool eager[kResourceCount] = {};
-  eager[kLr] = eager[kCtr] = true;
-  if (b.ops.back().timing & packed::kBranch) {
-    for (uint8_t r : b.ops.back().use.src) eager[r] = true;
-  }
   std::vector<std::pair<uint8_t, uint32_t>> times;
   for (int r = 0; r < kNoDest; ++r) {
-    if (!written[r]) continue;
-    auto& list = eager[r] ? v.eager : times;
-    list.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+    if (written[r]) times.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
   }
   for (int u = 0; u < kUnitCount; ++u) {
     if (used[u]) times.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));

@@ -74,15 +74,11 @@ struct ScheduleVariant {
   std::vector<std::pair<uint32_t, uint32_t>> entry;
   uint64_t entry_hash = 0;
   std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
-  // The whole block's effect, each time written once (relative to the entry cycle), as lists
-  // indexed as Scoreboard::times() is: `eager`, the ready times the block's own branch reads or
-  // orders against (LR, CTR, the CR field it tests), and by the completion-queue position at
-  // entry the rest: the last ready time of each other resource written, the last free time of
-  // each unit used and the block's last min(issued, 6) completion-queue entries, with the queue
-  // position after the block. A replay that the next block may chain to leaves the second list
-  // pending (TimingModel::replay()). Then the dispatch state after the block's last issued
-  // instruction.
-  std::vector<std::pair<uint8_t, uint32_t>> eager;
+  // The whole block's effect, each time written once (relative to the entry cycle), by the
+  // completion-queue position at entry: the last ready time of each resource written, the last
+  // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
+  // one list indexed as Scoreboard::times() is, and the queue position after the block; then the
+  // dispatch state after the block's last issued instruction.
   struct Writes {
     std::vector<std::pair<uint8_t, uint32_t>> times;
     int cq_pos_after = 0;
@@ -92,20 +88,12 @@ struct ScheduleVariant {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
   } exit{};
   // The last successors entered straight after this schedule ran to its end: block, cycles from
-  // this block's entry to the successor's, the successor's entry slot, its schedule. And what
-  // the successor's replay writes when this block's writes are pending (TimingModel::replay()):
-  // those of them it does not overwrite, then its own eager ones, all relative to this block's
-  // entry, as one list for each queue position p at this block's entry ([carry_at[p],
-  // carry_at[p + 1]) of carry). No carry for a successor with multiplies (whose schedule is
-  // known only after it ran: TimingModel::resolve()).
+  // this block's entry to the successor's, the successor's entry slot, its schedule.
   struct Next {
     const Block* block = nullptr;
     uint64_t delta = 0;
     uint32_t slot = 0;
     const ScheduleVariant* variant = nullptr;
-    bool carries = false;
-    uint16_t carry_at[7] = {};
-    std::vector<std::pair<uint8_t, uint32_t>> carry;
   } next[4];
   // A block with early-exit multiplies: this entry state's schedules, one per sequence of their
   // latencies (TimingModel::resolve()); the entry state alone does not time the block.
@@ -223,7 +211,6 @@ class TimingModel {
       for (const auto& n : previous->next) {
         if (n.block == &b && n.delta == delta && n.slot == d.slot) {
           chainable_ = true;
-          link_ = &n;
           return n.variant;
         }
       }
@@ -258,31 +245,14 @@ class TimingModel {
   static constexpr int kMaxMultiplies = 21;  // 3 bits each in the code of resolve()
 
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
-  // Deferred writes: when the next block may chain to this one, its writes other than the eager
-  // ones stay pending until the next block's replay, which then writes only those it does not
-  // overwrite itself (the link's carry). Nothing reads them meanwhile: branch() reads only eager
-  // times, and whatever else reads or writes the scoreboard settles them first (settle()).
-  __attribute__((always_inline)) void replay(const ScheduleVariant& v, Dispatch& d) {
+  void replay(const ScheduleVariant& v, Dispatch& d) {
     const uint64_t entry = d.cycle;
-    if (pending_ && link_->carries) {  // entered through link_, straight after pending_ ran
-      const auto* carry = link_->carry.data();
-      write(carry + link_->carry_at[pending_cq_], carry + link_->carry_at[pending_cq_ + 1],
-            pending_entry_);
-      pending_ = nullptr;
-    } else {
-      settle();
-      write(v.eager.data(), v.eager.data() + v.eager.size(), entry);
-    }
     chain_ = chainable_ ? &v : nullptr;
     chain_entry_ = entry;
+    uint64_t* const times = sb_.times();
     const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
-    if (chainable_) {
-      pending_ = &v;
-      pending_entry_ = entry;
-      pending_cq_ = d.cq_pos;
-    } else {
-      write(w.times.data(), w.times.data() + w.times.size(), entry);
-    }
+#pragma GCC unroll 4
+    for (const auto& [i, t] : w.times) times[i] = entry + t;
     d.cq_pos = w.cq_pos_after;
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
@@ -292,7 +262,6 @@ class TimingModel {
   }
   // Applies the first n ops of a schedule (an access among the rest missed), op by op.
   void replay_prefix(const ScheduleVariant& v, size_t n, Dispatch& d) {
-    settle();
     const uint64_t entry = d.cycle;
     const OpEffect* last = nullptr;
     for (size_t i = 0; i < n; ++i) {
@@ -320,36 +289,26 @@ class TimingModel {
     slot_ = 0;
   }
 
-  // Decoded code is about to be dropped (and with it every schedule).
+  // Decoded code was dropped (and with it every schedule).
   void forget_schedules() {
-    settle();
     chain_ = nullptr;
   }
 
   // Cycles until everything issued so far has completed.
-  uint64_t cycles() const { return std::max(cycle_, last_complete_); }
-  const TimingStats& stats() const { return stats_; }
-  const TimingProfile& profile() const { return profile_; }
+  uint64_t cycles() const {
+    return std::max(cycle_, last_complete_);
+  }
+  const TimingStats& stats() const {
+    return stats_;
+  }
+  const TimingProfile& profile() const {
+    return profile_;
+  }
 
  private:
   static uint32_t effective_address(const DecodedOp& op, const Cpu& c) {
     return op.effective_address(c);
   }
-  void write(const std::pair<uint8_t, uint32_t>* from, const std::pair<uint8_t, uint32_t>* to,
-             uint64_t entry) {
-    uint64_t* const times = sb_.times();
-#pragma GCC unroll 4
-    for (; from != to; ++from) times[from->first] = entry + from->second;
-  }
-  // Writes the pending times of the last replay (replay()): before anything but a chained
-  // replay reads or writes the scoreboard.
-  void settle() {
-    if (!pending_) return;
-    const auto& list = pending_->writes[pending_cq_].times;
-    write(list.data(), list.data() + list.size(), pending_entry_);
-    pending_ = nullptr;
-  }
-  static void set_carry(const ScheduleVariant& from, ScheduleVariant::Next& link);
 
   // The instruction's input (capture) is read only by the ops that need one, inside the branch
   // that uses it: the registers are those just before the instruction executes either way. With
@@ -449,12 +408,6 @@ class TimingModel {
   // drained), so the successor's entry state is known after its replay; false for a live-in
   // entry.
   bool chainable_ = false;
-  // The last replay's writes[].times not yet written (replay()): schedule, entry cycle, entry
-  // queue position; and the link the current block was entered through.
-  const ScheduleVariant* pending_ = nullptr;
-  uint64_t pending_entry_ = 0;
-  int pending_cq_ = 0;
-  const ScheduleVariant::Next* link_ = nullptr;
   std::vector<std::pair<uint32_t, uint32_t>> entry_scratch_;  // variant_for_entry's
   uint64_t cycle_ = 0;  // the cycle the most recent instruction dispatched in
   uint32_t slot_ = 0;   // instructions dispatched in cycle_
