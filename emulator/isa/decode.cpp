@@ -435,7 +435,8 @@ DecodedOp decode(uint32_t word, uint32_t pc) {
   op.ra0 = op.ra ? op.ra : static_cast<uint8_t>(Cpu::kZeroGpr);
   op.id = identify(word);
   if (!spr_supported(op.id, op.w)) op.id = Insn::unimplemented;
-  op.exec = op.id == Insn::bc ? bc_handler(op.rt, op.w.lk()) : semantics(op.id);
+  const bool fixed_bo = op.id == Insn::bc || op.id == Insn::bclr;
+  op.exec = fixed_bo ? bc_handler(op.id, op.rt, op.w.lk()) : semantics(op.id);
   op.thread = threaded_semantics(op.id);
   op.imm = precomputed_immediate(op.id, op.w, pc);
   const bool indexed = op.w.opcd() == 31;  // X-forms: no immediate, RB indexes (but lswi, stswi)

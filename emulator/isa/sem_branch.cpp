@@ -51,11 +51,13 @@ void exec_bc(Cpu& c, const DecodedOp& op) {
   if (ctr_ok && cr_condition(c, bo, op.ra)) c.next_pc = op.imm;
 }
 
-// bc with its BO and LK fixed at decode (bc_handler): the forms compilers emit, without the
-// generic handler's field decoding. kCr: 0 CR ignored, else the value the CR bit must have plus 1;
-// kCtr: 0 CTR kept, 1 branch while the decremented CTR is non-zero, 2 when it is zero.
-template <int kCr, int kCtr, bool kLk>
+// bc and bclr with BO and LK fixed at decode (bc_handler): the forms compilers emit, without the
+// generic handlers' field decoding. kToLr: bclr (the target is LR, read before LK writes it);
+// kCr: 0 CR ignored, else the value the CR bit must have plus 1; kCtr: 0 CTR kept, 1 branch
+// while the decremented CTR is non-zero, 2 when it is zero.
+template <bool kToLr, int kCr, int kCtr, bool kLk>
 void exec_bc_fixed(Cpu& c, const DecodedOp& op) {
+  const uint32_t target = kToLr ? c.lr & ~3u : op.imm;
   bool ok = true;
   if (kCtr) {
     --c.ctr;
@@ -63,7 +65,7 @@ void exec_bc_fixed(Cpu& c, const DecodedOp& op) {
   }
   if (kLk) c.lr = op.pc + 4;
   if (kCr) ok &= ((c.cr >> (31 - op.ra)) & 1) == static_cast<uint32_t>(kCr - 1);
-  if (ok) c.next_pc = op.imm;
+  if (ok) c.next_pc = target;
 }
 
 // P::get<kCr, kCtr, kLk>() for bc's BO and LK: the one place that reads them for the fixed forms
@@ -84,16 +86,17 @@ auto bc_pick(uint32_t bo, bool lk) {
 }
 
 namespace {
+template <bool kToLr>
 struct FixedBc {
   template <int kCr, int kCtr, bool kLk>
   static Handler get() {
-    return exec_bc_fixed<kCr, kCtr, kLk>;
+    return exec_bc_fixed<kToLr, kCr, kCtr, kLk>;
   }
 };
 }  // namespace
 
-Handler bc_handler(uint32_t bo, bool lk) {
-  return bc_pick<FixedBc>(bo, lk);
+Handler bc_handler(Insn id, uint32_t bo, bool lk) {
+  return id == Insn::bclr ? bc_pick<FixedBc<true>>(bo, lk) : bc_pick<FixedBc<false>>(bo, lk);
 }
 
 void exec_bclr(Cpu& c, const DecodedOp& op) {

@@ -101,16 +101,18 @@ bool filters_access(Insn id) {
 }
 
 namespace {
+template <bool kToLr>
 struct FinalBc {
   template <int kCr, int kCtr, bool kLk>
   static ThreadedHandler get() {
-    return threaded_last<exec_bc_fixed<kCr, kCtr, kLk>, Access::None>;
+    return threaded_last<exec_bc_fixed<kToLr, kCr, kCtr, kLk>, Access::None>;
   }
 };
 }  // namespace
 
 ThreadedHandler threaded_final(const DecodedOp& op) {
-  if (op.id == Insn::bc) return bc_pick<FinalBc>(op.rt, op.w.lk());
+  if (op.id == Insn::bc) return bc_pick<FinalBc<false>>(op.rt, op.w.lk());
+  if (op.id == Insn::bclr) return bc_pick<FinalBc<true>>(op.rt, op.w.lk());
   return kFinalForms[static_cast<int>(op.id)];
 }
 

@@ -9,8 +9,8 @@ namespace rp::emu {
 #include "emulator/isa/insn_list.def"
 #undef X
 void exec_unimplemented(Cpu& c, const DecodedOp& op);
-// exec_bc with BO and LK fixed (sem_branch.cpp): what the decoder installs for bc.
-Handler bc_handler(uint32_t bo, bool lk);
+// exec_bc or exec_bclr with BO and LK fixed (sem_branch.cpp): what the decoder installs for them.
+Handler bc_handler(Insn id, uint32_t bo, bool lk);
 
 // The threaded forms, indexed by Insn (semantics.cpp). Those of the instructions that access
 // memory first record the op in Cpu::fault_op, for the report of a guest segmentation fault.
@@ -21,7 +21,7 @@ ThreadedHandler threaded_semantics(Insn id, bool filtered = false);
 // model relies on it for every instruction it times as a load or store (a unit test checks).
 bool filters_access(Insn id);
 // The final form of a block's last op: runs it and returns the op after it, ending the run
-// (for bc, the form of its fixed BO and LK).
+// (for bc and bclr, the form of their fixed BO and LK).
 ThreadedHandler threaded_final(const DecodedOp& op);
 // Returns op without executing it: where a threaded run hands control back to the run loop.
 const DecodedOp* thread_stop(Cpu& c, const DecodedOp* op);
