@@ -25,10 +25,6 @@ namespace {
 constexpr size_t kMaxBlockOps = 128;
 constexpr size_t kLookupSlots = 1 << 14;  // direct-mapped front of the block map
 
-bool is_branch(Insn id) {
-  return id == Insn::b || id == Insn::bc || id == Insn::bclr || id == Insn::bcctr;
-}
-
 // The time base and the performance counters (UPMC1, UPMC2): reading them ends a block.
 bool reads_time_base(const DecodedOp& op) {
   const uint32_t spr = op.w.spr();
@@ -318,6 +314,7 @@ class Emulator::Impl final : public CpuEnvironment {
     // dispatch state); without it, the last op's final form ends the threaded run.
     DecodedOp& last = block->ops.back();
     last.thread = model_ ? thread_stop : threaded_final(last);
+    if (model_) block->time_branch = timing::branch_timer(last);
     block->end = a;
     extend_code_range(pc, a);
     Block* raw = block.get();
@@ -462,9 +459,7 @@ class Emulator::Impl final : public CpuEnvironment {
         last.exec(cpu_, last);
         if (kTrace) trace(last);
       }
-      if (kTiming && is_branch(last.id)) {
-        model->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
-      }
+      if (kTiming && b->time_branch) b->time_branch(*model, last, cpu_.next_pc != b->end);
       if (kProfile) {
         ++b->executions;
         b->cycles += cycles_now() - entered;  // includes a system call's kernel cycles

@@ -12,7 +12,11 @@ namespace rp::emu {
 
 namespace timing {
 struct BlockSchedule;  // timing/model.hpp; opaque here
-}
+class TimingModel;
+}  // namespace timing
+struct DecodedOp;
+// Times the branch that ends a block (timing::branch_timer()): model, the branch, taken.
+using BranchTimer = void (*)(timing::TimingModel&, const DecodedOp&, bool);
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
@@ -77,8 +81,10 @@ struct Block {
   // and the model cycles that passed meanwhile.
   uint64_t executions = 0;
   uint64_t cycles = 0;
-  // The timing model's precomputed schedules for this block (created on its first timed run).
+  // The timing model's precomputed schedules for this block (created on its first timed run),
+  // and the timing of its last op when that is a branch (null otherwise).
   std::shared_ptr<timing::BlockSchedule> schedule;
+  BranchTimer time_branch = nullptr;
 };
 
 }  // namespace rp::emu

@@ -470,18 +470,19 @@ void TimingModel::taken_redirect(uint32_t pc) {
   slot_ = 0;
 }
 
+// The branch that ends a block, its kind and fields fixed when the block is decoded
+// (branch_timer()): kKind 0 b, 1 bc, 2 bclr, 3 bcctr; whether it waits for a CR field and for CTR
+// (BO), and LK.
+template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
 void TimingModel::branch(const DecodedOp& op, bool taken) {
   ++stats_.branches;
-  if (op.w.lk()) sb_.ready[kLr] = cycle_ + 1;
-  if (op.id == Insn::b) {
+  if (kLk) sb_.ready[kLr] = cycle_ + 1;
+  if (kKind == 0) {
     taken_redirect(op.pc);
     return;
   }
-  const uint32_t bo = op.w.rt();
-  const bool uses_cr = !(bo & kBoIgnoreCr);
-  const bool uses_ctr = op.id != Insn::bcctr && !(bo & kBoKeepCtr);
   const uint64_t condition_ready =
-      std::max(uses_cr ? sb_.ready[op.use.src[0]] : 0, uses_ctr ? sb_.ready[kCtr] : 0);
+      std::max(kUsesCr ? sb_.ready[op.use.src[0]] : 0, kUsesCtr ? sb_.ready[kCtr] : 0);
   if (condition_ready > cycle_) {
     // Not resolvable at dispatch: predict with the BHT, pay the refetch when wrong.
     uint8_t& counter = bht_[(op.pc >> 2) & 511];
@@ -495,14 +496,46 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
     }
   }
   if (!taken) return;
-  if (op.id == Insn::bc) {
+  if (kKind == 1) {
     taken_redirect(op.pc);
     return;
   }
   // bclr / bcctr: the target comes from LR / CTR, once it is written.
-  const uint64_t target_ready = sb_.ready[op.id == Insn::bclr ? kLr : kCtr];
+  const uint64_t target_ready = sb_.ready[kKind == 2 ? kLr : kCtr];
   cycle_ = std::max(cycle_, target_ready) + profile_.indirect_branch_cycles;
   slot_ = 0;
+}
+
+namespace {
+template <int kKind, bool kUsesCr, bool kUsesCtr>
+BranchTimer timer_for(bool lk) {
+  return lk ? &TimingModel::time_branch<kKind, kUsesCr, kUsesCtr, true>
+            : &TimingModel::time_branch<kKind, kUsesCr, kUsesCtr, false>;
+}
+template <int kKind>
+BranchTimer timer_for(bool uses_cr, bool uses_ctr, bool lk) {
+  if (uses_cr)
+    return uses_ctr ? timer_for<kKind, true, true>(lk) : timer_for<kKind, true, false>(lk);
+  return uses_ctr ? timer_for<kKind, false, true>(lk) : timer_for<kKind, false, false>(lk);
+}
+}  // namespace
+
+BranchTimer branch_timer(const DecodedOp& op) {
+  const uint32_t bo = op.w.rt();
+  const bool uses_cr = !(bo & kBoIgnoreCr), lk = op.w.lk();
+  const bool uses_ctr = op.id != Insn::bcctr && !(bo & kBoKeepCtr);
+  switch (op.id) {
+    case Insn::b:
+      return timer_for<0>(false, false, lk);
+    case Insn::bc:
+      return timer_for<1>(uses_cr, uses_ctr, lk);
+    case Insn::bclr:
+      return timer_for<2>(uses_cr, uses_ctr, lk);
+    case Insn::bcctr:
+      return timer_for<3>(uses_cr, false, lk);
+    default:
+      return nullptr;
+  }
 }
 
 }  // namespace rp::emu::timing

@@ -49,6 +49,9 @@ constexpr uint32_t kCaptureAddress = 1u << 27;
 constexpr uint32_t kCaptureRb = 1u << 28;
 }  // namespace packed
 uint32_t pack(Insn id);
+// The timing of a block's last op when it is a branch, its kind and fields fixed (model.cpp);
+// null for any other op.
+BranchTimer branch_timer(const DecodedOp& op);
 
 // Block schedules (docs/timing-model.md, "Block schedules"). Whenever a block's loads and stores
 // hit the D-cache, what issue() does in it depends only on the scoreboard and dispatch
@@ -280,8 +283,12 @@ class TimingModel {
     d.completed_in_cycle = last->completed_in_cycle;
   }
 
-  // A branch ending the block, after its semantics ran: taken or not.
-  void branch(const DecodedOp& op, bool taken);
+  // A branch ending the block, after its semantics ran: taken or not (ignored for b). Through
+  // the block's BranchTimer (branch_timer()), which fixes the branch's kind and fields.
+  template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
+  static void time_branch(TimingModel& m, const DecodedOp& op, bool taken) {
+    m.branch<kKind, kUsesCr, kUsesCtr, kLk>(op, taken);
+  }
 
   // The kernel's share of a system call (after sc issued).
   void system_call() {
@@ -394,6 +401,8 @@ class TimingModel {
   uint32_t miss_penalty(uint32_t line, bool castout, bool is_instruction);
   void fetch_line(uint32_t line);
   void taken_redirect(uint32_t pc);
+  template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
+  void branch(const DecodedOp& op, bool taken);
   void flush_caches();
 
   TimingProfile profile_;
