@@ -431,14 +431,14 @@ class Emulator::Impl final : public CpuEnvironment {
           }
           // op: the last instruction, or the first access that missed the D-cache.
           scheduled = op == &last && model->hits_dcache(last, cpu_);
-          const size_t executed = static_cast<size_t>(op - ops);
+          // (op - ops divides by sizeof(DecodedOp): only where it is needed)
           if (__builtin_expect(schedule->multiplies != 0, 0)) {
-            schedule = &model->resolve(*schedule, *b, latencies, executed);
+            schedule = &model->resolve(*schedule, *b, latencies, static_cast<size_t>(op - ops));
           }
           if (scheduled) {
             model->replay(*schedule, d);
           } else {
-            model->replay_prefix(*schedule, executed, d);
+            model->replay_prefix(*schedule, static_cast<size_t>(op - ops), d);
           }
         }
       }
