@@ -14,12 +14,11 @@ namespace timing {
 struct BlockSchedule;  // timing/model.hpp; opaque here
 class TimingModel;
 }  // namespace timing
-struct DecodedOp;
-// Times the branch that ends a block (timing::branch_timer()): model, the branch, taken.
-using BranchTimer = void (*)(timing::TimingModel&, const DecodedOp&, bool);
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
+// Times the branch that ends a block (timing::branch_timer()): model, the branch, taken.
+using BranchTimer = void (*)(timing::TimingModel&, const DecodedOp&, bool);
 // The threaded form of a handler (isa/semantics.cpp): runs op, then jumps straight to the next
 // op's threaded form (a tail call: no return to a loop, no second indirect call), until an op
 // whose threaded form is thread_stop; returns that op, not yet executed.

@@ -20,12 +20,6 @@ inline bool cr_condition(const Cpu& c, uint32_t bo, uint32_t bi) {
   return bit == ((bo & kBoCrValue) ? 1u : 0u);
 }
 
-inline bool ctr_condition(Cpu& c, uint32_t bo) {
-  if (bo & kBoKeepCtr) return true;
-  --c.ctr;
-  return (c.ctr == 0) == ((bo & kBoCtrZero) != 0);
-}
-
 inline uint32_t cr_bit(const Cpu& c, uint32_t bit) {
   return (c.cr >> (31 - bit)) & 1;
 }
@@ -44,17 +38,11 @@ void exec_b(Cpu& c, const DecodedOp& op) {
   c.next_pc = op.imm;
 }
 
-void exec_bc(Cpu& c, const DecodedOp& op) {
-  const uint32_t bo = op.rt;
-  const bool ctr_ok = ctr_condition(c, bo);  // decrement happens whatever the CR says
-  if (op.w.lk()) c.lr = op.pc + 4;
-  if (ctr_ok && cr_condition(c, bo, op.ra)) c.next_pc = op.imm;
-}
-
-// bc and bclr with BO and LK fixed at decode (bc_handler): the forms compilers emit, without the
-// generic handlers' field decoding. kToLr: bclr (the target is LR, read before LK writes it);
-// kCr: 0 CR ignored, else the value the CR bit must have plus 1; kCtr: 0 CTR kept, 1 branch
-// while the decremented CTR is non-zero, 2 when it is zero.
+// bc and bclr with BO and LK fixed at decode (bc_handler), so that the branch ending most blocks
+// does not decode its fields each time. kToLr: bclr (the target is LR, read before LK writes
+// it); kCr: 0 CR ignored, else the value the CR bit must have plus 1; kCtr: 0 CTR kept, 1 branch
+// while the decremented CTR is non-zero, 2 when it is zero (the decrement happens whatever the
+// CR says).
 template <bool kToLr, int kCr, int kCtr, bool kLk>
 void exec_bc_fixed(Cpu& c, const DecodedOp& op) {
   const uint32_t target = kToLr ? c.lr & ~3u : op.imm;
@@ -68,8 +56,8 @@ void exec_bc_fixed(Cpu& c, const DecodedOp& op) {
   if (ok) c.next_pc = target;
 }
 
-// P::get<kCr, kCtr, kLk>() for bc's BO and LK: the one place that reads them for the fixed forms
-// (bc_handler() here, threaded_final() in semantics.cpp).
+// P::get<kCr, kCtr, kLk>() for a bc's or bclr's BO and LK: the one place that reads them for the
+// fixed forms (bc_handler() here, threaded_final() in semantics.cpp).
 template <typename P, int kCr, int kCtr>
 auto bc_pick(bool lk) {
   return lk ? P::template get<kCr, kCtr, true>() : P::template get<kCr, kCtr, false>();
@@ -99,12 +87,12 @@ Handler bc_handler(Insn id, uint32_t bo, bool lk) {
   return id == Insn::bclr ? bc_pick<FixedBc<true>>(bo, lk) : bc_pick<FixedBc<false>>(bo, lk);
 }
 
+// The semantics table's entries (the decoder installs the fixed forms themselves).
+void exec_bc(Cpu& c, const DecodedOp& op) {
+  bc_handler(Insn::bc, op.rt, op.w.lk())(c, op);
+}
 void exec_bclr(Cpu& c, const DecodedOp& op) {
-  const uint32_t bo = op.rt;
-  const uint32_t target = c.lr & ~3u;  // read before LK overwrites it
-  const bool ctr_ok = ctr_condition(c, bo);
-  if (op.w.lk()) c.lr = op.pc + 4;
-  if (ctr_ok && cr_condition(c, bo, op.ra)) c.next_pc = target;
+  bc_handler(Insn::bclr, op.rt, op.w.lk())(c, op);
 }
 
 // bcctr never decrements CTR (BO_2 = 0 is an invalid form).
