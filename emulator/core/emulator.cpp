@@ -25,10 +25,6 @@ namespace {
 constexpr size_t kMaxBlockOps = 128;
 constexpr size_t kLookupSlots = 1 << 14;  // direct-mapped front of the block map
 
-bool is_branch(Insn id) {
-  return id == Insn::b || id == Insn::bc || id == Insn::bclr || id == Insn::bcctr;
-}
-
 // The time base and the performance counters (UPMC1, UPMC2): reading them ends a block.
 bool reads_time_base(const DecodedOp& op) {
   const uint32_t spr = op.w.spr();
@@ -317,7 +313,8 @@ class Emulator::Impl final : public CpuEnvironment {
     // With the model, the run loop executes the last op itself (after handing back the
     // dispatch state); without it, the last op's final form ends the threaded run.
     DecodedOp& last = block->ops.back();
-    last.thread = model_ ? thread_stop : threaded_final(last.id);
+    last.thread = model_ ? thread_stop : threaded_final(last);
+    if (model_) block->time_branch = timing::branch_timer(last);
     block->end = a;
     extend_code_range(pc, a);
     Block* raw = block.get();
@@ -434,14 +431,14 @@ class Emulator::Impl final : public CpuEnvironment {
           }
           // op: the last instruction, or the first access that missed the D-cache.
           scheduled = op == &last && model->hits_dcache(last, cpu_);
-          const size_t executed = static_cast<size_t>(op - ops);
+          // (op - ops divides by sizeof(DecodedOp): only where it is needed)
           if (__builtin_expect(schedule->multiplies != 0, 0)) {
-            schedule = &model->resolve(*schedule, *b, latencies, executed);
+            schedule = &model->resolve(*schedule, *b, latencies, static_cast<size_t>(op - ops));
           }
           if (scheduled) {
             model->replay(*schedule, d);
           } else {
-            model->replay_prefix(*schedule, executed, d);
+            model->replay_prefix(*schedule, static_cast<size_t>(op - ops), d);
           }
         }
       }
@@ -462,9 +459,7 @@ class Emulator::Impl final : public CpuEnvironment {
         last.exec(cpu_, last);
         if (kTrace) trace(last);
       }
-      if (kTiming && is_branch(last.id)) {
-        model->branch(last, cpu_.next_pc != b->end || last.id == Insn::b);
-      }
+      if (kTiming && b->time_branch) b->time_branch(*model, last, cpu_.next_pc != b->end);
       if (kProfile) {
         ++b->executions;
         b->cycles += cycles_now() - entered;  // includes a system call's kernel cycles

@@ -12,10 +12,13 @@ namespace rp::emu {
 
 namespace timing {
 struct BlockSchedule;  // timing/model.hpp; opaque here
-}
+class TimingModel;
+}  // namespace timing
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
+// Times the branch that ends a block (timing::branch_timer()): model, the branch, taken.
+using BranchTimer = void (*)(timing::TimingModel&, const DecodedOp&, bool);
 // The threaded form of a handler (isa/semantics.cpp): runs op, then jumps straight to the next
 // op's threaded form (a tail call: no return to a loop, no second indirect call), until an op
 // whose threaded form is thread_stop; returns that op, not yet executed.
@@ -77,8 +80,10 @@ struct Block {
   // and the model cycles that passed meanwhile.
   uint64_t executions = 0;
   uint64_t cycles = 0;
-  // The timing model's precomputed schedules for this block (created on its first timed run).
+  // The timing model's precomputed schedules for this block (created on its first timed run),
+  // and the timing of its last op when that is a branch (null otherwise).
   std::shared_ptr<timing::BlockSchedule> schedule;
+  BranchTimer time_branch = nullptr;
 };
 
 }  // namespace rp::emu

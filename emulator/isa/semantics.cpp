@@ -100,8 +100,20 @@ bool filters_access(Insn id) {
   return a == Access::Load || a == Access::Store;
 }
 
-ThreadedHandler threaded_final(Insn id) {
-  return kFinalForms[static_cast<int>(id)];
+namespace {
+template <bool kToLr>
+struct FinalBc {
+  template <int kCr, int kCtr, bool kLk>
+  static ThreadedHandler get() {
+    return threaded_last<exec_bc_fixed<kToLr, kCr, kCtr, kLk>, Access::None>;
+  }
+};
+}  // namespace
+
+ThreadedHandler threaded_final(const DecodedOp& op) {
+  if (op.id == Insn::bc) return bc_pick<FinalBc<false>>(op.rt, op.w.lk());
+  if (op.id == Insn::bclr) return bc_pick<FinalBc<true>>(op.rt, op.w.lk());
+  return kFinalForms[static_cast<int>(op.id)];
 }
 
 const DecodedOp* thread_stop(Cpu&, const DecodedOp* op) {
