@@ -32,5 +32,15 @@ target_include_directories(roverpil-emu PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(roverpil-emu PRIVATE rp_emulator)
 target_link_options(roverpil-emu PRIVATE -Wl,--as-needed)
 
+# roverpil-flight: the `flight` command alone (the native flight over DDS), for the same reason:
+# the ground starts one per native run, and the CLI's start-up (≈ 0.2 s of CPU loading and
+# initialising its libraries) was a tenth of the flight process's time (docs/performance.md,
+# "A faster ground, fourth step").
+add_executable(roverpil-flight main.cpp cmd_flight.cpp cli.cpp self_path.cpp
+               ${PROJECT_SOURCE_DIR}/ground/ops/plain.cpp)
+target_include_directories(roverpil-flight PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(roverpil-flight PRIVATE rp_flight_app rp_link)
+target_link_options(roverpil-flight PRIVATE -Wl,--as-needed)
+
 # roverpil report runs this script from the build tree (build_dir()/tools/report/report.py).
 configure_file(report/report.py ${CMAKE_CURRENT_BINARY_DIR}/report/report.py COPYONLY)

@@ -190,7 +190,9 @@ int run_scenario_file(const std::string& path, const ScenarioRunOptions& o, cons
         opt.flight_command.push_back("/flight/model.rplh");
       }
     } else {
-      opt.flight_command = {exe,
+      // roverpil-flight, the `flight` command alone, starts without the CLI's libraries.
+      const std::string lean = build_dir() + "/tools/roverpil-flight";
+      opt.flight_command = {access(lean.c_str(), X_OK) == 0 ? lean : exe,
                             "flight",
                             "--domain",
                             std::to_string(opt.domain),

@@ -197,10 +197,10 @@ void Writer::write(const msg::SensorFrame& m) {
   s.goal.keep_out._buffer = keep_out.data();
   s.goal.keep_out._release = false;
   s.goal.keep_in = borrow(g.keep_in);
-  static_assert(sizeof(rp_dds_Point3f) == sizeof(msg::Point), "point layouts must match");
-  s.points._length = s.points._maximum = static_cast<std::uint32_t>(m.points.size());
-  s.points._buffer = reinterpret_cast<rp_dds_Point3f*>(const_cast<msg::Point*>(m.points.data()));
-  s.points._release = false;
+  static_assert(sizeof(msg::Point) == 3 * sizeof(float), "a point is three floats");
+  s.points_xyz._length = s.points_xyz._maximum = static_cast<std::uint32_t>(3 * m.points.size());
+  s.points_xyz._buffer = reinterpret_cast<float*>(const_cast<msg::Point*>(m.points.data()));
+  s.points_xyz._release = false;
   write_sample(&s, "SensorFrame");
 }
 
@@ -299,8 +299,11 @@ bool Reader::take(msg::SensorFrame& m, double timeout_s) {
     for (std::uint32_t i = 0; i < s.goal.keep_out._length; ++i)
       g.keep_out.push_back(copy(s.goal.keep_out._buffer[i]));
     g.keep_in = copy(s.goal.keep_in);
-    m.points.resize(s.points._length);
-    std::memcpy(m.points.data(), s.points._buffer, s.points._length * sizeof(msg::Point));
+    if (s.points_xyz._length % 3 != 0)
+      throw LinkError("DDS: a SensorFrame with " + std::to_string(s.points_xyz._length) +
+                      " coordinates, not whole points");
+    m.points.resize(s.points_xyz._length / 3);
+    std::memcpy(m.points.data(), s.points_xyz._buffer, s.points_xyz._length * sizeof(float));
   });
 }
 
