@@ -77,7 +77,8 @@ std::string loopback_config() {
   // FACTS.md §8. ParticipantIndex must be auto: with multicast off, the default (none) never
   // discovers the peer.
   return "<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"false\"/></Interfaces>"
-         "<AllowMulticast>false</AllowMulticast></General>"
+         "<AllowMulticast>false</AllowMulticast>"
+         "<MaxMessageSize>65000B</MaxMessageSize><FragmentSize>63000B</FragmentSize></General>"
          "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
          "<MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>"
          "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>";
