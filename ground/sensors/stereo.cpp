@@ -103,8 +103,10 @@ class HeightBounds {
     const int x0 = std::max(0, ix0_ + bx * cells - 1), y0 = std::max(0, iy0_ + by * cells - 1);
     const int x1 = std::min(g_.nx() - 1, ix0_ + (bx + 1) * cells);
     const int y1 = std::min(g_.ny() - 1, iy0_ + (by + 1) * cells);
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) z = std::max(z, g_.at(ix, iy));
+    for (int iy = y0; iy <= y1; ++iy) {
+      const float* row = g_.data() + static_cast<std::size_t>(iy) * g_.nx();
+      for (int ix = x0; ix <= x1; ++ix) z = std::max(z, row[ix]);
+    }
     return z;
   }
   void build(int l, int cells, int ix1, int iy1) {
