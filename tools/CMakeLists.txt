@@ -33,9 +33,9 @@ target_link_libraries(roverpil-emu PRIVATE rp_emulator)
 target_link_options(roverpil-emu PRIVATE -Wl,--as-needed)
 
 # roverpil-flight: the `flight` command alone (the native flight over DDS), for the same reason:
-# the ground starts one per native run, and the CLI's start-up (≈ 0.2 s of CPU loading and
-# initialising its libraries) was a tenth of the flight process's time (docs/performance.md,
-# "A faster ground, fourth step").
+# the ground starts one per native run, and the CLI's start-up (loading and initialising its
+# ~150 libraries: 0.13 s of CPU in a trial's profile, 0.2 s for `flight --help`) was 4 % of the
+# flight process's time (docs/performance.md, "A faster ground, fourth step").
 add_executable(roverpil-flight main.cpp cmd_flight.cpp cli.cpp self_path.cpp
                ${PROJECT_SOURCE_DIR}/ground/ops/plain.cpp)
 target_include_directories(roverpil-flight PRIVATE ${PROJECT_SOURCE_DIR})

@@ -266,7 +266,12 @@ bool Reader::take_one(double timeout_s, F&& convert) {
     if (n < 0) fail(std::string("take from ") + info(topic_).name, n);
     if (n > 0) {
       const bool valid = infos[0].valid_data;
-      if (valid) convert(*static_cast<const Sample*>(samples[0]));
+      try {
+        if (valid) convert(*static_cast<const Sample*>(samples[0]));
+      } catch (...) {  // a malformed sample: the loan goes back all the same
+        dds_return_loan(reader_, samples, n);
+        throw;
+      }
       check_rc(dds_return_loan(reader_, samples, n), "return loan");
       if (valid) return true;
       continue;
