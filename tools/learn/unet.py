@@ -68,6 +68,7 @@ def folded(conv, norm):
 
 
 def tensors_for_export(model):
+    """The flight's tensors, in TENSOR_ORDER, each batch normalisation folded in."""
     out = []
     for layer in TENSOR_ORDER[::2]:
         name = layer[:-len(".weight")]
@@ -75,7 +76,7 @@ def tensors_for_export(model):
             w, b = folded(model.head, None)
         else:
             block, conv = name.split(".")
-            w, b = folded(getattr(model, block).__getattr__(conv),
-                          getattr(model, block).__getattr__("n" + conv))
+            part = getattr(model, block)
+            w, b = folded(getattr(part, conv), getattr(part, "n" + conv))
         out += [(name + ".weight", w), (name + ".bias", b)]
     return out
