@@ -153,9 +153,10 @@ bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expec
     error = what;
     return false;
   }
-  // Every level's side a multiple of 4: the tiled convolution steps 4 pixels at a time.
+  // Every level's side and every width a multiple of 4: the tiled convolution steps 4 pixels and
+  // 4 output channels at a time.
   bool shape_ok = m.shape.grid % 16 == 0 && m.shape.height_scale_m > 0;
-  for (int w : m.shape.widths) shape_ok = shape_ok && w >= 2 && w <= 256 && w % 2 == 0;
+  for (int w : m.shape.widths) shape_ok = shape_ok && w >= 4 && w <= 256 && w % 4 == 0;
   ConvSpec specs[kUnetConvs];
   unet_conv_specs(m.shape, specs);
   if (!shape_ok || count != 2 * kUnetConvs) {

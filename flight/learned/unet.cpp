@@ -54,68 +54,116 @@ long long Unet::multiply_adds() const {
 }
 
 // 3 x 3 convolution with zero padding and ReLU, input channels [c0, c0 + cin) of `in` into
-// output channels [o0, o0 + cout) of `out`. Register-tiled for the 750's 32 FPRs: two output
-// channels x four pixels in flight, each weight and input loaded once per tile (FACTS §9: about
-// 1.3 cycles a multiply-add against 8.9 for naive loops). Each output's sum is still bias, then
-// ci, ky, kx in order, so the tiling does not change a bit.
+// output channels [o0, o0 + cout) of `out`. Register-tiled for the 750's 32 FPRs: four output
+// channels x four pixels in flight (16 named accumulators, the 6 inputs of a kernel row, one
+// channel's 3 weights), each input loaded once per tile and kernel row: 0.375 loads a
+// multiply-add, against 0.5 for a tile of two channels (docs/performance.md). Each output's sum
+// is still bias, then ci, ky, kx in order, so the tiling does not change a bit.
 void Unet::conv3(Buf& in, int c0, int cin, const ConvTensor& t, Buf& out, int o0) {
   const int n = in.n, stride = n + 2;
-  // Row by row, every output channel pair in turn: the three input rows of all channels a row
-  // reads stay in the 750's 32 KB data cache across the pairs (pair by pair, the whole input
-  // went through the cache once per pair).
+  const std::size_t wstride = static_cast<std::size_t>(cin) * 9;  // one output channel's weights
+  // Row by row, every group of four output channels in turn: the three input rows of all
+  // channels a row reads stay in the 750's 32 KB data cache across the groups.
   for (int y = 0; y < n; ++y) {
-    for (int co = 0; co < t.cout; co += 2) {
-      float* dst0 = out.plane(o0 + co);
-      float* dst1 = out.plane(o0 + co + 1);
-      const float b0 = t.bias[co], b1 = t.bias[co + 1];
+    for (int co = 0; co < t.cout; co += 4) {
       for (int x = 0; x < n; x += 4) {
-        float a0 = b0, a1 = b0, a2 = b0, a3 = b0;
-        float c0a = b1, c1a = b1, c2a = b1, c3a = b1;
+        float a00 = t.bias[co + 0], a01 = a00, a02 = a00, a03 = a00;
+        float a10 = t.bias[co + 1], a11 = a10, a12 = a10, a13 = a10;
+        float a20 = t.bias[co + 2], a21 = a20, a22 = a20, a23 = a20;
+        float a30 = t.bias[co + 3], a31 = a30, a32 = a30, a33 = a30;
         for (int ci = 0; ci < cin; ++ci) {
-          const float* w0 = t.weight + (static_cast<std::size_t>(co) * cin + ci) * 9;
-          const float* w1 = w0 + static_cast<std::size_t>(cin) * 9;
+          const float* w0 = t.weight + static_cast<std::size_t>(co) * wstride + ci * 9;
+          const float *w1 = w0 + wstride, *w2 = w1 + wstride, *w3 = w2 + wstride;
           const float* src = in.plane(c0 + ci) + y * stride + x;
           for (int ky = 0; ky < 3; ++ky) {
             const float* r = src + ky * stride;
             const float r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3], r4 = r[4], r5 = r[5];
-            const float u0 = w0[3 * ky], u1 = w0[3 * ky + 1], u2 = w0[3 * ky + 2];
-            const float v0 = w1[3 * ky], v1 = w1[3 * ky + 1], v2 = w1[3 * ky + 2];
-            a0 = std::fmaf(u0, r0, a0);
-            a1 = std::fmaf(u0, r1, a1);
-            a2 = std::fmaf(u0, r2, a2);
-            a3 = std::fmaf(u0, r3, a3);
-            c0a = std::fmaf(v0, r0, c0a);
-            c1a = std::fmaf(v0, r1, c1a);
-            c2a = std::fmaf(v0, r2, c2a);
-            c3a = std::fmaf(v0, r3, c3a);
-            a0 = std::fmaf(u1, r1, a0);
-            a1 = std::fmaf(u1, r2, a1);
-            a2 = std::fmaf(u1, r3, a2);
-            a3 = std::fmaf(u1, r4, a3);
-            c0a = std::fmaf(v1, r1, c0a);
-            c1a = std::fmaf(v1, r2, c1a);
-            c2a = std::fmaf(v1, r3, c2a);
-            c3a = std::fmaf(v1, r4, c3a);
-            a0 = std::fmaf(u2, r2, a0);
-            a1 = std::fmaf(u2, r3, a1);
-            a2 = std::fmaf(u2, r4, a2);
-            a3 = std::fmaf(u2, r5, a3);
-            c0a = std::fmaf(v2, r2, c0a);
-            c1a = std::fmaf(v2, r3, c1a);
-            c2a = std::fmaf(v2, r4, c2a);
-            c3a = std::fmaf(v2, r5, c3a);
+            {  // output channel co + 0
+              const float* wc = w0 + 3 * ky;
+              const float u0 = wc[0], u1 = wc[1], u2 = wc[2];
+              a00 = std::fmaf(u0, r0, a00);
+              a01 = std::fmaf(u0, r1, a01);
+              a02 = std::fmaf(u0, r2, a02);
+              a03 = std::fmaf(u0, r3, a03);
+              a00 = std::fmaf(u1, r1, a00);
+              a01 = std::fmaf(u1, r2, a01);
+              a02 = std::fmaf(u1, r3, a02);
+              a03 = std::fmaf(u1, r4, a03);
+              a00 = std::fmaf(u2, r2, a00);
+              a01 = std::fmaf(u2, r3, a01);
+              a02 = std::fmaf(u2, r4, a02);
+              a03 = std::fmaf(u2, r5, a03);
+            }
+            {  // output channel co + 1
+              const float* wc = w1 + 3 * ky;
+              const float u0 = wc[0], u1 = wc[1], u2 = wc[2];
+              a10 = std::fmaf(u0, r0, a10);
+              a11 = std::fmaf(u0, r1, a11);
+              a12 = std::fmaf(u0, r2, a12);
+              a13 = std::fmaf(u0, r3, a13);
+              a10 = std::fmaf(u1, r1, a10);
+              a11 = std::fmaf(u1, r2, a11);
+              a12 = std::fmaf(u1, r3, a12);
+              a13 = std::fmaf(u1, r4, a13);
+              a10 = std::fmaf(u2, r2, a10);
+              a11 = std::fmaf(u2, r3, a11);
+              a12 = std::fmaf(u2, r4, a12);
+              a13 = std::fmaf(u2, r5, a13);
+            }
+            {  // output channel co + 2
+              const float* wc = w2 + 3 * ky;
+              const float u0 = wc[0], u1 = wc[1], u2 = wc[2];
+              a20 = std::fmaf(u0, r0, a20);
+              a21 = std::fmaf(u0, r1, a21);
+              a22 = std::fmaf(u0, r2, a22);
+              a23 = std::fmaf(u0, r3, a23);
+              a20 = std::fmaf(u1, r1, a20);
+              a21 = std::fmaf(u1, r2, a21);
+              a22 = std::fmaf(u1, r3, a22);
+              a23 = std::fmaf(u1, r4, a23);
+              a20 = std::fmaf(u2, r2, a20);
+              a21 = std::fmaf(u2, r3, a21);
+              a22 = std::fmaf(u2, r4, a22);
+              a23 = std::fmaf(u2, r5, a23);
+            }
+            {  // output channel co + 3
+              const float* wc = w3 + 3 * ky;
+              const float u0 = wc[0], u1 = wc[1], u2 = wc[2];
+              a30 = std::fmaf(u0, r0, a30);
+              a31 = std::fmaf(u0, r1, a31);
+              a32 = std::fmaf(u0, r2, a32);
+              a33 = std::fmaf(u0, r3, a33);
+              a30 = std::fmaf(u1, r1, a30);
+              a31 = std::fmaf(u1, r2, a31);
+              a32 = std::fmaf(u1, r3, a32);
+              a33 = std::fmaf(u1, r4, a33);
+              a30 = std::fmaf(u2, r2, a30);
+              a31 = std::fmaf(u2, r3, a31);
+              a32 = std::fmaf(u2, r4, a32);
+              a33 = std::fmaf(u2, r5, a33);
+            }
           }
         }
-        float* d0 = dst0 + (y + 1) * stride + x + 1;
-        float* d1 = dst1 + (y + 1) * stride + x + 1;
-        d0[0] = a0 > 0.f ? a0 : 0.f;
-        d0[1] = a1 > 0.f ? a1 : 0.f;
-        d0[2] = a2 > 0.f ? a2 : 0.f;
-        d0[3] = a3 > 0.f ? a3 : 0.f;
-        d1[0] = c0a > 0.f ? c0a : 0.f;
-        d1[1] = c1a > 0.f ? c1a : 0.f;
-        d1[2] = c2a > 0.f ? c2a : 0.f;
-        d1[3] = c3a > 0.f ? c3a : 0.f;
+        float* d0 = out.plane(o0 + co + 0) + (y + 1) * stride + x + 1;
+        float* d1 = out.plane(o0 + co + 1) + (y + 1) * stride + x + 1;
+        float* d2 = out.plane(o0 + co + 2) + (y + 1) * stride + x + 1;
+        float* d3 = out.plane(o0 + co + 3) + (y + 1) * stride + x + 1;
+        d0[0] = a00 > 0.f ? a00 : 0.f;
+        d0[1] = a01 > 0.f ? a01 : 0.f;
+        d0[2] = a02 > 0.f ? a02 : 0.f;
+        d0[3] = a03 > 0.f ? a03 : 0.f;
+        d1[0] = a10 > 0.f ? a10 : 0.f;
+        d1[1] = a11 > 0.f ? a11 : 0.f;
+        d1[2] = a12 > 0.f ? a12 : 0.f;
+        d1[3] = a13 > 0.f ? a13 : 0.f;
+        d2[0] = a20 > 0.f ? a20 : 0.f;
+        d2[1] = a21 > 0.f ? a21 : 0.f;
+        d2[2] = a22 > 0.f ? a22 : 0.f;
+        d2[3] = a23 > 0.f ? a23 : 0.f;
+        d3[0] = a30 > 0.f ? a30 : 0.f;
+        d3[1] = a31 > 0.f ? a31 : 0.f;
+        d3[2] = a32 > 0.f ? a32 : 0.f;
+        d3[3] = a33 > 0.f ? a33 : 0.f;
       }
     }
   }

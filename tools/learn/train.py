@@ -186,8 +186,9 @@ def main():
     ap.add_argument("--command", default="", help="the command line recorded in the metadata")
     a = ap.parse_args()
     widths = tuple(int(w) for w in a.widths.split(","))
-    if len(widths) != 3 or any(w < 2 or w % 2 for w in widths):
-        print(f"train.py: --widths {a.widths}: three even widths, e.g. 8,16,32", file=sys.stderr)
+    if len(widths) != 3 or any(w < 4 or w % 4 for w in widths):
+        print(f"train.py: --widths {a.widths}: three multiples of 4 (the flight's tiles), "
+              "e.g. 8,16,32", file=sys.stderr)
         return 2
     try:
         ace_revision = ace_revision_of(a.dataset, a.ace_revision)

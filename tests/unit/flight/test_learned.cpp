@@ -133,13 +133,14 @@ void reference_conv3(const std::vector<float>& in, int cin, int n, const ConvTen
 }
 
 TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
-  // A small network (grid 16, widths 2-4-6) with random weights: the tiled forward pass against
+  // A small network (grid 16, widths 4-8-12) with random weights: the tiled forward pass against
   // plain loops summing in the same order, bit for bit, and run twice.
   UnetShape shape;
   shape.grid = 16;
-  shape.widths[0] = 2;
-  shape.widths[1] = 4;
-  shape.widths[2] = 6;
+  constexpr int w0 = 4, w1 = 8, w2 = 12;
+  shape.widths[0] = w0;
+  shape.widths[1] = w1;
+  shape.widths[2] = w2;
   ConvSpec specs[kUnetConvs];
   unet_conv_specs(shape, specs);
   std::mt19937 rng(7);
@@ -160,7 +161,7 @@ TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
   // The reference pass, piece by piece.
   std::vector<float> e1a, e1;
   reference_conv3(input, kLearnedInputChannels, n, t[0], e1a);
-  reference_conv3(e1a, 2, n, t[1], e1);
+  reference_conv3(e1a, w0, n, t[1], e1);
   auto pool = [](const std::vector<float>& in, int ch, int n) {
     std::vector<float> out(std::size_t(ch) * (n / 2) * (n / 2));
     for (int c = 0; c < ch; ++c)
@@ -183,20 +184,20 @@ TEST(Learned, TiledUnetIsBitIdenticalToPlainLoops) {
     return out;
   };
   std::vector<float> a, e2, m, d2, d1;
-  reference_conv3(pool(e1, 2, n), 2, h, t[2], a);
-  reference_conv3(a, 4, h, t[3], e2);
-  reference_conv3(pool(e2, 4, h), 4, q, t[4], a);
-  reference_conv3(a, 6, q, t[5], m);
-  reference_conv3(upcat(m, 6, e2, 4, h), 10, h, t[6], a);
-  reference_conv3(a, 4, h, t[7], d2);
-  reference_conv3(upcat(d2, 4, e1, 2, n), 6, n, t[8], a);
-  reference_conv3(a, 2, n, t[9], d1);
+  reference_conv3(pool(e1, w0, n), w0, h, t[2], a);
+  reference_conv3(a, w1, h, t[3], e2);
+  reference_conv3(pool(e2, w1, h), w1, q, t[4], a);
+  reference_conv3(a, w2, q, t[5], m);
+  reference_conv3(upcat(m, w2, e2, w1, h), w2 + w1, h, t[6], a);
+  reference_conv3(a, w1, h, t[7], d2);
+  reference_conv3(upcat(d2, w1, e1, w0, n), w1 + w0, n, t[8], a);
+  reference_conv3(a, w0, n, t[9], d1);
   std::vector<float> ref(std::size_t(kLearnedHeadings) * px);
   for (int co = 0; co < kLearnedHeadings; ++co)
     for (int i = 0; i < px; ++i) {
       float acc = t[10].bias[co];
-      for (int ci = 0; ci < 2; ++ci)
-        acc = std::fmaf(t[10].weight[co * 2 + ci], d1[ci * px + i], acc);
+      for (int ci = 0; ci < w0; ++ci)
+        acc = std::fmaf(t[10].weight[co * w0 + ci], d1[ci * px + i], acc);
       ref[co * px + i] = acc;
     }
   Unet net;
