@@ -58,7 +58,8 @@ long long Unet::multiply_adds() const {
 // channels x four pixels in flight (16 named accumulators, the 6 inputs of a kernel row, one
 // channel's 3 weights), each input loaded once per tile and kernel row: 0.375 loads a
 // multiply-add, against 0.5 for a tile of two channels (docs/performance.md). Each output's sum
-// is still bias, then ci, ky, kx in order, so the tiling does not change a bit.
+// is still bias, then ci, ky, kx in order, so the tiling does not change a bit. Written out: with
+// loops over accumulator arrays, GCC 12 kept them in memory on the 750 (3-5 x the cycles).
 void Unet::conv3(Buf& in, int c0, int cin, const ConvTensor& t, Buf& out, int o0) {
   const int n = in.n, stride = n + 2;
   const std::size_t wstride = static_cast<std::size_t>(cin) * 9;  // one output channel's weights
