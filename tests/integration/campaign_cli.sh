@@ -57,10 +57,23 @@ for x in rows:
         assert float(x["cfa"]) > 0.07 or float(x["slope_deg"]) > 15, x
 PY
 
-# 2. Determinism: the campaign again gives byte-identical results.
-"$cli" campaign "$work/mini.yaml" --out "$work/b" >/dev/null 2>&1 || fail "second campaign exited $?"
+# 2. Determinism: the campaign again gives byte-identical results, recording its frames or not;
+#    each trial's frames, replayed with its variant's heuristic, spend the run's ACE evaluations
+#    cycle for cycle (what the learned heuristic's replay table stands on).
+"$cli" campaign "$work/mini.yaml" --out "$work/b" --record-frames >/dev/null 2>&1 ||
+  fail "second campaign exited $?"
 cmp "$work/a/campaign.json" "$work/b/campaign.json" || fail "campaign.json differs"
 cmp "$work/a/trials.csv" "$work/b/trials.csv" || fail "trials.csv differs"
+for t in benign_0_baseline:none complex_0_baseline:none benign_0_gradient:gradient complex_0_gradient:gradient; do
+  run="$work/b/trials/${t%%:*}"
+  [ -s "$run/frames.rpfr" ] || fail "$run: no frames recorded"
+  "$cli" replay "$run" --heuristic "${t##*:}" --out "$run/replay.csv" >/dev/null 2>&1 || fail "replay of $run exited $?"
+  python3 - "$run/cycles.csv" "$run/replay.csv" <<'PY' || fail "replay of $run spent other ACE evaluations"
+import csv, sys
+ran, replayed = ([r["ace_evaluations"] for r in csv.DictReader(open(p))] for p in sys.argv[1:3])
+assert ran and ran == replayed, (ran, replayed)
+PY
+done
 
 # 3. A malformed campaign: exit 2, naming file, line and key; nothing written.
 sed 's/^goal_m: 6/goal_m: 6\ngaol: 3/' "$work/mini.yaml" > "$work/bad.yaml"
