@@ -1,7 +1,9 @@
 // roverpil train DATASET --out MODEL.rplh [--epochs N] [--seed S] [--max-terrains K]
+//                [--stop-after E]
 // Trains the learned heuristic on a `roverpil dataset` folder with PyTorch from Debian
 // (tools/learn/train.py under /usr/bin/python3; docs/learned.md). Writes MODEL.rplh, MODEL.json
-// and MODEL.golden. Exit codes are the script's: 0 trained, 2 bad input, 3 no Python/PyTorch.
+// and MODEL.golden; a rerun resumes from MODEL.ckpt. Exit codes are the script's: 0 trained,
+// 2 bad input, 3 no Python/PyTorch, 4 stopped by --stop-after (rerun to go on).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,7 +18,7 @@ namespace {
 
 int cmd_train(int argc, char** argv) {
   std::string dataset, out;
-  double epochs = 30, seed = 1, max_terrains = 0, ace_revision = 0;
+  double epochs = 30, seed = 1, max_terrains = 0, ace_revision = 0, stop_after = 0;
   rp::tools::Cli cli("train",
                      "Trains the learned heuristic's U-Net on a roverpil dataset folder "
                      "(PyTorch, /usr/bin/python3); writes the flight's weight file MODEL, its "
@@ -31,6 +33,10 @@ int cmd_train(int argc, char** argv) {
   cli.number("--ace-revision", ace_revision, 0, 65535,
              "the ACE revision of a dataset whose dataset.json does not record it (0: take "
              "dataset.json's)",
+             true);
+  cli.number("--stop-after", stop_after, 0, 10000,
+             "stop after E epochs of this run and keep the checkpoint MODEL.ckpt, exit 4; "
+             "the same command again goes on from it (0: train to the end)",
              true);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   const std::string script = ROVERPIL_LEARN_DIR "/train.py";
@@ -51,6 +57,8 @@ int cmd_train(int argc, char** argv) {
                                    std::to_string(static_cast<long>(seed)),
                                    "--max-terrains",
                                    std::to_string(static_cast<long>(max_terrains)),
+                                   "--stop-after",
+                                   std::to_string(static_cast<long>(stop_after)),
                                    "--command",
                                    command};
   if (ace_revision > 0)

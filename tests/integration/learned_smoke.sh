@@ -26,6 +26,24 @@ assert len(m["curve"]) == 1 and m["command"].startswith("roverpil train"), m
 assert m["multiply_adds"] == 49254400, m["multiply_adds"]
 PY
 
+# Interrupted and resumed, training writes the bytes of an uninterrupted run; a checkpoint of
+# other settings is refused, not resumed.
+"$cli" train "$fixture" --out "$work/two.rplh" --epochs 2 --seed 3 >/dev/null 2>&1 ||
+  fail "two-epoch train exited $?"
+rc=0; "$cli" train "$fixture" --out "$work/resumed.rplh" --epochs 2 --seed 3 --stop-after 1 \
+  >"$work/stop.txt" 2>&1 || rc=$?
+[ "$rc" -eq 4 ] && [ -e "$work/resumed.ckpt" ] && [ ! -e "$work/resumed.rplh" ] ||
+  fail "--stop-after 1: exit $rc, $(tail -2 "$work/stop.txt")"
+rc=0; "$cli" train "$fixture" --out "$work/resumed.rplh" --epochs 2 --seed 4 >"$work/other.txt" 2>&1 || rc=$?
+[ "$rc" -eq 2 ] && grep -q "checkpoint of other settings" "$work/other.txt" ||
+  fail "checkpoint of another seed: exit $rc, $(tail -2 "$work/other.txt")"
+"$cli" train "$fixture" --out "$work/resumed.rplh" --epochs 2 --seed 3 >"$work/resume.txt" 2>&1 ||
+  fail "resumed train exited $?"
+grep -q "resuming" "$work/resume.txt" || fail "the rerun did not resume: $(head -2 "$work/resume.txt")"
+cmp -s "$work/two.rplh" "$work/resumed.rplh" && cmp -s "$work/two.golden" "$work/resumed.golden" ||
+  fail "a resumed training differs from an uninterrupted one"
+[ ! -e "$work/resumed.ckpt" ] || fail "the checkpoint outlived the finished model"
+
 # A dataset whose dataset.json does not say which ACE labelled it trains only when told.
 mkdir -p "$work/norev" && cp -r "$fixture/terrains" "$work/norev/"
 /usr/bin/python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); del j["ace_revision"]; json.dump(j, open(sys.argv[2], "w"))' \

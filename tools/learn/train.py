@@ -6,11 +6,18 @@
 Writes MODEL.rplh (the flight's weight file), MODEL.json (metadata: validation figures, the
 per-epoch curve, wall time, the command) and MODEL.golden (a validation heightmap and PyTorch's
 logits for it: the flight's ctest golden check). Seeded: the same dataset, seed and thread count
-give the same weights. Exit 0 trained, 2 bad input (no data, mixed ACE hashes, a damaged file).
+give the same weights.
+
+Resumable: after every epoch it writes MODEL.ckpt (weights, optimiser, schedule and random
+states); a rerun with the same dataset and settings continues from it, and its weights are the
+bytes an uninterrupted run writes. The checkpoint is removed once the model is written.
+Exit 0 trained, 2 bad input (no data, mixed ACE hashes, a damaged file, a checkpoint of other
+settings), 4 stopped by --stop-after with the checkpoint kept (rerun to go on).
 """
 import argparse
 import glob
 import gzip
+import hashlib
 import json
 import os
 import sys
@@ -24,15 +31,18 @@ import rpformats  # noqa: E402
 from unet import UNet3, tensors_for_export  # noqa: E402
 
 AUC_BINS = 4096
+EXIT_STOPPED = 4
 
 
-def load(dataset, scale, max_terrains):
+def terrain_files(dataset, max_terrains):
     files = sorted(glob.glob(os.path.join(dataset, "terrains", "*.rpds")) +
                    glob.glob(os.path.join(dataset, "terrains", "*.rpds.gz")))
     if not files:
         raise rpformats.FormatError(f"{dataset}: no terrains/*.rpds")
-    if max_terrains:
-        files = files[:max_terrains]
+    return files[:max_terrains] if max_terrains else files
+
+
+def load(files, scale):
     split = {False: {"x": [], "v": [], "heights": [], "terrains": 0, "classes": {}},
              True: {"x": [], "v": [], "heights": [], "terrains": 0, "classes": {}}}
     header = None
@@ -110,6 +120,40 @@ def crop_batch(x, v, crop, rng):
     return np.ascontiguousarray(np.stack(xs)), np.ascontiguousarray(np.stack(vs))
 
 
+def settings_fingerprint(a, files, ace_revision):
+    """What a checkpoint must match to be resumed: every setting that shapes the weights, and
+    the dataset's terrain files by name and size (a dataset that grew is another dataset)."""
+    h = hashlib.sha256()
+    keys = ("epochs", "seed", "batch", "lr", "widths", "batch_norm", "height_scale", "threads",
+            "crops_per_map", "crop")
+    h.update(json.dumps({k: getattr(a, k) for k in keys}, sort_keys=True).encode())
+    h.update(str(ace_revision).encode())
+    for path in files:
+        h.update(f"{os.path.basename(path)} {os.path.getsize(path)}\n".encode())
+    return h.hexdigest()
+
+
+def save_checkpoint(path, state):
+    tmp = path + ".partial"
+    torch.save(state, tmp)
+    os.replace(tmp, path)  # a kill leaves the previous epoch's checkpoint or this one, whole
+
+
+def load_checkpoint(path, fingerprint):
+    """The state saved after the last finished epoch, or None when there is no checkpoint."""
+    if not os.path.exists(path):
+        return None
+    try:
+        state = torch.load(path)
+    except Exception as e:  # torch raises several types for a damaged file
+        raise rpformats.FormatError(f"{path}: not a readable checkpoint ({e}); remove it")
+    if state.get("fingerprint") != fingerprint:
+        raise rpformats.FormatError(
+            f"{path}: a checkpoint of other settings or another dataset; remove it or train "
+            "with its settings")
+    return state
+
+
 def masked_bce(logits, target, mask):
     loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, target, reduction="none")
     return (loss * mask).sum() / mask.sum().clamp(min=1.0)
@@ -160,6 +204,26 @@ def evaluate(model, split, batch):
             "confusion": {"tp": tp, "fp": fp, "tn": tn, "fn": fn}}
 
 
+def train_epoch(model, opt, train, a, rng):
+    """One pass over the training maps (CROPS_PER_MAP windows each) in a seeded order; the mean
+    batch loss."""
+    reps = a.crops_per_map if a.crop else 1
+    order = rng.permutation(np.repeat(np.arange(len(train["x"])), reps))
+    loss_sum, batches = 0.0, 0
+    for i in range(0, len(order), a.batch):
+        idx = order[i:i + a.batch]
+        xb, vb = crop_batch(train["x"][idx], train["v"][idx], a.crop, rng)
+        target, mask = rpformats.labels_of(vb)
+        loss = masked_bce(model(torch.from_numpy(xb)), torch.from_numpy(target),
+                          torch.from_numpy(mask))
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        loss_sum += float(loss)
+        batches += 1
+    return loss_sum / batches
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dataset")
@@ -183,6 +247,9 @@ def main():
     ap.add_argument("--max-terrains", type=int, default=0, help="use only the first N terrains")
     ap.add_argument("--ace-revision", type=int, default=None,
                     help="ACE revision of a dataset whose dataset.json does not record it")
+    ap.add_argument("--stop-after", type=int, default=0,
+                    help="stop after this many epochs of this run, keeping the checkpoint "
+                         "(exit 4; for time-limited jobs)")
     ap.add_argument("--command", default="", help="the command line recorded in the metadata")
     a = ap.parse_args()
     widths = tuple(int(w) for w in a.widths.split(","))
@@ -192,7 +259,11 @@ def main():
         return 2
     try:
         ace_revision = ace_revision_of(a.dataset, a.ace_revision)
-        train, val, header = load(a.dataset, a.height_scale, a.max_terrains)
+        files = terrain_files(a.dataset, a.max_terrains)
+        checkpoint_path = (a.out[:-5] if a.out.endswith(".rplh") else a.out) + ".ckpt"
+        fingerprint = settings_fingerprint(a, files, ace_revision)
+        resumed = load_checkpoint(checkpoint_path, fingerprint)
+        train, val, header = load(files, a.height_scale)
     except (rpformats.FormatError, OSError) as e:
         print(f"train.py: {e}", file=sys.stderr)
         return 2
@@ -215,26 +286,22 @@ def main():
     milestones = [max(1, int(0.6 * a.epochs)), max(1, int(0.85 * a.epochs))]
     sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=milestones, gamma=0.3)
     rng = np.random.default_rng(a.seed)
-    curve = []
-    t0 = time.time()
-    for epoch in range(1, a.epochs + 1):
-        reps = a.crops_per_map if a.crop else 1
-        order = rng.permutation(np.repeat(np.arange(len(train["x"])), reps))
-        loss_sum, batches = 0.0, 0
-        for i in range(0, len(order), a.batch):
-            idx = order[i:i + a.batch]
-            xb, vb = crop_batch(train["x"][idx], train["v"][idx], a.crop, rng)
-            target, mask = rpformats.labels_of(vb)
-            loss = masked_bce(model(torch.from_numpy(xb)), torch.from_numpy(target),
-                              torch.from_numpy(mask))
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            loss_sum += float(loss)
-            batches += 1
+    curve, first_epoch, wall_before = [], 1, 0.0
+    if resumed:
+        model.load_state_dict(resumed["model"])
+        opt.load_state_dict(resumed["optimizer"])
+        sched.load_state_dict(resumed["scheduler"])
+        rng.bit_generator.state = resumed["numpy_rng"]
+        torch.set_rng_state(resumed["torch_rng"])
+        curve, first_epoch = resumed["curve"], resumed["epoch"] + 1
+        wall_before = resumed["wall_s"]
+        print(f"resuming {checkpoint_path} after epoch {resumed['epoch']} of {a.epochs}",
+              file=sys.stderr, flush=True)
+    t0 = time.time() - wall_before
+    for epoch in range(first_epoch, a.epochs + 1):
+        train_loss = train_epoch(model, opt, train, a, rng)
         sched.step()
-        row = {"epoch": epoch, "wall_s": round(time.time() - t0, 2),
-               "train_loss": loss_sum / batches}
+        row = {"epoch": epoch, "wall_s": round(time.time() - t0, 2), "train_loss": train_loss}
         if len(val["x"]):
             m = evaluate(model, val, 32)
             row.update({"val_loss": m["loss"], "val_accuracy": m["accuracy"],
@@ -242,6 +309,15 @@ def main():
                         "val_f1": m["f1"], "val_auc": m["auc"]})
         curve.append(row)
         print(json.dumps(row), file=sys.stderr, flush=True)
+        save_checkpoint(checkpoint_path, {
+            "fingerprint": fingerprint, "epoch": epoch, "model": model.state_dict(),
+            "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+            "numpy_rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
+            "curve": curve, "wall_s": time.time() - t0})
+        if a.stop_after and epoch - first_epoch + 1 >= a.stop_after and epoch < a.epochs:
+            print(f"stopped after epoch {epoch} of {a.epochs} as asked; {checkpoint_path} "
+                  "kept: rerun the same command to go on", file=sys.stderr)
+            return EXIT_STOPPED
     wall = time.time() - t0
     final_train = evaluate(model, train, 32)
     final_val = evaluate(model, val, 32) if len(val["x"]) else None
@@ -284,6 +360,7 @@ def main():
         json.dump(meta, f, indent=2)
         f.write("\n")
     os.replace(tmp, stem + ".json")
+    os.remove(checkpoint_path)
     v = final_val or final_train
     print(f"trained {a.epochs} epochs in {wall:.0f} s on {len(train['x'])} maps "
           f"({train['terrains']} terrains); validation ({val['terrains']} terrains): accuracy "
