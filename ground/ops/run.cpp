@@ -353,12 +353,18 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   r.motion = &motion;
   r.referee = &referee;
   r.camera = &camera;
-  motion.reset({r.pose.x, r.pose.y, r.pose.h}, 0.0, [&](const TrajectorySample& s) {
-    remember_settled(r, s);
-    r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad, 0, 0,
-                            s.settled ? s.state.belly_clearance_m : 0.0, 0, s.settled});
-    return referee.check(s).empty();
-  });
+  // A start the referee rejects ends the run there: the outcome is that violation, not
+  // whatever the flight would have made of a pose the rover cannot hold.
+  std::string start_violation;
+  const bool start_safe =
+      motion.reset({r.pose.x, r.pose.y, r.pose.h}, 0.0, [&](const TrajectorySample& s) {
+        remember_settled(r, s);
+        r.trajectory.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.heading_rad, 0, 0,
+                                s.settled ? s.state.belly_clearance_m : 0.0, 0, s.settled});
+        const auto v = referee.check(s);
+        if (!v.empty()) start_violation = v.front().why;
+        return v.empty();
+      });
   const Pose start = r.pose;
   r.leg_from = start;
   double straight = 0.0;
@@ -385,6 +391,9 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
       r.outcome = "flight_unresponsive";
       r.detail = "the flight never joined DDS domain " + std::to_string(opt.domain);
       r.complete = false;
+    } else if (!start_safe) {
+      r.outcome = "safety_violation";
+      r.detail = "at the start pose: " + start_violation;
     } else {
       for (std::size_t i = 0; i < sc.sequence.size(); ++i) {
         const SequenceStep& s = sc.sequence[i];

@@ -53,6 +53,21 @@ YAML
 [ "$(field "$work/leave/summary.json" outcome)" = safety_violation ] || fail "keep-in: outcome"
 field "$work/leave/summary.json" detail | grep -q "left the keep-in zone" || fail "keep-in: detail"
 
+# 3b. A start the referee rejects (35 deg of tilt, over the 30 deg limit) ends the run there as a
+#     safety violation at the start pose, not as whatever the flight made of it.
+cat > "$work/steep.yaml" <<'YAML'
+version: 1
+terrain: "plane:35"
+sequence:
+  - autonav_to: {x: 5, y: 0}
+YAML
+"$cli" run "$work/steep.yaml" --out "$work/steep" --quiet >/dev/null || fail "steep start exited $?"
+[ "$(field "$work/steep/summary.json" outcome)" = safety_violation ] ||
+  fail "steep start: outcome $(field "$work/steep/summary.json" outcome)"
+field "$work/steep/summary.json" detail | grep -q "^at the start pose: tilt 35.00 deg" ||
+  fail "steep start: detail $(field "$work/steep/summary.json" detail)"
+[ "$(field "$work/steep/summary.json" cycles)" = 0 ] || fail "steep start: the flight planned"
+
 # 4. `set` steps reach the flight and the ground between segments: after `first_feasible: true`
 #    every cycle stops at its first feasible path (before it, the 250-evaluation stop rule goes on
 #    past it), and the new stereo latency is used.
