@@ -108,6 +108,18 @@ fs::path new_submission(const fs::path& out) {
   return sub;
 }
 
+// The sbatch line that submits OUT/slurm/submit-N/array.sh as an array of `tasks` tasks, each
+// writing task-I.out beside it; `wait` blocks until every task has ended.
+std::string array_command(const SlurmOptions& o, const fs::path& sub, std::size_t tasks,
+                          bool wait) {
+  const std::string partition = o.partition.empty() ? "" : " --partition=" + quoted(o.partition);
+  return std::string("sbatch") + (wait ? " --wait" : "") +
+         " --parsable --job-name=" + quoted("rp-" + o.name) + partition +
+         " --cpus-per-task=" + std::to_string(o.cpus_per_task) + " --array=0-" +
+         std::to_string(tasks - 1) + " --output=" + quoted((sub / "task-%a.out").string()) + " " +
+         quoted((sub / "array.sh").string());
+}
+
 int sbatch_missing(const char* who) {
   std::fprintf(stderr,
                "roverpil %s: sbatch not found: run on a Slurm submit host (Debian slurm-client; "
@@ -136,12 +148,7 @@ int submit_to_slurm(const SlurmOptions& o, const std::vector<std::string>& names
   ground::write_atomically((sub / "collect.sh").string(), collect_script(o, out));
   const std::string partition = o.partition.empty() ? "" : " --partition=" + quoted(o.partition);
   int rc = 0;
-  const std::string array_out = capture(
-      "sbatch --parsable --job-name=" + quoted("rp-" + o.name) + partition +
-          " --cpus-per-task=" + std::to_string(o.cpus_per_task) + " --array=0-" +
-          std::to_string(task_count - 1) + " --output=" + quoted((sub / "task-%a.out").string()) +
-          " " + quoted((sub / "array.sh").string()),
-      rc);
+  const std::string array_out = capture(array_command(o, sub, task_count, false), rc);
   const int array = job_id(array_out);
   if (rc == 127) return sbatch_missing("campaign");
   if (rc != 0 || array < 0) {
@@ -207,16 +214,10 @@ int run_and_wait_on_slurm(std::vector<PoolRun>& runs, const std::string& flight,
   if (runs.empty()) return kOk;
   const fs::path sub = new_submission(fs::absolute(o.out_dir).lexically_normal());
   ground::write_atomically((sub / "array.sh").string(), wait_script(runs, flight, o.name));
-  const std::string partition = o.partition.empty() ? "" : " --partition=" + quoted(o.partition);
   int rc = 0;
   // --wait returns when every task has ended; its status is the array's worst, which the runs'
   // own exit codes below say better.
-  const std::string array_out = capture(
-      "sbatch --wait --parsable --job-name=" + quoted("rp-" + o.name) + partition +
-          " --cpus-per-task=" + std::to_string(o.cpus_per_task) + " --array=0-" +
-          std::to_string(runs.size() - 1) + " --output=" + quoted((sub / "task-%a.out").string()) +
-          " " + quoted((sub / "array.sh").string()),
-      rc);
+  const std::string array_out = capture(array_command(o, sub, runs.size(), true), rc);
   if (rc == 127) return sbatch_missing("budget");
   if (job_id(array_out) < 0) {
     std::fprintf(stderr, "roverpil budget: sbatch refused the array (exit %d): %s\n", rc,
