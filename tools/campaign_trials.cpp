@@ -3,7 +3,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
+#include <stdexcept>
+
+#include "interfaces/codec/messages.hpp"
 
 namespace rp::tools {
 
@@ -31,8 +37,26 @@ std::vector<Trial> make_trials(const ground::Campaign& c) {
   return out;
 }
 
-std::string scenario_text(const ground::Campaign& c, const Trial& t, const ground::Variant& v) {
+std::string learned_model_line(const std::string& model_path) {
+  std::ifstream f(model_path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  if (!f.good() && !f.eof())
+    throw std::runtime_error("the learned heuristic's model " + model_path + " cannot be read");
+  if (bytes.empty())
+    throw std::runtime_error("the learned heuristic's model " + model_path +
+                             " is missing or empty");
+  char line[160];
+  std::snprintf(line, sizeof line, "# learned model: %s, CRC-32 %08x\n",
+                std::filesystem::path(model_path).filename().c_str(),
+                static_cast<unsigned>(
+                    msg::crc32(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())));
+  return line;
+}
+
+std::string scenario_text(const ground::Campaign& c, const Trial& t, const ground::Variant& v,
+                          const std::string& learned_model) {
   std::ostringstream o;
+  if (v.heuristic == "learned") o << learned_model;
   o << "version: 1\nname: " << t.cls << "_" << t.index << "_" << t.variant << "\nseed: " << t.seed
     << "\nterrain: \"" << t.terrain << "\"\nflight: " << c.flight
     << "\nplanner: {heuristic: " << v.heuristic << ", tree: " << v.tree

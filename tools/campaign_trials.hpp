@@ -30,6 +30,14 @@ using campaign::Trial;
 // One trial per (class, trial, variant); the terrain depends on (class, trial) only, so the
 // variants meet the same ground.
 std::vector<Trial> make_trials(const ground::Campaign& c);
-std::string scenario_text(const ground::Campaign& c, const Trial& t, const ground::Variant& v);
+// A trial's scenario file. A learned variant's carries `learned_model` (learned_model_line), so
+// that the text, which decides whether a finished trial is kept, changes with the model.
+std::string scenario_text(const ground::Campaign& c, const Trial& t, const ground::Variant& v,
+                          const std::string& learned_model = "");
+// The comment line naming the model a learned run boots with, by file name and CRC-32 of its
+// bytes: runs take the shipped model, which no scenario names, so without it a campaign resumed
+// after a new model was trained would keep trials ranked with the old one. Throws
+// std::runtime_error when the model cannot be read.
+std::string learned_model_line(const std::string& model_path);
 
 }  // namespace rp::tools

@@ -41,6 +41,7 @@ using rp::tools::campaign::Trial;
 using rp::tools::campaign::TrialResult;
 using rp::tools::campaign::TrialStore;
 
+using rp::tools::learned_model_line;
 using rp::tools::make_trials;
 using rp::tools::scenario_text;
 
@@ -136,9 +137,13 @@ int cmd_campaign(int argc, char** argv) {
     // Results of an earlier session must not pass for this one's until it has collected.
     if (!collect_only)
       for (const char* f : {"trials.csv", "campaign.json"}) std::filesystem::remove(out + "/" + f);
+    std::string model_line;
+    for (const Variant& v : c.variants)
+      if (v.heuristic == "learned" && model_line.empty())
+        model_line = learned_model_line(rp::tools::shipped_model());
     std::vector<std::string> to_run, scenarios;
     for (const Trial& t : trials) {
-      scenarios.push_back(scenario_text(c, t, *by_name[t.variant]));
+      scenarios.push_back(scenario_text(c, t, *by_name[t.variant], model_line));
       if (!store.keep_or_reset(t.name(), scenarios.back(), !collect_only))
         to_run.push_back(t.name());
     }

@@ -65,7 +65,8 @@ set_tests_properties(integration.campaign PROPERTIES TIMEOUT 300)
 # Issue 11: SIGKILL a trial and the campaign, resume, byte-identical results; progress on stderr.
 add_test(NAME integration.campaign_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:roverpil-cli>
-                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_resume)
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_resume
+                 ${PROJECT_SOURCE_DIR}/flight/learned/model/unet3.rplh)
 set_tests_properties(integration.campaign_resume PROPERTIES TIMEOUT 300)
 # Issue 11: a single-node Slurm cluster on localhost runs a campaign as a job array, cancelled and
 # resubmitted; skipped (77) only when not root.

@@ -3,9 +3,9 @@
 # midway, collect what finished (incomplete, the killed trials counted apart, never as failures),
 # rerun into the same folder (the finished trial is kept, not rerun) and require trials.csv and
 # campaign.json byte-identical to an uninterrupted campaign's.
-#   campaign_resume.sh CLI WORKDIR
+#   campaign_resume.sh CLI WORKDIR SHIPPED_MODEL
 set -euo pipefail
-cli=$1 work=$2
+cli=$1 work=$2 model=$3
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 cat > "$work/mini.yaml" <<'YAML'
@@ -111,4 +111,30 @@ set -e
 [ $rc -eq 3 ] || fail "collect against the original file exited $rc"
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['trials_not_run'] == 2, j['trials_not_run']" \
   "$work/b/campaign.json" || fail "stale results counted"
-echo "campaign_resume: 6 checks passed"
+
+# 7. A learned variant's trials name the model they ran with (runs take the shipped model, which
+#    no scenario names): a trial recorded with another model runs again, the others are kept.
+cat > "$work/learned.yaml" <<'YAML'
+version: 1
+name: learned_resume
+trials: 1
+goal_m: 4
+seed: 5
+terrain_classes:
+  benign: {cfa: [0.02, 0.05], slope_deg: [0, 5]}
+variants:
+  baseline: {heuristic: none}
+  learned: {heuristic: learned}
+YAML
+"$cli" campaign "$work/learned.yaml" --jobs 2 --out "$work/l" >/dev/null 2>"$work/l1.err" ||
+  fail "learned campaign exited $? ($(cat "$work/l1.err"))"
+want=$(python3 -c "import os, sys, zlib; p = sys.argv[1]; print('# learned model: %s, CRC-32 %08x' % (os.path.basename(p), zlib.crc32(open(p, 'rb').read())))" "$model")
+[ "$(head -1 "$work/l/trials/benign_0_learned.yaml")" = "$want" ] ||
+  fail "learned trial: '$(head -1 "$work/l/trials/benign_0_learned.yaml")', expected '$want'"
+grep -q "learned model" "$work/l/trials/benign_0_baseline.yaml" && fail "the baseline trial names a model"
+sed -i '1s/CRC-32 [0-9a-f]*/CRC-32 00000000/' "$work/l/trials/benign_0_learned.yaml"
+"$cli" campaign "$work/learned.yaml" --jobs 2 --out "$work/l" >/dev/null 2>"$work/l2.err" ||
+  fail "learned campaign rerun exited $?"
+grep -q "1 runs to go, 1 kept" "$work/l2.err" || fail "another model's trial: $(head -1 "$work/l2.err")"
+[ "$(head -1 "$work/l/trials/benign_0_learned.yaml")" = "$want" ] || fail "learned trial not rewritten"
+echo "campaign_resume: 7 checks passed"
