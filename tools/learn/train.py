@@ -60,7 +60,8 @@ def load(files, scale):
         for sample in t["samples"]:
             s["x"].append(rpformats.prepare_input(sample["heights"], scale, t["cell_m"]))
             s["v"].append(sample["verdicts"])
-            s["heights"].append(sample["heights"])
+            if not s["heights"]:  # the golden file's heightmap; 1 GB for all 12000 maps
+                s["heights"].append(sample["heights"])
     for s in split.values():
         s["x"] = np.stack(s["x"]) if s["x"] else np.zeros((0, 8, 1, 1), np.float32)
         s["v"] = np.stack(s["v"]) if s["v"] else np.zeros((0, 8, 1, 1), np.uint8)
