@@ -3,7 +3,7 @@
 // Trains the learned heuristic on a `roverpil dataset` folder with PyTorch from Debian
 // (tools/learn/train.py under /usr/bin/python3; docs/learned.md). Writes MODEL.rplh, MODEL.json
 // and MODEL.golden; a rerun resumes from MODEL.ckpt. Exit codes are the script's: 0 trained,
-// 2 bad input, 3 no Python/PyTorch, 4 stopped by --stop-after (rerun to go on).
+// 2 bad input, 3 no Python/PyTorch or not finished (--stop-after: rerun to go on).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,7 +35,7 @@ int cmd_train(int argc, char** argv) {
              "dataset.json's)",
              true);
   cli.number("--stop-after", stop_after, 0, 10000,
-             "stop after E epochs of this run and keep the checkpoint MODEL.ckpt, exit 4; "
+             "stop after E epochs of this run and keep the checkpoint MODEL.ckpt, exit 3; "
              "the same command again goes on from it (0: train to the end)",
              true);
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;

@@ -32,7 +32,7 @@ PY
   fail "two-epoch train exited $?"
 rc=0; "$cli" train "$fixture" --out "$work/resumed.rplh" --epochs 2 --seed 3 --stop-after 1 \
   >"$work/stop.txt" 2>&1 || rc=$?
-[ "$rc" -eq 4 ] && [ -e "$work/resumed.ckpt" ] && [ ! -e "$work/resumed.rplh" ] ||
+[ "$rc" -eq 3 ] && [ -e "$work/resumed.ckpt" ] && [ ! -e "$work/resumed.rplh" ] ||
   fail "--stop-after 1: exit $rc, $(tail -2 "$work/stop.txt")"
 rc=0; "$cli" train "$fixture" --out "$work/resumed.rplh" --epochs 2 --seed 4 >"$work/other.txt" 2>&1 || rc=$?
 [ "$rc" -eq 2 ] && grep -q "checkpoint of other settings" "$work/other.txt" ||

@@ -12,7 +12,8 @@ Resumable: after every epoch it writes MODEL.ckpt (weights, optimiser, schedule 
 states); a rerun with the same dataset and settings continues from it, and its weights are the
 bytes an uninterrupted run writes. The checkpoint is removed once the model is written.
 Exit 0 trained, 2 bad input (no data, mixed ACE hashes, a damaged file, a checkpoint of other
-settings), 4 stopped by --stop-after with the checkpoint kept (rerun to go on).
+settings), 3 not finished: stopped by --stop-after with the checkpoint kept (rerun to go
+on), as a campaign whose trials did not all run.
 """
 import argparse
 import glob
@@ -31,7 +32,7 @@ import rpformats  # noqa: E402
 from unet import UNet3, tensors_for_export  # noqa: E402
 
 AUC_BINS = 4096
-EXIT_STOPPED = 4
+EXIT_STOPPED = 3  # incomplete, as a campaign with trials not run: rerun to go on
 
 
 def terrain_files(dataset, max_terrains):
@@ -250,7 +251,7 @@ def main():
                     help="ACE revision of a dataset whose dataset.json does not record it")
     ap.add_argument("--stop-after", type=int, default=0,
                     help="stop after this many epochs of this run, keeping the checkpoint "
-                         "(exit 4; for time-limited jobs)")
+                         "(exit 3, as an unfinished campaign; for time-limited jobs)")
     ap.add_argument("--command", default="", help="the command line recorded in the metadata")
     a = ap.parse_args()
     widths = tuple(int(w) for w in a.widths.split(","))
