@@ -295,7 +295,11 @@ class Emulator::Impl final : public CpuEnvironment {
     auto block = std::make_unique<Block>();
     block->start = pc;
     uint32_t a = pc;
-    while (block->ops.size() < kMaxBlockOps) {
+    // Decoded into a scratch vector and copied at its final size: one allocation, no spare
+    // capacity (a one-cycle flight run decodes most of its 4 000 blocks once).
+    std::vector<DecodedOp>& ops = decode_scratch_;
+    ops.clear();
+    while (ops.size() < kMaxBlockOps) {
       DecodedOp op = decode(memory_.read32(a), a);
       op.timing = timing::pack(op.id);
       // With the model, a threaded run stops before each load and store that would not leave
@@ -305,11 +309,12 @@ class Emulator::Impl final : public CpuEnvironment {
         op.thread =
             (op.timing & timing::packed::kSlow) ? thread_stop : threaded_semantics(op.id, true);
       }
-      block->ops.push_back(op);
+      ops.push_back(op);
       a += 4;
       // Reading the time base ends a block too, so that it sees the model's exact cycle count.
       if (ends_block(op.id) || reads_time_base(op)) break;
     }
+    block->ops.assign(ops.begin(), ops.end());
     // With the model, the run loop executes the last op itself (after handing back the
     // dispatch state); without it, the last op's final form ends the threaded run.
     DecodedOp& last = block->ops.back();
@@ -567,6 +572,7 @@ class Emulator::Impl final : public CpuEnvironment {
   FunctionProfile profile_;
   std::unordered_map<uint32_t, std::unique_ptr<Block>> blocks_;
   std::vector<LookupSlot> lookup_;
+  std::vector<DecodedOp> decode_scratch_;  // decode_block's
   std::vector<uint8_t> code_pages_;
   uint64_t instructions_ = 0;
   uint64_t blocks_decoded_ = 0;

@@ -43,16 +43,19 @@ inline void raise(Cpu& c, uint32_t bits) {
   c.fpscr = with_summaries(c.fpscr, c.fpscr | bits);
 }
 
+// The host's sticky flags in mx (an MXCSR value) raised in the FPSCR; the host's are left set.
+inline void raise_host_flags(Cpu& c, uint32_t mx) {
+  const uint32_t f = mx & kMxFlags;
+  if (!(f & (kMxZe | kMxOe | kMxUe | kMxPe))) return;
+  raise(c, ((f & kMxOe) ? OX : 0) | ((f & kMxUe) ? UX : 0) | ((f & kMxZe) ? ZX : 0) |
+               ((f & kMxPe) ? XX : 0));
+}
+
 // Fold the host's sticky flags into the FPSCR and clear them.
 inline void fold_host_flags(Cpu& c) {
   const uint32_t mx = _mm_getcsr();
-  const uint32_t f = mx & kMxFlags;
-  if (!(f & (kMxZe | kMxOe | kMxUe | kMxPe))) {
-    if (f) _mm_setcsr(mx & ~kMxFlags);
-    return;
-  }
-  raise(c, ((f & kMxOe) ? OX : 0) | ((f & kMxUe) ? UX : 0) | ((f & kMxZe) ? ZX : 0) |
-               ((f & kMxPe) ? XX : 0));
+  if (!(mx & kMxFlags)) return;
+  raise_host_flags(c, mx);
   _mm_setcsr(mx & ~kMxFlags);
 }
 
@@ -63,9 +66,11 @@ inline uint32_t host_csr_for(uint32_t fpscr_value) {
   // All host exceptions masked (0x1F80): guest traps are not modelled (docs/emulator.md).
   return 0x1F80u | (kRcFromRn[fpscr_value & RN] << kMxRoundShift);
 }
-inline void apply_rounding_mode(const Cpu& c) {
-  const uint32_t mx = _mm_getcsr();
-  _mm_setcsr((mx & kMxFlags) | host_csr_for(c.fpscr));
+// After an FPSCR write that followed raise_host_flags(): the host's rounding mode from the new
+// FPSCR and its flags cleared, in one MXCSR load (a fold_host_flags() and a load that kept the
+// flags cleared by it cost two; the flight code moves the FPSCR often).
+inline void load_rounding_mode(const Cpu& c) {
+  _mm_setcsr(host_csr_for(c.fpscr));
 }
 
 }  // namespace rp::emu::fpscr

@@ -361,7 +361,7 @@ void write_fpscr(Cpu& c, uint32_t value) {
   // FX is written explicitly by these instructions, so only the summaries are recomputed.
   v = fs::with_summaries(old_value | fs::kStickyExceptions, v);
   c.fpscr = (v & ~fs::FX) | (value & fs::FX);
-  fs::apply_rounding_mode(c);
+  fs::load_rounding_mode(c);
 }
 }  // namespace
 
@@ -374,7 +374,7 @@ void exec_mffs(Cpu& c, const DecodedOp& op) {
 }
 
 void exec_mtfsf(Cpu& c, const DecodedOp& op) {
-  fs::fold_host_flags(c);
+  fs::raise_host_flags(c, _mm_getcsr());  // cleared by write_fpscr
   uint32_t mask = 0;
   for (int f = 0; f < 8; ++f) {
     if (op.w.fm() & (0x80u >> f)) mask |= 0xF0000000u >> (4 * f);
@@ -385,20 +385,20 @@ void exec_mtfsf(Cpu& c, const DecodedOp& op) {
 }
 
 void exec_mtfsfi(Cpu& c, const DecodedOp& op) {
-  fs::fold_host_flags(c);
+  fs::raise_host_flags(c, _mm_getcsr());  // cleared by write_fpscr
   const int shift = 28 - 4 * static_cast<int>(op.w.crfd());
   write_fpscr(c, (c.fpscr & ~(0xFu << shift)) | (op.w.u_imm() << shift));
   if (op.w.rc()) c.set_cr_field(1, c.fpscr >> 28);
 }
 
 void exec_mtfsb0(Cpu& c, const DecodedOp& op) {
-  fs::fold_host_flags(c);
+  fs::raise_host_flags(c, _mm_getcsr());  // cleared by write_fpscr
   write_fpscr(c, c.fpscr & ~(1u << (31 - op.rt)));
   if (op.w.rc()) c.set_cr_field(1, c.fpscr >> 28);
 }
 
 void exec_mtfsb1(Cpu& c, const DecodedOp& op) {
-  fs::fold_host_flags(c);
+  fs::raise_host_flags(c, _mm_getcsr());  // cleared by write_fpscr
   const uint32_t bit = 1u << (31 - op.rt);
   write_fpscr(c, c.fpscr | bit | ((bit & fs::kStickyExceptions) ? fs::FX : 0));
   if (op.w.rc()) c.set_cr_field(1, c.fpscr >> 28);

@@ -41,6 +41,11 @@ void GuestMemory::unmap(uint32_t addr, uint32_t len) {
   mprotect(base_ + first, last - first, PROT_NONE);
 }
 
+void GuestMemory::zero_pages(uint32_t addr, uint32_t len) {
+  // Private anonymous memory: after MADV_DONTNEED its pages read as zero.
+  if (len && madvise(base_ + addr, len, MADV_DONTNEED) != 0) throw std::bad_alloc();
+}
+
 bool GuestMemory::contains(const void* host_ptr, uint32_t* guest_addr) const {
   const auto* p = static_cast<const uint8_t*>(host_ptr);
   if (p < base_ || p >= base_ + kGuestSpan + kGuardTail) return false;

@@ -38,6 +38,9 @@ class GuestMemory {
   void map(uint32_t addr, uint32_t len);
   // Returns the pages inside [addr, addr+len) to the kernel and makes them inaccessible again.
   void unmap(uint32_t addr, uint32_t len);
+  // Whole pages [addr, addr+len) (addr and len multiples of 4 KiB) read as zero again: returned to
+  // the kernel rather than written, so pages nobody touches are never faulted in.
+  void zero_pages(uint32_t addr, uint32_t len);
   // The guest address of a host pointer into this memory, if it is one.
   bool contains(const void* host_ptr, uint32_t* guest_addr) const;
 

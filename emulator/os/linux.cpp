@@ -404,6 +404,7 @@ int64_t LinuxProcess::sys_mmap(uint32_t addr, uint32_t len, uint32_t, uint32_t f
   len = align_up(len, kPage);
   uint32_t where = 0;
   if (flags & kMapFixed) {
+    if (addr % kPage) return -EINVAL;  // as Linux
     where = addr;
   } else {
     auto it = std::find_if(free_maps_.begin(), free_maps_.end(),
@@ -415,7 +416,7 @@ int64_t LinuxProcess::sys_mmap(uint32_t addr, uint32_t len, uint32_t, uint32_t f
     if (rest) free_maps_[where + len] = rest;
   }
   mem_.map(where, len);
-  mem_.fill(where, 0, len);
+  mem_.zero_pages(where, len);
   if (!(flags & kMapAnonymous)) {
     const int h = host_fd(fd);
     if (h < 0) return -EBADF;

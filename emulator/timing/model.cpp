@@ -286,9 +286,12 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
   const Cpu unused;  // issue<true> reads no register
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
-  std::vector<uint32_t> completions;
+  // The last kCompletionQueue completion times (a ring): only those stay in the queue.
+  uint32_t completions[kCompletionQueue] = {};
+  size_t n = 0;  // instructions issued
   int multiplies_left = 0;
   for (const DecodedOp& op : b.ops) multiplies_left += (op.timing & packed::kCaptureRb) != 0;
+  v.effects.reserve(b.ops.size());
   for (const DecodedOp& op : b.ops) {
     OpEffect e{};
     if (!(op.timing & packed::kBranch)) {
@@ -310,31 +313,37 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
            d.slot,
            d.completed_in_cycle};
       written[op.use.dst[0]] = written[op.use.dst[1]] = used[unit] = true;
-      completions.push_back(e.at);
+      completions[n++ % kCompletionQueue] = e.at;
       v.issues = true;
       v.exit = {e.cycle, e.slot, e.last_complete, e.completed_in_cycle};
     }
     v.effects.push_back(e);
   }
-  std::vector<std::pair<uint8_t, uint32_t>> times;
+  std::pair<uint8_t, uint32_t> times[kQueueTimes];
+  size_t written_count = 0;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) times.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+    if (written[r]) times[written_count++] = {static_cast<uint8_t>(r), rel(sb.ready[r])};
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) times.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));
+    if (used[u]) {
+      times[written_count++] = {static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u])};
+    }
   }
   // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
   // share an entry the last stays.
-  const size_t n = completions.size();
+  const size_t kept = std::min<size_t>(n, kCompletionQueue);
+  v.writes.reserve(kCompletionQueue * (written_count + kept));
   for (int pos = 0; pos < kCompletionQueue; ++pos) {
-    ScheduleVariant::Writes& w = v.writes[pos];
-    w.times = times;
-    for (size_t i = n - std::min<size_t>(n, kCompletionQueue); i < n; ++i) {
+    v.writes_begin[pos] = static_cast<uint16_t>(v.writes.size());
+    v.writes.insert(v.writes.end(), times, times + written_count);
+    for (size_t i = n - kept; i < n; ++i) {
       const int entry = static_cast<int>((pos + i) % kCompletionQueue);
-      w.times.emplace_back(static_cast<uint8_t>(kQueueTimes + entry), completions[i]);
+      v.writes.emplace_back(static_cast<uint8_t>(kQueueTimes + entry),
+                            completions[i % kCompletionQueue]);
     }
-    w.cq_pos_after = static_cast<int>((pos + n) % kCompletionQueue);
+    v.cq_pos_after[pos] = static_cast<uint8_t>((pos + n) % kCompletionQueue);
   }
+  v.writes_begin[kCompletionQueue] = static_cast<uint16_t>(v.writes.size());
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at

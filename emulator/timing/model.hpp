@@ -78,14 +78,16 @@ struct ScheduleVariant {
   uint64_t entry_hash = 0;
   std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
   // The whole block's effect, each time written once (relative to the entry cycle), by the
-  // completion-queue position at entry: the last ready time of each resource written, the last
+  // completion-queue position p at entry: the last ready time of each resource written, the last
   // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
-  // one list indexed as Scoreboard::times() is, and the queue position after the block; then the
-  // dispatch state after the block's last issued instruction.
-  struct Writes {
-    std::vector<std::pair<uint8_t, uint32_t>> times;
-    int cq_pos_after = 0;
-  } writes[6];          // by queue position at entry: TimingModel::kCompletionQueue entries
+  // (Scoreboard::times() index, time) in writes[writes_begin[p], writes_begin[p + 1]), and the
+  // queue position after the block in cq_pos_after[p]. The six lists share one allocation, sized
+  // once: a one-cycle flight run builds most of its schedules, so their allocations and the
+  // pages they touch count (docs/performance.md, "Issue 12, sixth step"). Then the dispatch
+  // state after the block's last issued instruction.
+  std::vector<std::pair<uint8_t, uint32_t>> writes;
+  uint16_t writes_begin[6 + 1] = {};  // 6: TimingModel::kCompletionQueue
+  uint8_t cq_pos_after[6] = {};
   bool issues = false;  // false for a block that is a lone branch
   struct Exit {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
@@ -253,10 +255,11 @@ class TimingModel {
     chain_ = chainable_ ? &v : nullptr;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
-    const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
+    const auto* w = v.writes.data() + v.writes_begin[d.cq_pos];
+    const auto* const end = v.writes.data() + v.writes_begin[d.cq_pos + 1];
 #pragma GCC unroll 4
-    for (const auto& [i, t] : w.times) times[i] = entry + t;
-    d.cq_pos = w.cq_pos_after;
+    for (; w != end; ++w) times[w->first] = entry + w->second;
+    d.cq_pos = v.cq_pos_after[d.cq_pos];
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
     d.slot = v.exit.slot;
@@ -433,8 +436,7 @@ class TimingModel {
   TimingStats stats_;
 };
 
-static_assert(sizeof ScheduleVariant::writes / sizeof(ScheduleVariant::Writes) ==
-                  TimingModel::kCompletionQueue,
+static_assert(sizeof ScheduleVariant::cq_pos_after == TimingModel::kCompletionQueue,
               "ScheduleVariant::writes: one list per completion-queue position");
 
 }  // namespace rp::emu::timing
