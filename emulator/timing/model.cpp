@@ -151,9 +151,17 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
   if (previous) {
     const ScheduleVariant* v = variant_for_entry(b, *s, d, false);
     if (v) {
-      auto& next = const_cast<ScheduleVariant*>(previous)->next;
-      std::copy_backward(next, next + 3, next + 4);
-      next[0] = {&b, d.cycle - chain_entry_, d.slot, v};
+      auto& p = *const_cast<ScheduleVariant*>(previous);
+      const uint32_t key = ScheduleVariant::next_key(d.cycle - chain_entry_, d.slot);
+      if (key != ~0u) {
+        constexpr int n = ScheduleVariant::kNext;
+        std::copy_backward(p.next_keys, p.next_keys + n - 1, p.next_keys + n);
+        std::copy_backward(p.next_block, p.next_block + n - 1, p.next_block + n);
+        std::copy_backward(p.next_variant, p.next_variant + n - 1, p.next_variant + n);
+        p.next_keys[0] = key;
+        p.next_block[0] = &b;
+        p.next_variant[0] = v;
+      }
       return v;
     }
   } else if (d.last_complete <= d.cycle && sb_.ready[kLr] <= d.cycle) {
@@ -230,7 +238,7 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   auto v = std::make_unique<ScheduleVariant>();
   v->entry = entry;
   v->entry_hash = hash;
-  v->multiplies = s.multiplies;
+  v->multiplies = static_cast<uint8_t>(s.multiplies);
   if (!v->multiplies) build_schedule(b, *v, 0);
   s.variants.push_back(std::move(v));
   return s.variants.back().get();
@@ -331,19 +339,19 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
   }
   // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
   // share an entry the last stays.
-  const size_t kept = std::min<size_t>(n, kCompletionQueue);
-  v.writes.reserve(kCompletionQueue * (written_count + kept));
+  const size_t kept = std::min<size_t>(n, kCompletionQueue), per_pos = written_count + kept;
+  v.writes = std::make_unique<std::pair<uint8_t, uint32_t>[]>(kCompletionQueue * per_pos);
+  auto* w = v.writes.get();
   for (int pos = 0; pos < kCompletionQueue; ++pos) {
-    v.writes_begin[pos] = static_cast<uint16_t>(v.writes.size());
-    v.writes.insert(v.writes.end(), times, times + written_count);
+    v.writes_begin[pos] = static_cast<uint16_t>(pos * per_pos);
+    w = std::copy(times, times + written_count, w);
     for (size_t i = n - kept; i < n; ++i) {
       const int entry = static_cast<int>((pos + i) % kCompletionQueue);
-      v.writes.emplace_back(static_cast<uint8_t>(kQueueTimes + entry),
-                            completions[i % kCompletionQueue]);
+      *w++ = {static_cast<uint8_t>(kQueueTimes + entry), completions[i % kCompletionQueue]};
     }
     v.cq_pos_after[pos] = static_cast<uint8_t>((pos + n) % kCompletionQueue);
   }
-  v.writes_begin[kCompletionQueue] = static_cast<uint16_t>(v.writes.size());
+  v.writes_begin[kCompletionQueue] = static_cast<uint16_t>(kCompletionQueue * per_pos);
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at

@@ -71,12 +71,11 @@ struct OpEffect {
   uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
   uint32_t slot, completed_in_cycle;
 };
+// Laid out for the run loop: what a replay and the chain lookup read comes first, in the
+// variant's first 128 bytes (the flight cycle's thousands of schedules do not stay in the host's
+// L1 D-cache, so a replay's cost is largely its misses); what building and reading entry states
+// uses comes after. (Aligning it to 64 bytes gave more misses, not fewer: 4 % on the flight.)
 struct ScheduleVariant {
-  // The entry state, times relative to the entry cycle, those at or before it left out: pairs
-  // (EntryKey, value) in key order, and their hash.
-  std::vector<std::pair<uint32_t, uint32_t>> entry;
-  uint64_t entry_hash = 0;
-  std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
   // The whole block's effect, each time written once (relative to the entry cycle), by the
   // completion-queue position p at entry: the last ready time of each resource written, the last
   // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
@@ -85,26 +84,37 @@ struct ScheduleVariant {
   // once: a one-cycle flight run builds most of its schedules, so their allocations and the
   // pages they touch count (docs/performance.md, "Issue 12, sixth step"). Then the dispatch
   // state after the block's last issued instruction.
-  std::vector<std::pair<uint8_t, uint32_t>> writes;
+  std::unique_ptr<std::pair<uint8_t, uint32_t>[]> writes;
   uint16_t writes_begin[6 + 1] = {};  // 6: TimingModel::kCompletionQueue
   uint8_t cq_pos_after[6] = {};
   bool issues = false;  // false for a block that is a lone branch
+  // A block with early-exit multiplies: this entry state's schedules, one per sequence of their
+  // latencies (TimingModel::resolve()); the entry state alone does not time the block.
+  uint8_t multiplies = 0;
   struct Exit {
     uint32_t cycle, slot, last_complete, completed_in_cycle;
   } exit{};
-  // The last successors entered straight after this schedule ran to its end: block, cycles from
-  // this block's entry to the successor's, the successor's entry slot, its schedule.
-  struct Next {
-    const Block* block = nullptr;
-    uint64_t delta = 0;
-    uint32_t slot = 0;
-    const ScheduleVariant* variant = nullptr;
-  } next[4];
-  // A block with early-exit multiplies: this entry state's schedules, one per sequence of their
-  // latencies (TimingModel::resolve()); the entry state alone does not time the block.
-  int multiplies = 0;
+  // The last successors entered straight after this schedule ran to its end: block, the key
+  // (cycles from this block's entry to the successor's, times 4, plus the successor's entry
+  // slot; links whose distance does not fit are not kept), its schedule.
+  static constexpr int kNext = 4;
+  static constexpr uint64_t kMaxNextDelta = (uint64_t{1} << 30) - 1;
+  static uint32_t next_key(uint64_t delta, uint32_t slot) {
+    return delta <= kMaxNextDelta ? static_cast<uint32_t>(delta << 2 | slot) : ~0u;  // slot < 3
+  }
+  uint32_t next_keys[kNext] = {~0u, ~0u, ~0u, ~0u};
+  const Block* next_block[kNext] = {};
+  const ScheduleVariant* next_variant[kNext] = {};
+
+  // The entry state, times relative to the entry cycle, those at or before it left out: pairs
+  // (EntryKey, value) in key order, and their hash.
+  std::vector<std::pair<uint32_t, uint32_t>> entry;
+  uint64_t entry_hash = 0;
+  std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
   mutable std::vector<std::pair<uint64_t, std::unique_ptr<ScheduleVariant>>> by_latency;
 };
+static_assert(offsetof(ScheduleVariant, next_block) == 64,
+              "ScheduleVariant: a replay's fields and the chain keys in the first 64 bytes");
 struct BlockSchedule {
   bool eligible = false;
   int multiplies = 0;  // early-exit multiplies (at most TimingModel::kMaxMultiplies)
@@ -212,11 +222,11 @@ class TimingModel {
     const ScheduleVariant* previous = chain_;
     chain_ = nullptr;  // until a replay runs to the end of this block
     if (previous) {
-      const uint64_t delta = d.cycle - chain_entry_;
-      for (const auto& n : previous->next) {
-        if (n.block == &b && n.delta == delta && n.slot == d.slot) {
+      const uint32_t key = ScheduleVariant::next_key(d.cycle - chain_entry_, d.slot);
+      for (int i = 0; i < ScheduleVariant::kNext; ++i) {
+        if (previous->next_keys[i] == key && previous->next_block[i] == &b) {
           chainable_ = true;
-          return n.variant;
+          return previous->next_variant[i];
         }
       }
     }
@@ -255,8 +265,8 @@ class TimingModel {
     chain_ = chainable_ ? &v : nullptr;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
-    const auto* w = v.writes.data() + v.writes_begin[d.cq_pos];
-    const auto* const end = v.writes.data() + v.writes_begin[d.cq_pos + 1];
+    const auto* w = v.writes.get() + v.writes_begin[d.cq_pos];
+    const auto* const end = v.writes.get() + v.writes_begin[d.cq_pos + 1];
 #pragma GCC unroll 4
     for (; w != end; ++w) times[w->first] = entry + w->second;
     d.cq_pos = v.cq_pos_after[d.cq_pos];
