@@ -56,8 +56,12 @@ BlockSchedule* TimingModel::new_schedule(Block& b) const {
   auto s = std::make_shared<BlockSchedule>();
   s->eligible = schedules_exact_;
   for (const DecodedOp& op : b.ops) {
+    const InsnTiming& row = rows_[static_cast<int>(op.id)];
+    const uint32_t longest =
+        std::max<uint32_t>(row.latency, row.behaviour == Behaviour::MulByOperandSize ? 6 : 0);
+    s->time_span += longest + std::max<uint32_t>(row.repeat, longest) + 2;
     if (!(op.timing & packed::kSlow)) continue;
-    const Behaviour how = rows_[static_cast<int>(op.id)].behaviour;
+    const Behaviour how = row.behaviour;
     s->multiplies += how == Behaviour::MulByOperandSize;
     s->eligible &= how == Behaviour::MulByOperandSize || how == Behaviour::CacheLine;
   }
@@ -231,6 +235,9 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   for (const auto& v : s.variants) {
     if (v->entry_hash == hash && v->entry == entry) return v.get();
   }
+  uint32_t latest = 0;
+  for (const auto& [key, value] : entry) latest = std::max(latest, value);
+  if (uint64_t{latest} + s.time_span > kMaxScheduleTime) return nullptr;  // not in 16 bits
   if (s.variants.size() == kMaxVariants) {
     s.full = true;  // a block timed in this many ways is not worth reading the scoreboard for
     return nullptr;
@@ -293,6 +300,7 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
   }
   const Cpu unused;  // issue<true> reads no register
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
+  auto rel16 = [](uint64_t t) { return static_cast<uint16_t>(t - kEntry); };  // time_span
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
   // The last kCompletionQueue completion times (a ring): only those stay in the queue.
   uint32_t completions[kCompletionQueue] = {};
@@ -327,27 +335,28 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
     }
     v.effects.push_back(e);
   }
-  std::pair<uint8_t, uint32_t> times[kQueueTimes];
+  ScheduleVariant::Write times[kQueueTimes];
   size_t written_count = 0;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) times[written_count++] = {static_cast<uint8_t>(r), rel(sb.ready[r])};
+    if (written[r]) times[written_count++] = {static_cast<uint8_t>(r), rel16(sb.ready[r])};
   }
   for (int u = 0; u < kUnitCount; ++u) {
     if (used[u]) {
-      times[written_count++] = {static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u])};
+      times[written_count++] = {static_cast<uint8_t>(kResourceCount + u), rel16(sb.unit_free[u])};
     }
   }
   // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
   // share an entry the last stays.
   const size_t kept = std::min<size_t>(n, kCompletionQueue), per_pos = written_count + kept;
-  v.writes = std::make_unique<std::pair<uint8_t, uint32_t>[]>(kCompletionQueue * per_pos);
+  v.writes = std::make_unique<ScheduleVariant::Write[]>(kCompletionQueue * per_pos);
   auto* w = v.writes.get();
   for (int pos = 0; pos < kCompletionQueue; ++pos) {
     v.writes_begin[pos] = static_cast<uint16_t>(pos * per_pos);
     w = std::copy(times, times + written_count, w);
     for (size_t i = n - kept; i < n; ++i) {
       const int entry = static_cast<int>((pos + i) % kCompletionQueue);
-      *w++ = {static_cast<uint8_t>(kQueueTimes + entry), completions[i % kCompletionQueue]};
+      *w++ = {static_cast<uint8_t>(kQueueTimes + entry),
+              static_cast<uint16_t>(completions[i % kCompletionQueue])};
     }
     v.cq_pos_after[pos] = static_cast<uint8_t>((pos + n) % kCompletionQueue);
   }

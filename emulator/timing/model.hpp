@@ -84,7 +84,11 @@ struct ScheduleVariant {
   // once: a one-cycle flight run builds most of its schedules, so their allocations and the
   // pages they touch count (docs/performance.md, "Issue 12, sixth step"). Then the dispatch
   // state after the block's last issued instruction.
-  std::unique_ptr<std::pair<uint8_t, uint32_t>[]> writes;
+  struct Write {
+    uint8_t index;  // Scoreboard::times()
+    uint16_t time;  // fits: TimingModel::kMaxScheduleTime
+  };
+  std::unique_ptr<Write[]> writes;
   uint16_t writes_begin[6 + 1] = {};  // 6: TimingModel::kCompletionQueue
   uint8_t cq_pos_after[6] = {};
   bool issues = false;  // false for a block that is a lone branch
@@ -128,6 +132,10 @@ struct BlockSchedule {
   std::vector<uint8_t> live_times;
   int queue_reads = 0;
   bool picks_iu = false;
+  // An upper bound on how far past the latest time of its entry state the block's schedule
+  // reaches: each instruction dispatches at most a cycle after the latest time so far and
+  // completes at most latency + repeat + 1 later (multiplies taken at their longest).
+  uint32_t time_span = 0;
   // The live-in entry states met most recently, direct-mapped by their hash: each as its key
   // (TimingModel::live_in_variant(), key_length words at slot * key_length in keys) and schedule.
   static constexpr int kLiveSlots = 16;
@@ -258,6 +266,10 @@ class TimingModel {
                                  size_t executed);
   static uint32_t multiply_latency(Insn id, uint32_t rb);
   static constexpr int kMaxMultiplies = 21;  // 3 bits each in the code of resolve()
+  // A schedule's times, relative to its entry, are kept in 16 bits (half the bytes a replay
+  // reads); an entry state whose latest time plus the block's time_span does not fit is timed by
+  // the full model instead (never with the built-in profiles' latencies).
+  static constexpr uint32_t kMaxScheduleTime = 0xFFFF;
 
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
@@ -268,7 +280,7 @@ class TimingModel {
     const auto* w = v.writes.get() + v.writes_begin[d.cq_pos];
     const auto* const end = v.writes.get() + v.writes_begin[d.cq_pos + 1];
 #pragma GCC unroll 4
-    for (; w != end; ++w) times[w->first] = entry + w->second;
+    for (; w != end; ++w) times[w->index] = entry + w->time;
     d.cq_pos = v.cq_pos_after[d.cq_pos];
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
