@@ -169,8 +169,12 @@ static int cmd_emu(int argc, char** argv) {
                                                  args.pil_partition, args.pil_watchdog_s);
       args.options.devices = {{3, pil->frames()}, {4, pil->commands()}};
     }
-    rp::emu::Emulator emulator(args.options);
-    result = emulator.run();
+    auto emulator = std::make_unique<rp::emu::Emulator>(args.options);
+    result = emulator->run();
+    // Not destroyed: the process exits next, and freeing each decoded block and schedule one by
+    // one took about 1 % of a one-cycle flight run (docs/performance.md, "Issue 12, sixth step");
+    // exit() flushes and closes a --trace file as the destructor would.
+    emulator.release();
   } catch (const rp::emu::BadProgram& e) {
     std::fprintf(stderr, "roverpil emu: %s\n", e.what());
     return rp::tools::kBadInput;
