@@ -368,7 +368,10 @@ void write_fpscr(Cpu& c, uint32_t value) {
 // mffs; also mffscrn/mffscrni (same opcode, other reserved bits), which a 750 executes as mffs
 // (FACTS.md section 7). The high word of FRT is undefined; we write zero.
 void exec_mffs(Cpu& c, const DecodedOp& op) {
-  fs::fold_host_flags(c);
+  // The host's flags are raised but left set (no MXCSR load): raising them again later changes
+  // nothing while the FPSCR keeps their bits, and every instruction that can clear those bits
+  // (mtfs*, mcrfs) clears the host's flags too.
+  fs::raise_host_flags(c, _mm_getcsr());
   c.fpr[frt(op)] = c.fpscr;
   if (op.w.rc()) c.set_cr_field(1, c.fpscr >> 28);
 }
