@@ -57,6 +57,7 @@ BlockSchedule* TimingModel::new_schedule(Block& b) const {
   s->eligible = schedules_exact_;
   for (const DecodedOp& op : b.ops) {
     const InsnTiming& row = rows_[static_cast<int>(op.id)];
+    // (multiply_latency() is at most 6 cycles)
     const uint32_t longest =
         std::max<uint32_t>(row.latency, row.behaviour == Behaviour::MulByOperandSize ? 6 : 0);
     s->time_span += longest + std::max<uint32_t>(row.repeat, longest) + 2;
