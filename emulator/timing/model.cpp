@@ -56,8 +56,13 @@ BlockSchedule* TimingModel::new_schedule(Block& b) const {
   auto s = std::make_shared<BlockSchedule>();
   s->eligible = schedules_exact_;
   for (const DecodedOp& op : b.ops) {
+    const InsnTiming& row = rows_[static_cast<int>(op.id)];
+    // (multiply_latency() is at most 6 cycles)
+    const uint32_t longest =
+        std::max<uint32_t>(row.latency, row.behaviour == Behaviour::MulByOperandSize ? 6 : 0);
+    s->time_span += longest + std::max<uint32_t>(row.repeat, longest) + 2;
     if (!(op.timing & packed::kSlow)) continue;
-    const Behaviour how = rows_[static_cast<int>(op.id)].behaviour;
+    const Behaviour how = row.behaviour;
     s->multiplies += how == Behaviour::MulByOperandSize;
     s->eligible &= how == Behaviour::MulByOperandSize || how == Behaviour::CacheLine;
   }
@@ -151,9 +156,17 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
   if (previous) {
     const ScheduleVariant* v = variant_for_entry(b, *s, d, false);
     if (v) {
-      auto& next = const_cast<ScheduleVariant*>(previous)->next;
-      std::copy_backward(next, next + 3, next + 4);
-      next[0] = {&b, d.cycle - chain_entry_, d.slot, v};
+      auto& p = *const_cast<ScheduleVariant*>(previous);
+      const uint32_t key = ScheduleVariant::next_key(d.cycle - chain_entry_, d.slot);
+      if (key != ~0u) {
+        constexpr int n = ScheduleVariant::kNext;
+        std::copy_backward(p.next_keys, p.next_keys + n - 1, p.next_keys + n);
+        std::copy_backward(p.next_block, p.next_block + n - 1, p.next_block + n);
+        std::copy_backward(p.next_variant, p.next_variant + n - 1, p.next_variant + n);
+        p.next_keys[0] = key;
+        p.next_block[0] = &b;
+        p.next_variant[0] = v;
+      }
       return v;
     }
   } else if (d.last_complete <= d.cycle && sb_.ready[kLr] <= d.cycle) {
@@ -223,6 +236,9 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   for (const auto& v : s.variants) {
     if (v->entry_hash == hash && v->entry == entry) return v.get();
   }
+  uint32_t latest = 0;
+  for (const auto& [key, value] : entry) latest = std::max(latest, value);
+  if (uint64_t{latest} + s.time_span > kMaxScheduleTime) return nullptr;  // not in 16 bits
   if (s.variants.size() == kMaxVariants) {
     s.full = true;  // a block timed in this many ways is not worth reading the scoreboard for
     return nullptr;
@@ -230,7 +246,7 @@ const ScheduleVariant* TimingModel::variant_for_entry(const Block& b, BlockSched
   auto v = std::make_unique<ScheduleVariant>();
   v->entry = entry;
   v->entry_hash = hash;
-  v->multiplies = s.multiplies;
+  v->multiplies = static_cast<uint8_t>(s.multiplies);
   if (!v->multiplies) build_schedule(b, *v, 0);
   s.variants.push_back(std::move(v));
   return s.variants.back().get();
@@ -285,10 +301,14 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
   }
   const Cpu unused;  // issue<true> reads no register
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
+  auto rel16 = [](uint64_t t) { return static_cast<uint16_t>(t - kEntry); };  // time_span
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
-  std::vector<uint32_t> completions;
+  // The last kCompletionQueue completion times (a ring): only those stay in the queue.
+  uint32_t completions[kCompletionQueue] = {};
+  size_t n = 0;  // instructions issued
   int multiplies_left = 0;
   for (const DecodedOp& op : b.ops) multiplies_left += (op.timing & packed::kCaptureRb) != 0;
+  v.effects.reserve(b.ops.size());
   for (const DecodedOp& op : b.ops) {
     OpEffect e{};
     if (!(op.timing & packed::kBranch)) {
@@ -310,31 +330,38 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
            d.slot,
            d.completed_in_cycle};
       written[op.use.dst[0]] = written[op.use.dst[1]] = used[unit] = true;
-      completions.push_back(e.at);
+      completions[n++ % kCompletionQueue] = e.at;
       v.issues = true;
       v.exit = {e.cycle, e.slot, e.last_complete, e.completed_in_cycle};
     }
     v.effects.push_back(e);
   }
-  std::vector<std::pair<uint8_t, uint32_t>> times;
+  ScheduleVariant::Write times[kQueueTimes];
+  size_t written_count = 0;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) times.emplace_back(static_cast<uint8_t>(r), rel(sb.ready[r]));
+    if (written[r]) times[written_count++] = {static_cast<uint8_t>(r), rel16(sb.ready[r])};
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) times.emplace_back(static_cast<uint8_t>(kResourceCount + u), rel(sb.unit_free[u]));
+    if (used[u]) {
+      times[written_count++] = {static_cast<uint8_t>(kResourceCount + u), rel16(sb.unit_free[u])};
+    }
   }
   // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
   // share an entry the last stays.
-  const size_t n = completions.size();
+  const size_t kept = std::min<size_t>(n, kCompletionQueue), per_pos = written_count + kept;
+  v.writes = std::make_unique<ScheduleVariant::Write[]>(kCompletionQueue * per_pos);
+  auto* w = v.writes.get();
   for (int pos = 0; pos < kCompletionQueue; ++pos) {
-    ScheduleVariant::Writes& w = v.writes[pos];
-    w.times = times;
-    for (size_t i = n - std::min<size_t>(n, kCompletionQueue); i < n; ++i) {
+    v.writes_begin[pos] = static_cast<uint16_t>(pos * per_pos);
+    w = std::copy(times, times + written_count, w);
+    for (size_t i = n - kept; i < n; ++i) {
       const int entry = static_cast<int>((pos + i) % kCompletionQueue);
-      w.times.emplace_back(static_cast<uint8_t>(kQueueTimes + entry), completions[i]);
+      *w++ = {static_cast<uint8_t>(kQueueTimes + entry),
+              static_cast<uint16_t>(completions[i % kCompletionQueue])};
     }
-    w.cq_pos_after = static_cast<int>((pos + n) % kCompletionQueue);
+    v.cq_pos_after[pos] = static_cast<uint8_t>((pos + n) % kCompletionQueue);
   }
+  v.writes_begin[kCompletionQueue] = static_cast<uint16_t>(kCompletionQueue * per_pos);
 }
 
 // Another task ran and left nothing of ours in the caches. Our dirty lines were written back at

@@ -71,38 +71,54 @@ struct OpEffect {
   uint32_t done, dst1_ready, unit_free, at, cycle, last_complete;
   uint32_t slot, completed_in_cycle;
 };
+// Laid out for the run loop: what a replay and the chain lookup read comes first, in the
+// variant's first 128 bytes (the flight cycle's thousands of schedules do not stay in the host's
+// L1 D-cache, so a replay's cost is largely its misses); what building and reading entry states
+// uses comes after. (Aligning it to 64 bytes gave more misses, not fewer: 4 % on the flight.)
 struct ScheduleVariant {
+  // The whole block's effect, each time written once (relative to the entry cycle), by the
+  // completion-queue position p at entry: the last ready time of each resource written, the last
+  // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
+  // (Scoreboard::times() index, time) in writes[writes_begin[p], writes_begin[p + 1]), and the
+  // queue position after the block in cq_pos_after[p]. The six lists share one allocation, sized
+  // once: a one-cycle flight run builds most of its schedules, so their allocations and the
+  // pages they touch count (docs/performance.md, "Issue 12, sixth step"). Then the dispatch
+  // state after the block's last issued instruction.
+  struct Write {
+    uint8_t index;  // Scoreboard::times()
+    uint16_t time;  // fits: TimingModel::kMaxScheduleTime
+  };
+  std::unique_ptr<Write[]> writes;
+  uint16_t writes_begin[6 + 1] = {};  // 6: TimingModel::kCompletionQueue
+  uint8_t cq_pos_after[6] = {};
+  bool issues = false;  // false for a block that is a lone branch
+  // A block with early-exit multiplies: this entry state's schedules, one per sequence of their
+  // latencies (TimingModel::resolve()); the entry state alone does not time the block.
+  uint8_t multiplies = 0;
+  struct Exit {
+    uint32_t cycle, slot, last_complete, completed_in_cycle;
+  } exit{};
+  // The last successors entered straight after this schedule ran to its end: block, the key
+  // (cycles from this block's entry to the successor's, times 4, plus the successor's entry
+  // slot; links whose distance does not fit are not kept), its schedule.
+  static constexpr int kNext = 4;
+  static constexpr uint64_t kMaxNextDelta = (uint64_t{1} << 30) - 1;
+  static uint32_t next_key(uint64_t delta, uint32_t slot) {
+    return delta <= kMaxNextDelta ? static_cast<uint32_t>(delta << 2 | slot) : ~0u;  // slot < 3
+  }
+  uint32_t next_keys[kNext] = {~0u, ~0u, ~0u, ~0u};
+  const Block* next_block[kNext] = {};
+  const ScheduleVariant* next_variant[kNext] = {};
+
   // The entry state, times relative to the entry cycle, those at or before it left out: pairs
   // (EntryKey, value) in key order, and their hash.
   std::vector<std::pair<uint32_t, uint32_t>> entry;
   uint64_t entry_hash = 0;
   std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
-  // The whole block's effect, each time written once (relative to the entry cycle), by the
-  // completion-queue position at entry: the last ready time of each resource written, the last
-  // free time of each unit used and the block's last min(issued, 6) completion-queue entries, as
-  // one list indexed as Scoreboard::times() is, and the queue position after the block; then the
-  // dispatch state after the block's last issued instruction.
-  struct Writes {
-    std::vector<std::pair<uint8_t, uint32_t>> times;
-    int cq_pos_after = 0;
-  } writes[6];          // by queue position at entry: TimingModel::kCompletionQueue entries
-  bool issues = false;  // false for a block that is a lone branch
-  struct Exit {
-    uint32_t cycle, slot, last_complete, completed_in_cycle;
-  } exit{};
-  // The last successors entered straight after this schedule ran to its end: block, cycles from
-  // this block's entry to the successor's, the successor's entry slot, its schedule.
-  struct Next {
-    const Block* block = nullptr;
-    uint64_t delta = 0;
-    uint32_t slot = 0;
-    const ScheduleVariant* variant = nullptr;
-  } next[4];
-  // A block with early-exit multiplies: this entry state's schedules, one per sequence of their
-  // latencies (TimingModel::resolve()); the entry state alone does not time the block.
-  int multiplies = 0;
   mutable std::vector<std::pair<uint64_t, std::unique_ptr<ScheduleVariant>>> by_latency;
 };
+static_assert(offsetof(ScheduleVariant, next_block) == 64,
+              "ScheduleVariant: a replay's fields and the chain keys in the first 64 bytes");
 struct BlockSchedule {
   bool eligible = false;
   int multiplies = 0;  // early-exit multiplies (at most TimingModel::kMaxMultiplies)
@@ -116,6 +132,10 @@ struct BlockSchedule {
   std::vector<uint8_t> live_times;
   int queue_reads = 0;
   bool picks_iu = false;
+  // An upper bound on how far past the latest time of its entry state the block's schedule
+  // reaches: each instruction dispatches at most a cycle after the latest time so far and
+  // completes at most latency + repeat + 1 later (multiplies taken at their longest).
+  uint32_t time_span = 0;
   // The live-in entry states met most recently, direct-mapped by their hash: each as its key
   // (TimingModel::live_in_variant(), key_length words at slot * key_length in keys) and schedule.
   static constexpr int kLiveSlots = 16;
@@ -210,11 +230,11 @@ class TimingModel {
     const ScheduleVariant* previous = chain_;
     chain_ = nullptr;  // until a replay runs to the end of this block
     if (previous) {
-      const uint64_t delta = d.cycle - chain_entry_;
-      for (const auto& n : previous->next) {
-        if (n.block == &b && n.delta == delta && n.slot == d.slot) {
+      const uint32_t key = ScheduleVariant::next_key(d.cycle - chain_entry_, d.slot);
+      for (int i = 0; i < ScheduleVariant::kNext; ++i) {
+        if (previous->next_keys[i] == key && previous->next_block[i] == &b) {
           chainable_ = true;
-          return n.variant;
+          return previous->next_variant[i];
         }
       }
     }
@@ -246,6 +266,10 @@ class TimingModel {
                                  size_t executed);
   static uint32_t multiply_latency(Insn id, uint32_t rb);
   static constexpr int kMaxMultiplies = 21;  // 3 bits each in the code of resolve()
+  // A schedule's times, relative to its entry, are kept in 16 bits (half the bytes a replay
+  // reads); an entry state whose latest time plus the block's time_span does not fit is timed by
+  // the full model instead (never with the built-in profiles' latencies).
+  static constexpr uint32_t kMaxScheduleTime = 0xFFFF;
 
   // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
   void replay(const ScheduleVariant& v, Dispatch& d) {
@@ -253,10 +277,11 @@ class TimingModel {
     chain_ = chainable_ ? &v : nullptr;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
-    const ScheduleVariant::Writes& w = v.writes[d.cq_pos];
+    const auto* w = v.writes.get() + v.writes_begin[d.cq_pos];
+    const auto* const end = v.writes.get() + v.writes_begin[d.cq_pos + 1];
 #pragma GCC unroll 4
-    for (const auto& [i, t] : w.times) times[i] = entry + t;
-    d.cq_pos = w.cq_pos_after;
+    for (; w != end; ++w) times[w->index] = entry + w->time;
+    d.cq_pos = v.cq_pos_after[d.cq_pos];
     if (!v.issues) return;
     d.cycle = entry + v.exit.cycle;
     d.slot = v.exit.slot;
@@ -433,8 +458,7 @@ class TimingModel {
   TimingStats stats_;
 };
 
-static_assert(sizeof ScheduleVariant::writes / sizeof(ScheduleVariant::Writes) ==
-                  TimingModel::kCompletionQueue,
+static_assert(sizeof ScheduleVariant::cq_pos_after == TimingModel::kCompletionQueue,
               "ScheduleVariant::writes: one list per completion-queue position");
 
 }  // namespace rp::emu::timing
