@@ -1,5 +1,6 @@
 # Experiment 1 with the flight on the emulated RAD750 (rad750-200): baseline against the
-# gradient-convolution heuristic, 40 terrains per class of the paper's classes, 80 m goals.
+# gradient-convolution and the learned heuristic (whose inference then costs emulated time), 40
+# terrains per class of the paper's classes, 80 m goals.
 # Overthink is then measured in emulated time (the rover stopped waiting for the plan) beside the
 # paper's ACE-count proxy (> 275 evaluations). An emulated 80 m trial takes several times a native
 # one's host time: run it with --slurm, or locally in the background (it resumes).
@@ -16,3 +17,4 @@ terrain_classes:
 variants:
   baseline: {heuristic: none}
   gradient: {heuristic: gradient}
+  learned: {heuristic: learned}
