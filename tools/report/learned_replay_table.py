@@ -2,7 +2,8 @@
 """The ACE evaluations per cycle of each heuristic on the same recorded cycles (docs/validation.md,
 "Learned heuristic"): reads roverpil replay CSVs named DIR/RUN_HEURISTIC.csv and prints a
 Markdown table (mean, median, p95, max, share over 275, cycles with no feasible path), and the
-per-cycle mean difference against `none` with a 95 % interval (paired, normal approximation).
+per-cycle mean difference against `none` with a 95 % interval (paired, normal approximation);
+then each run's mean, so that one terrain's weight in the total shows.
 
   learned_replay_table.py DIR [--ace-ms 1.93]
 """
@@ -28,12 +29,16 @@ def main():
     heuristics = ["none", "gradient", "learned"]
     per = {h: [] for h in heuristics}
     nofeas = {h: 0 for h in heuristics}
+    by_run = {}
     for run, by in sorted(runs.items()):
         if not all(h in by for h in heuristics):
             continue
         n = min(len(by[h]) for h in heuristics)
+        by_run[run] = {}
         for h in heuristics:
-            per[h] += [int(r["ace_evaluations"]) for r in by[h][:n]]
+            evaluations = [int(r["ace_evaluations"]) for r in by[h][:n]]
+            per[h] += evaluations
+            by_run[run][h] = evaluations
             nofeas[h] += sum(r["outcome"] == "1" for r in by[h][:n])
     cycles = len(per["none"])
     print(f"{cycles} recorded cycles from {len(runs)} runs\n")
@@ -49,6 +54,12 @@ def main():
               f"{v[int(0.95 * (len(v) - 1))]} | {v[-1]} | "
               f"{100 * sum(x > 275 for x in v) / len(v):.1f} % | {nofeas[h]} | "
               f"{md:+.1f} [{md - half:+.1f}, {md + half:+.1f}] | {-md * a.ace_ms / 1000:+.3f} s |")
+    print("\nACE evaluations a cycle, by run:\n")
+    print("| run | cycles | " + " | ".join(heuristics) + " |")
+    print("|---|---|" + "---|" * len(heuristics))
+    for run, by in by_run.items():
+        means = " | ".join(f"{statistics.mean(by[h]):.1f}" for h in heuristics)
+        print(f"| {run} | {len(by[heuristics[0]])} | {means} |")
 
 
 if __name__ == "__main__":
