@@ -1,5 +1,6 @@
 #include "tools/figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "ground/ops/figure_axes.hpp"
+#include "tools/dataset.hpp"
 
 namespace rp::tools {
 
@@ -14,27 +16,17 @@ namespace {
 
 constexpr int kScale = 4;  // output pixels per heightmap cell
 
-// Colour-maps a row-major float grid (rows = +y) with NaN shown grey; +y points up in the image.
-// lo/hi (optional) receive the finite range the colours span.
-cv::Mat colour_grid(const float* v, int n, int scale, int colormap, float* lo_out = nullptr,
-                    float* hi_out = nullptr) {
-  cv::Mat f(n, n, CV_32F);
-  float lo = INFINITY, hi = -INFINITY;
-  for (int i = 0; i < n * n; ++i) {
-    if (std::isfinite(v[i])) {
-      lo = std::fmin(lo, v[i]);
-      hi = std::fmax(hi, v[i]);
-    }
-  }
-  if (!(hi > lo)) hi = lo + 1.0f;
-  if (lo_out) *lo_out = lo;
-  if (hi_out) *hi_out = hi;
+// Colour-maps a row-major float grid (rows = +y) over [lo, hi], NaN shown grey and infinities
+// black; +y points up in the image.
+cv::Mat colour_grid_in(const float* v, int n, int scale, int colormap, float lo, float hi) {
   cv::Mat u8(n, n, CV_8U);
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix) {
       const float x = v[ix + iy * n];
       u8.at<std::uint8_t>(n - 1 - iy, ix) =
-          std::isfinite(x) ? static_cast<std::uint8_t>(255.0f * (x - lo) / (hi - lo)) : 0;
+          std::isfinite(x)
+              ? static_cast<std::uint8_t>(255.0f * std::clamp((x - lo) / (hi - lo), 0.0f, 1.0f))
+              : 0;
     }
   cv::Mat rgb;
   cv::applyColorMap(u8, rgb, colormap);
@@ -49,6 +41,22 @@ cv::Mat colour_grid(const float* v, int n, int scale, int colormap, float* lo_ou
   cv::Mat big;
   cv::resize(rgb, big, cv::Size(n * scale, n * scale), 0, 0, cv::INTER_NEAREST);
   return big;
+}
+
+// The same over the grid's finite range, which lo/hi (optional) receive.
+cv::Mat colour_grid(const float* v, int n, int scale, int colormap, float* lo_out = nullptr,
+                    float* hi_out = nullptr) {
+  float lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < n * n; ++i) {
+    if (std::isfinite(v[i])) {
+      lo = std::fmin(lo, v[i]);
+      hi = std::fmax(hi, v[i]);
+    }
+  }
+  if (!(hi > lo)) hi = lo + 1.0f;
+  if (lo_out) *lo_out = lo;
+  if (hi_out) *hi_out = hi;
+  return colour_grid_in(v, n, scale, colormap, lo, hi);
 }
 
 std::string save(const std::string& dir, const char* name, const cv::Mat& img) {
@@ -141,6 +149,73 @@ void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& sta
                     g.tolerance_m / hm.cell_m() * kScale, g.x, g.y, cv::Scalar(255, 255, 255));
 }
 
+// Images side by side (top-aligned), padded white to the tallest.
+cv::Mat side_by_side(const std::vector<cv::Mat>& images) {
+  int h = 0;
+  for (const auto& m : images) h = std::max(h, m.rows);
+  std::vector<cv::Mat> padded;
+  for (const auto& m : images) {
+    cv::Mat p;
+    cv::copyMakeBorder(m, p, 0, h - m.rows, 0, 0, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+    padded.push_back(p);
+  }
+  cv::Mat out;
+  cv::hconcat(padded, out);
+  return out;
+}
+
+// Rows stacked (left-aligned), padded white to the widest.
+cv::Mat stacked(const std::vector<cv::Mat>& rows) {
+  int w = 0;
+  for (const auto& m : rows) w = std::max(w, m.cols);
+  std::vector<cv::Mat> padded;
+  for (const auto& m : rows) {
+    cv::Mat p;
+    cv::copyMakeBorder(m, p, 0, 0, 0, w - m.cols, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+    padded.push_back(p);
+  }
+  cv::Mat out;
+  cv::vconcat(padded, out);
+  return out;
+}
+
+// The 8 heading channels of the learned layer beside ACE's own verdict at the same label cells
+// and headings on this cycle's map (the dataset's labeller, so the figure shows the network
+// against what it was trained to predict). Unknown-terrain verdicts are masked grey in both rows.
+cv::Mat learned_channels(const flight::Planner& p) {
+  DatasetSample truth;
+  label_cycle(p, truth);
+  const flight::LearnedLayer& l = p.learned();
+  const int g = l.grid();
+  const auto unknown = static_cast<std::uint8_t>(flight::AceVerdict::kUnknownTerrain);
+  const flight::Heightmap& hm = p.heightmap();
+  const double x0 = hm.min_x(), y0 = hm.min_y(), side = hm.size() * hm.cell_m();
+  ground::ColourBar net_bar;
+  net_bar.label = "P(infeasible)";
+  net_bar.stops = colormap_stops(cv::COLORMAP_INFERNO);
+  net_bar.swatches = {{"unknown terrain (masked)", cv::Scalar(90, 90, 90)}};
+  ground::ColourBar ace_bar = net_bar;
+  ace_bar.label = "1 infeasible, 0 safe";
+  std::vector<cv::Mat> ace_row, net_row;
+  std::vector<float> ace(static_cast<std::size_t>(g) * g), net(ace.size());
+  for (int k = 0; k < flight::kLearnedHeadings; ++k) {
+    for (std::size_t i = 0; i < ace.size(); ++i) {
+      const std::uint8_t v = truth.verdicts[k * ace.size() + i];
+      ace[i] = v == unknown ? NAN : (v == 0 ? 0.0f : 1.0f);
+      net[i] = v == unknown ? NAN : l.probabilities()[k * ace.size() + i];
+    }
+    const std::string heading = std::to_string(45 * k) + " deg";
+    const bool last = k + 1 == flight::kLearnedHeadings;
+    ace_row.push_back(ground::framed(colour_grid_in(ace.data(), g, 3, cv::COLORMAP_INFERNO, 0, 1),
+                                     "ACE, heading " + heading, {x0, x0 + side, "x [m]"},
+                                     {y0, y0 + side, "y [m]"}, {}, last ? &ace_bar : nullptr));
+    net_row.push_back(ground::framed(colour_grid_in(net.data(), g, 3, cv::COLORMAP_INFERNO, 0, 1),
+                                     "network, heading " + heading, {x0, x0 + side, "x [m]"},
+                                     {y0, y0 + side, "y [m]"}, {}, last ? &net_bar : nullptr));
+  }
+  return stacked({side_by_side(ace_row), side_by_side(net_row)});
+}
+
 }  // namespace
 
 std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
@@ -222,12 +297,13 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
         mean[ix + iy * n] =
             hm.known(ix, iy) ? static_cast<float>(sum / flight::kLearnedHeadings) : NAN;
       }
-    img = colour_grid(mean.data(), n, kScale, cv::COLORMAP_INFERNO, &lo, &hi);
+    img = colour_grid_in(mean.data(), n, kScale, cv::COLORMAP_INFERNO, 0, 1);
     draw_paths(img, p, start, goal, result, top_paths);
     out("learned_map.png",
-        framed_grid(p, img, lo, hi, cv::COLORMAP_INFERNO,
+        framed_grid(p, img, 0, 1, cv::COLORMAP_INFERNO,
                     "learned heuristic: P(ACE infeasible), mean of 8 headings, top paths",
                     "probability", {unmapped}));
+    out("learned_channels.png", learned_channels(p));
   }
   return err;
 }

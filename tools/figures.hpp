@@ -1,6 +1,7 @@
 #pragma once
 // The paper's Figure 2, made by the tool from one planning cycle: heightmap, squared-gradient
-// map, rover kernel, gradient cost map, and the costmap with the top-ranked paths.
+// map, rover kernel, gradient cost map, and the costmap with the top-ranked paths; with the
+// learned heuristic, its map with the top paths and its 8 heading channels beside ACE's verdicts.
 #include <string>
 
 #include "flight/planner/planner.hpp"

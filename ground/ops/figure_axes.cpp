@@ -103,14 +103,18 @@ std::vector<double> ticks(double lo, double hi, int target) {
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
   const double raw = (hi - lo) / std::max(1, target),
                mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw) {
-      step = m * mag;
-      break;
-    }
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step)
-    out.push_back(v);
+  // The smallest 1-2-5 step not below `raw`, made finer while fewer than two ticks fall inside
+  // (a range such as 0.01-0.99 holds only 0.5 at step 0.5, and one tick cannot say its step).
+  const double steps[] = {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0};
+  int i = 3;
+  while (i < 6 && steps[i] * mag < raw) ++i;
+  for (; i >= 0; --i) {
+    const double step = steps[i] * mag;
+    out.clear();
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step)
+      out.push_back(v);
+    if (out.size() >= 2) break;
+  }
   return out;
 }
 

@@ -31,6 +31,24 @@ foreach(png heightmap gradient_map rover_kernel gradient_costmap costmap_paths)
     message(FATAL_ERROR "--figures did not write ${png}.png")
   endif()
 endforeach()
+# With the learned heuristic: its map with the top paths, and its 8 heading channels beside ACE's
+# verdicts (a 2 x 8 panel figure, so wider than tall).
+file(REMOVE_RECURSE ${WORK}/fig_learned)
+execute_process(COMMAND ${CLI} plan --terrain random:cfa=0.15,slope=12,seed=5 --goal 8,2 --heuristic learned
+                        --figures ${WORK}/fig_learned RESULT_VARIABLE rc OUTPUT_QUIET)
+foreach(png learned_map learned_channels costmap_paths)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/fig_learned/${png}.png)
+    message(FATAL_ERROR "--heuristic learned --figures (exit ${rc}) did not write ${png}.png")
+  endif()
+endforeach()
+file(READ ${WORK}/fig_learned/learned_channels.png header LIMIT 24 HEX)
+string(SUBSTRING "${header}" 32 8 width_hex)
+string(SUBSTRING "${header}" 40 8 height_hex)
+math(EXPR width "0x${width_hex}")
+math(EXPR height "0x${height_hex}")
+if(NOT width GREATER height)
+  message(FATAL_ERROR "learned_channels.png is ${width} x ${height}: not the 2 x 8 panels")
+endif()
 
 # Bad input: exit 2 and a message naming what is wrong.
 foreach(bad "--terrain;plane:abc;--goal;20,0" "--terrain;flat;--goal;20" "--terrain;flat;--goal;1,1;--tree;wide"
