@@ -149,6 +149,13 @@ void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& sta
                     g.tolerance_m / hm.cell_m() * kScale, g.x, g.y, cv::Scalar(255, 255, 255));
 }
 
+// The first heightmap cell (both axes) of the learned layer's window: 0 unless the flight maps
+// more than the model was trained on (the deep tree's 24 m map).
+int network_window_first(const flight::Planner& p) {
+  const flight::Heightmap& hm = p.heightmap();
+  return static_cast<int>(std::lround((p.learned().grid_min_x() - hm.min_x()) / hm.cell_m()));
+}
+
 // Images side by side (top-aligned), padded white to the tallest.
 cv::Mat side_by_side(const std::vector<cv::Mat>& images) {
   int h = 0;
@@ -181,7 +188,8 @@ cv::Mat stacked(const std::vector<cv::Mat>& rows) {
 
 // The 8 heading channels of the learned layer beside ACE's own verdict at the same label cells
 // and headings on this cycle's map (the dataset's labeller, so the figure shows the network
-// against what it was trained to predict). Unknown-terrain verdicts are masked grey in both rows.
+// against what it was trained to predict). Unknown-terrain verdicts are masked grey in both rows,
+// and so is what lies outside the network's window of a larger map.
 cv::Mat learned_channels(const flight::Planner& p) {
   DatasetSample truth;
   label_cycle(p, truth);
@@ -196,20 +204,27 @@ cv::Mat learned_channels(const flight::Planner& p) {
   net_bar.swatches = {{"unknown terrain (masked)", cv::Scalar(90, 90, 90)}};
   ground::ColourBar ace_bar = net_bar;
   ace_bar.label = "1 infeasible, 0 safe";
+  // The labeller covers the whole map; the network its central window (label cell offset w).
+  const int m = hm.size() / 2, w = network_window_first(p) / 2;
+  const std::size_t plane = static_cast<std::size_t>(g) * g, map_plane = std::size_t(m) * m;
   std::vector<cv::Mat> ace_row, net_row;
-  std::vector<float> ace(static_cast<std::size_t>(g) * g), net(ace.size());
+  std::vector<float> ace(map_plane), net(map_plane);
   for (int k = 0; k < flight::kLearnedHeadings; ++k) {
-    for (std::size_t i = 0; i < ace.size(); ++i) {
-      const std::uint8_t v = truth.verdicts[k * ace.size() + i];
-      ace[i] = v == unknown ? NAN : (v == 0 ? 0.0f : 1.0f);
-      net[i] = v == unknown ? NAN : l.probabilities()[k * ace.size() + i];
-    }
+    for (int jy = 0; jy < m; ++jy)
+      for (int jx = 0; jx < m; ++jx) {
+        const std::size_t i = std::size_t(jy) * m + jx;
+        const std::uint8_t v = truth.verdicts[k * map_plane + i];
+        const int nx = jx - w, ny = jy - w;
+        const bool in_window = nx >= 0 && ny >= 0 && nx < g && ny < g;
+        ace[i] = v == unknown ? NAN : (v == 0 ? 0.0f : 1.0f);
+        net[i] = v == unknown || !in_window ? NAN : l.probabilities()[k * plane + ny * g + nx];
+      }
     const std::string heading = std::to_string(45 * k) + " deg";
     const bool last = k + 1 == flight::kLearnedHeadings;
-    ace_row.push_back(ground::framed(colour_grid_in(ace.data(), g, 3, cv::COLORMAP_INFERNO, 0, 1),
+    ace_row.push_back(ground::framed(colour_grid_in(ace.data(), m, 3, cv::COLORMAP_INFERNO, 0, 1),
                                      "ACE, heading " + heading, {x0, x0 + side, "x [m]"},
                                      {y0, y0 + side, "y [m]"}, {}, last ? &ace_bar : nullptr));
-    net_row.push_back(ground::framed(colour_grid_in(net.data(), g, 3, cv::COLORMAP_INFERNO, 0, 1),
+    net_row.push_back(ground::framed(colour_grid_in(net.data(), m, 3, cv::COLORMAP_INFERNO, 0, 1),
                                      "network, heading " + heading, {x0, x0 + side, "x [m]"},
                                      {y0, y0 + side, "y [m]"}, {}, last ? &net_bar : nullptr));
   }
@@ -287,15 +302,16 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
     // The learned layer as ranking saw it: P(ACE infeasible), mean of the 8 headings, on the
     // heightmap's cells (each 0.2 m label cell covers 2 x 2), grey where the cell is unmapped.
     const flight::LearnedLayer& l = p.learned();
-    const int g = l.grid();
-    std::vector<float> mean(static_cast<std::size_t>(n) * n);
-    for (int iy = 0; iy < n; ++iy)
-      for (int ix = 0; ix < n; ++ix) {
+    const int g = l.grid(), first = network_window_first(p);
+    std::vector<float> mean(static_cast<std::size_t>(n) * n, NAN);
+    for (int iy = first; iy < first + 2 * g; ++iy)
+      for (int ix = first; ix < first + 2 * g; ++ix) {
         double sum = 0;
+        const int jx = (ix - first) / 2, jy = (iy - first) / 2;
         for (int k = 0; k < flight::kLearnedHeadings; ++k)
-          sum += l.probabilities()[(k * g + iy / 2) * g + ix / 2];
-        mean[ix + iy * n] =
-            hm.known(ix, iy) ? static_cast<float>(sum / flight::kLearnedHeadings) : NAN;
+          sum += l.probabilities()[(k * g + jy) * g + jx];
+        if (hm.known(ix, iy))
+          mean[ix + iy * n] = static_cast<float>(sum / flight::kLearnedHeadings);
       }
     img = colour_grid_in(mean.data(), n, kScale, cv::COLORMAP_INFERNO, 0, 1);
     draw_paths(img, p, start, goal, result, top_paths);

@@ -90,8 +90,10 @@ std::uint32_t ace_params_hash(const PlannerParams& params) {
   return msg::crc32(w.bytes().data(), w.bytes().size());
 }
 
-bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expected_ace_hash,
-                 double cell_m, int map_cells, LearnedModel& out, std::string& error) {
+bool parse_model(const std::uint8_t* data, std::size_t size, const PlannerParams& params,
+                 LearnedModel& out, std::string& error) {
+  const double cell_m = params.map.cell_m;
+  const int map_cells = params.map.size_cells;
   if (size < 10 || std::memcmp(data, kModelMagic, 4) != 0) {
     error = "not a roverpil model file (bad magic)";
     return false;
@@ -129,14 +131,20 @@ bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expec
     return false;
   }
   char what[200];
-  if (m.cell_m != cell_m || m.map_cells != map_cells || m.shape.grid * 2 != map_cells) {
+  // A larger map is allowed: the network runs on its central window of the trained size, so it
+  // always sees the input it was trained on (a map of the deep tree's 9 m horizon is 24 m).
+  if (m.cell_m != cell_m || m.shape.grid * 2 != m.map_cells || map_cells < m.map_cells ||
+      (map_cells - m.map_cells) % 2 != 0) {
     std::snprintf(what, sizeof what,
                   "model trained on a %d-cell heightmap of %g m cells (grid %d); this flight maps "
-                  "%d cells of %g m",
+                  "%d cells of %g m (the same cells, and at least as many, an even number more)",
                   m.map_cells, m.cell_m, m.shape.grid, map_cells, cell_m);
     error = what;
     return false;
   }
+  PlannerParams labelled = params;  // the labels' map: the model's size, whose window it sees
+  labelled.map.size_cells = m.map_cells;
+  const std::uint32_t expected_ace_hash = ace_params_hash(labelled);
   if (m.ace_hash != expected_ace_hash) {
     std::snprintf(what, sizeof what,
                   "model trained for ACE parameters %08x; this flight's ACE is %08x (retrain: "
@@ -198,10 +206,12 @@ bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expec
 }
 
 LearnedLayer::LearnedLayer(const LearnedParams& params, const MapParams& map)
-    : params_(params), cell_(map.cell_m), grid_(map.size_cells / 2) {}
+    : params_(params), cell_(map.cell_m), map_cells_(map.size_cells), grid_(map.size_cells / 2) {}
 
 void LearnedLayer::load(LearnedModel&& model) {
   model_ = std::move(model);  // the tensors point into storage, which moves with its heap block
+  grid_ = model_.shape.grid;
+  window_first_ = (map_cells_ - model_.map_cells) / 2;  // parse_model checked it is whole
   unet_.init(model_.shape, model_.tensors);
   const std::size_t plane = static_cast<std::size_t>(grid_) * grid_;
   input_.assign(plane * kLearnedInputChannels, 0.f);
@@ -211,7 +221,10 @@ void LearnedLayer::load(LearnedModel&& model) {
 }
 
 MapPlane fit_map_plane(const Heightmap& map) {
-  const int n = map.size();
+  return fit_map_plane(map, 0, map.size());
+}
+
+MapPlane fit_map_plane(const Heightmap& map, int first, int n) {
   const double c = 0.5 * (n - 1), cell = map.cell_m();
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atz = Eigen::Vector3d::Zero();
@@ -219,8 +232,8 @@ MapPlane fit_map_plane(const Heightmap& map) {
   int known = 0;
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix)
-      if (map.known(ix, iy)) {
-        const double z = map.height(ix, iy);
+      if (map.known(first + ix, first + iy)) {
+        const double z = map.height(first + ix, first + iy);
         const Eigen::Vector3d row(1.0, (ix - c) * cell, (iy - c) * cell);
         ata += row * row.transpose();
         atz += row * z;
@@ -242,15 +255,15 @@ MapPlane fit_map_plane(const Heightmap& map) {
 }
 
 void LearnedLayer::prepare_input(const Heightmap& map, float* in) const {
-  const int n = map.size(), g = n / 2;
-  const MapPlane p = fit_map_plane(map);
+  const int n = model_.map_cells, g = n / 2, first = window_first_;
+  const MapPlane p = fit_map_plane(map, first, n);
   const double c = 0.5 * (n - 1), cell = map.cell_m(), scale = model_.shape.height_scale_m;
   const std::size_t plane = static_cast<std::size_t>(g) * g;
   for (int jy = 0; jy < g; ++jy)
     for (int jx = 0; jx < g; ++jx) {
       for (int s = 0; s < 4; ++s) {
         const int ix = 2 * jx + (s & 1), iy = 2 * jy + (s >> 1);
-        const float z = map.height(ix, iy);
+        const float z = map.height(first + ix, first + iy);
         const bool k = !std::isnan(z);
         const double off = p.z_m + p.slope_x * ((ix - c) * cell) + p.slope_y * ((iy - c) * cell);
         in[s * plane + jy * g + jx] = k ? static_cast<float>((z - off) / scale) : 0.f;
@@ -270,8 +283,8 @@ void LearnedLayer::infer(const Heightmap& map) {
     known_[i] = (in[0] + in[plane] + in[2 * plane] + in[3 * plane]) > 0.f;
   }
   for (std::size_t i = 0; i < prob_.size(); ++i) prob_[i] = sigmoid(logits_[i]);
-  x0_ = map.min_x();
-  y0_ = map.min_y();
+  x0_ = map.min_x() + window_first_ * cell_;
+  y0_ = map.min_y() + window_first_ * cell_;
 }
 
 float LearnedLayer::probability(double x_m, double y_m, double heading_rad) const {

@@ -56,11 +56,13 @@ struct LearnedModel {
   ConvTensor tensors[kUnetConvs];
 };
 
-// Parses a model file. `expected_ace_hash`, `cell_m` and `map_cells` are this flight's, and the
-// model's ACE revision must be this flight's kAceRevision; on any mismatch or damage, returns
-// false and says what in `error`.
-bool parse_model(const std::uint8_t* data, std::size_t size, std::uint32_t expected_ace_hash,
-                 double cell_m, int map_cells, LearnedModel& out, std::string& error);
+// Parses a model file for a flight planning with `params`. The cell size must be the model's
+// and the heightmap at least the model's (an even number of cells more: the network then sees
+// its central window). The model's ACE hash must be that of `params` on a map of the model's
+// own size (the labels were made on such maps), and its ACE revision this flight's
+// kAceRevision. On any mismatch or damage, returns false and says what in `error`.
+bool parse_model(const std::uint8_t* data, std::size_t size, const PlannerParams& params,
+                 LearnedModel& out, std::string& error);
 
 // The heightmap's least-squares plane z = z_m + slope_x·dx + slope_y·dy over its known cells
 // (dx, dy from the map's centre, metres); level through the mean height when the fit is ill-posed,
@@ -70,6 +72,8 @@ struct MapPlane {
   double z_m = 0, slope_x = 0, slope_y = 0;
 };
 MapPlane fit_map_plane(const Heightmap& map);
+// The same over the n x n cells from (first, first): the network's window of a larger map.
+MapPlane fit_map_plane(const Heightmap& map, int first, int n);
 
 class LearnedLayer {
  public:
@@ -81,7 +85,8 @@ class LearnedLayer {
   const LearnedParams& params() const { return params_; }
 
   // The network's input from the heightmap (folded, normalised; see unet.hpp) and one forward
-  // pass; then the probabilities. Places the grid where the heightmap lies now.
+  // pass; then the probabilities. Places the grid where the heightmap lies now: on the whole map,
+  // or on its central window of the trained size when the flight maps more (the deep tree).
   void infer(const Heightmap& map);
   // P(infeasible) at a world pose, from the two nearest heading channels; 0 off the grid or where
   // the label cell's heightmap block is wholly unknown (the network has no input there).
@@ -105,7 +110,9 @@ class LearnedLayer {
  private:
   LearnedParams params_;
   double cell_;
-  int grid_;
+  int map_cells_;         // the flight's heightmap side
+  int grid_;              // the network's label grid side (the model's, once loaded)
+  int window_first_ = 0;  // first heightmap cell of the network's window, both axes
   LearnedModel model_;
   Unet unet_;
   std::vector<float> input_, logits_, prob_;

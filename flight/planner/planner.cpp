@@ -73,9 +73,7 @@ bool Planner::configure(const OperatorSettings& settings, ParamError& error) {
 
 bool Planner::load_model(const std::uint8_t* bytes, std::size_t size, std::string& error) {
   LearnedModel model;
-  if (!parse_model(bytes, size, ace_params_hash(p_), p_.map.cell_m, p_.map.size_cells, model,
-                   error))
-    return false;
+  if (!parse_model(bytes, size, p_, model, error)) return false;
   learned_.load(std::move(model));
   return true;
 }

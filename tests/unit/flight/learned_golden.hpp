@@ -73,9 +73,7 @@ inline bool compare(const std::string& model, const Golden& g, double tolerance,
   std::memcpy(map.data(), g.heights.data(), g.heights.size() * sizeof(float));
   LearnedLayer layer(p.learned, p.map);
   LearnedModel m;
-  if (!parse_model(bytes.data(), bytes.size(), ace_params_hash(p), p.map.cell_m, p.map.size_cells,
-                   m, error))
-    return false;
+  if (!parse_model(bytes.data(), bytes.size(), p, m, error)) return false;
   layer.load(std::move(m));
   layer.infer(map);
   for (std::size_t i = 0; i < g.logits.size(); ++i) {

@@ -220,7 +220,7 @@ TEST(Learned, ProbabilityBlendsTheTwoNearestHeadings) {
   LearnedLayer layer(p.learned, p.map);
   LearnedModel model;
   const auto b = model_bytes();
-  ASSERT_TRUE(parse_model(b.data(), b.size(), ace_params_hash(p), 0.1, 160, model, error)) << error;
+  ASSERT_TRUE(parse_model(b.data(), b.size(), p, model, error)) << error;
   layer.load(std::move(model));
   layer.infer(map);
   // A label cell near the centre (mapped: the rover stands there).
@@ -236,6 +236,48 @@ TEST(Learned, ProbabilityBlendsTheTwoNearestHeadings) {
   EXPECT_NEAR(layer.probability(x, y, -fm::kPi / 4 + 2 * fm::kPi),
               layer.probabilities()[7 * plane + jy * 80 + jx], 1e-6);
   EXPECT_EQ(layer.probability(map.min_x() - 1.0, y, 0.0), 0.f);  // off the grid
+}
+
+// A flight that maps more than the model was trained on (the deep tree's 24 m) runs the network
+// on its central 16 m window: the same bits as a 16 m map holding that window, placed there, and
+// nothing predicted outside it. A map smaller than the model's is refused.
+TEST(Learned, ALargerMapRunsTheNetworkOnItsCentralWindow) {
+  golden::Golden g;
+  std::string error;
+  ASSERT_TRUE(golden::read_golden(kGolden, g, error)) << error;
+  PlannerParams small_p, large_p;
+  large_p.map.size_cells = 240;
+  Heightmap small(small_p.map), large(large_p.map);
+  small.recentre(0.0, 0.0);
+  large.recentre(0.0, 0.0);
+  std::memcpy(small.data(), g.heights.data(), g.heights.size() * sizeof(float));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> noise(-2.f, 2.f);
+  for (int iy = 0; iy < 240; ++iy)
+    for (int ix = 0; ix < 240; ++ix) {
+      const bool inside = ix >= 40 && ix < 200 && iy >= 40 && iy < 200;
+      large.data()[iy * 240 + ix] = inside ? g.heights[(iy - 40) * 160 + ix - 40] : noise(rng);
+    }
+  const auto b = model_bytes();
+  LearnedLayer small_layer(small_p.learned, small_p.map), large_layer(large_p.learned, large_p.map);
+  LearnedModel m1, m2, m3;
+  ASSERT_TRUE(parse_model(b.data(), b.size(), small_p, m1, error));
+  ASSERT_TRUE(parse_model(b.data(), b.size(), large_p, m2, error)) << error;
+  PlannerParams tiny_p;
+  tiny_p.map.size_cells = 120;
+  EXPECT_FALSE(parse_model(b.data(), b.size(), tiny_p, m3, error));
+  EXPECT_NE(error.find("at least"), std::string::npos) << error;
+  small_layer.load(std::move(m1));
+  large_layer.load(std::move(m2));
+  small_layer.infer(small);
+  large_layer.infer(large);
+  ASSERT_EQ(large_layer.grid(), 80);
+  EXPECT_EQ(large_layer.grid_min_x(), small.min_x());
+  EXPECT_EQ(large_layer.grid_min_y(), small.min_y());
+  EXPECT_EQ(std::memcmp(large_layer.logits(), small_layer.logits(), 80 * 80 * 8 * sizeof(float)),
+            0);
+  EXPECT_EQ(large_layer.probability(-9.0, 0.0, 0.0), 0.f);  // mapped, but outside the window
+  EXPECT_EQ(large_layer.probability(0.1, 0.1, 0.0), small_layer.probability(0.1, 0.1, 0.0));
 }
 
 // The input takes the map's own plane out: on a tilted plane with a hole of unknown cells the fit
@@ -261,7 +303,7 @@ TEST(Learned, InputIsTheReliefOffTheMapsPlaneAndItsSlopes) {
   LearnedModel model;
   const auto b = model_bytes();
   std::string error;
-  ASSERT_TRUE(parse_model(b.data(), b.size(), ace_params_hash(p), 0.1, 160, model, error)) << error;
+  ASSERT_TRUE(parse_model(b.data(), b.size(), p, model, error)) << error;
   layer.load(std::move(model));
   std::vector<float> in(std::size_t(kLearnedInputChannels) * 80 * 80);
   layer.prepare_input(map, in.data());
