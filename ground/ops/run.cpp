@@ -317,6 +317,44 @@ void apply(Run& r, const SequenceStep& s, int index) {
   }
 }
 
+// Starts the flight, runs the scenario's sequence with it over DDS, and stops it.
+void fly(Run& r, const Scenario& sc, const RunOptions& opt) {
+  link::Participant participant(opt.domain, opt.partition);
+  link::Writer frames(participant, link::Topic::kSensorFrame),
+      shutdown(participant, link::Topic::kShutdown);
+  link::Reader commands(participant, link::Topic::kDriveCommand),
+      reports(participant, link::Topic::kCycleReport);
+  FlightProcess flight(opt.flight_command, opt.inherit_fd);
+  bool joined = false;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
+  while (!joined && flight.alive() && std::chrono::steady_clock::now() < deadline)
+    joined = frames.wait_for_readers(1, 0.2);
+  if (!joined) {
+    r.outcome = "flight_unresponsive";
+    r.detail = "the flight never joined DDS domain " + std::to_string(opt.domain);
+    r.complete = false;
+  } else {
+    for (std::size_t i = 0; i < sc.sequence.size(); ++i) {
+      const SequenceStep& s = sc.sequence[i];
+      r.sequence_state.step = static_cast<std::uint32_t>(i + 1);
+      bool ok = true;
+      if (s.kind == SequenceStep::Kind::kAutonav) {
+        r.last_goal = &s;
+        ok = autonav(r, s, frames, commands, reports, flight);
+        r.straight_reached += std::hypot(r.pose.x - r.leg_from.x, r.pose.y - r.leg_from.y);
+        r.leg_from = r.pose;
+      } else if (s.kind == SequenceStep::Kind::kDrive)
+        ok = blind(r, s);
+      else
+        apply(r, s, static_cast<int>(i + 1));
+      if (!ok) break;
+    }
+  }
+  shutdown.write_shutdown();
+  flight.stop(5.0);
+}
+
 }  // namespace
 
 int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions& opt) {
@@ -353,8 +391,8 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
   r.motion = &motion;
   r.referee = &referee;
   r.camera = &camera;
-  // A start the referee rejects ends the run there: the outcome is that violation, not
-  // whatever the flight would have made of a pose the rover cannot hold.
+  // A start the referee rejects ends the run there, before the flight is started: the outcome is
+  // that violation, not whatever the flight would have made of a pose the rover cannot hold.
   std::string start_violation;
   const bool start_safe =
       motion.reset({r.pose.x, r.pose.y, r.pose.h}, 0.0, [&](const TrajectorySample& s) {
@@ -375,44 +413,11 @@ int run_scenario(const Scenario& sc, const HeightGrid& terrain, const RunOptions
       from = {s.x_m, s.y_m, 0};
     }
   int code = 0;
-  {
-    link::Participant participant(opt.domain, opt.partition);
-    link::Writer frames(participant, link::Topic::kSensorFrame),
-        shutdown(participant, link::Topic::kShutdown);
-    link::Reader commands(participant, link::Topic::kDriveCommand),
-        reports(participant, link::Topic::kCycleReport);
-    FlightProcess flight(opt.flight_command, opt.inherit_fd);
-    bool joined = false;
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
-    while (!joined && flight.alive() && std::chrono::steady_clock::now() < deadline)
-      joined = frames.wait_for_readers(1, 0.2);
-    if (!joined) {
-      r.outcome = "flight_unresponsive";
-      r.detail = "the flight never joined DDS domain " + std::to_string(opt.domain);
-      r.complete = false;
-    } else if (!start_safe) {
-      r.outcome = "safety_violation";
-      r.detail = "at the start pose: " + start_violation;
-    } else {
-      for (std::size_t i = 0; i < sc.sequence.size(); ++i) {
-        const SequenceStep& s = sc.sequence[i];
-        r.sequence_state.step = static_cast<std::uint32_t>(i + 1);
-        bool ok = true;
-        if (s.kind == SequenceStep::Kind::kAutonav) {
-          r.last_goal = &s;
-          ok = autonav(r, s, frames, commands, reports, flight);
-          r.straight_reached += std::hypot(r.pose.x - r.leg_from.x, r.pose.y - r.leg_from.y);
-          r.leg_from = r.pose;
-        } else if (s.kind == SequenceStep::Kind::kDrive)
-          ok = blind(r, s);
-        else
-          apply(r, s, static_cast<int>(i + 1));
-        if (!ok) break;
-      }
-    }
-    shutdown.write_shutdown();
-    flight.stop(5.0);
+  if (start_safe) {
+    fly(r, sc, opt);
+  } else {
+    r.outcome = "safety_violation";
+    r.detail = "at the start pose: " + start_violation;
   }
   std::vector<std::string> failed;
   if (!sc.expect.outcome.empty() && sc.expect.outcome != r.outcome)
