@@ -2,6 +2,16 @@
 
 #include <cmath>
 
+// On x86-64 hosts the convolution has a second copy built with the FMA instructions, which the
+// loader picks where the CPU has them: std::fmaf is then one instruction instead of a call into
+// libm (host inference 96 -> 12 ms a cycle; docs/performance.md). Both are the fused, singly
+// rounded multiply-add of the 750's fmadds, so no bit changes (integration.targets_agree_*).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RP_HOST_FMA_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#define RP_HOST_FMA_CLONES
+#endif
+
 namespace rp::flight {
 
 void unet_conv_specs(const UnetShape& s, ConvSpec out[kUnetConvs]) {
@@ -60,7 +70,8 @@ long long Unet::multiply_adds() const {
 // multiply-add, against 0.5 for a tile of two channels (docs/performance.md). Each output's sum
 // is still bias, then ci, ky, kx in order, so the tiling does not change a bit. Written out: with
 // loops over accumulator arrays, GCC 12 kept them in memory on the 750 (3-5 x the cycles).
-void Unet::conv3(Buf& in, int c0, int cin, const ConvTensor& t, Buf& out, int o0) {
+RP_HOST_FMA_CLONES void Unet::conv3(Buf& in, int c0, int cin, const ConvTensor& t, Buf& out,
+                                    int o0) {
   const int n = in.n, stride = n + 2;
   const std::size_t wstride = static_cast<std::size_t>(cin) * 9;  // one output channel's weights
   // Row by row, every group of four output channels in turn: the three input rows of all
