@@ -156,33 +156,23 @@ int network_window_first(const flight::Planner& p) {
   return static_cast<int>(std::lround((p.learned().grid_min_x() - hm.min_x()) / hm.cell_m()));
 }
 
-// Images side by side (top-aligned), padded white to the tallest.
-cv::Mat side_by_side(const std::vector<cv::Mat>& images) {
-  int h = 0;
-  for (const auto& m : images) h = std::max(h, m.rows);
+// Images joined side by side (top-aligned, padded white to the tallest) or, with `rows`, stacked
+// (left-aligned, padded white to the widest).
+cv::Mat joined(const std::vector<cv::Mat>& images, bool rows) {
+  int extent = 0;
+  for (const auto& m : images) extent = std::max(extent, rows ? m.cols : m.rows);
   std::vector<cv::Mat> padded;
   for (const auto& m : images) {
     cv::Mat p;
-    cv::copyMakeBorder(m, p, 0, h - m.rows, 0, 0, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+    cv::copyMakeBorder(m, p, 0, rows ? 0 : extent - m.rows, 0, rows ? extent - m.cols : 0,
+                       cv::BORDER_CONSTANT, cv::Scalar::all(255));
     padded.push_back(p);
   }
   cv::Mat out;
-  cv::hconcat(padded, out);
-  return out;
-}
-
-// Rows stacked (left-aligned), padded white to the widest.
-cv::Mat stacked(const std::vector<cv::Mat>& rows) {
-  int w = 0;
-  for (const auto& m : rows) w = std::max(w, m.cols);
-  std::vector<cv::Mat> padded;
-  for (const auto& m : rows) {
-    cv::Mat p;
-    cv::copyMakeBorder(m, p, 0, 0, 0, w - m.cols, cv::BORDER_CONSTANT, cv::Scalar::all(255));
-    padded.push_back(p);
-  }
-  cv::Mat out;
-  cv::vconcat(padded, out);
+  if (rows)
+    cv::vconcat(padded, out);
+  else
+    cv::hconcat(padded, out);
   return out;
 }
 
@@ -228,7 +218,7 @@ cv::Mat learned_channels(const flight::Planner& p) {
                                      "network, heading " + heading, {x0, x0 + side, "x [m]"},
                                      {y0, y0 + side, "y [m]"}, {}, last ? &net_bar : nullptr));
   }
-  return stacked({side_by_side(ace_row), side_by_side(net_row)});
+  return joined({joined(ace_row, false), joined(net_row, false)}, true);
 }
 
 }  // namespace
