@@ -216,7 +216,7 @@ def figure(campaign, rows, cls, variants, with_paper, path):
             label = f"planning time per cycle [s]\n({clock})"
         ax.set_ylabel(label)
         ax.set_xticks(xs)
-        ax.set_xticklabels(variants, rotation=20, ha="right")
+        ax.set_xticklabels(variants, rotation=35, ha="right", rotation_mode="anchor")
         ax.set_xlim(-0.6, len(variants) - 0.1)
         lo, hi = ax.get_ylim()
         if scale == 100:
