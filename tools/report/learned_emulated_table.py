@@ -6,6 +6,9 @@ class what the network costs (its phase), what it saves (ACE phase), and the net
 planning time and on overthink by emulated time.
 
   learned_emulated_table.py RUN_DIR...   (each holding summary.json; named CLASS_HEURISTIC)
+
+A campaign's trial folders work too (CLASS_N_VARIANT, the variant `baseline` read as `none`):
+each terrain is then its own class, and a last row pools the pairs, weighting by cycles.
 """
 import argparse
 import json
@@ -20,17 +23,24 @@ def load(run_dir):
         raise ValueError(f"{run_dir}: not an emulated run")
     name = os.path.basename(os.path.normpath(run_dir))
     cls, heuristic = name.rsplit("_", 1)
-    return cls, heuristic, s
+    return cls, "none" if heuristic == "baseline" else heuristic, s
+
+
+def pooled(pairs, key):
+    """Cycle-weighted mean over runs of a per-cycle quantity key(summary)."""
+    return sum(key(s) * s["cycles"] for s in pairs) / sum(s["cycles"] for s in pairs)
 
 
 def row(name, s):
     p, t = s["phase_time_s"], s["planning_time_s"]
     per_eval = p["ace"] / s["ace_evaluations_mean"] if s["ace_evaluations_mean"] else 0.0
+    ineff = s["path_inefficiency"]  # None where the goal was not reached
+    inefficiency = "-" if ineff is None else f"{100 * ineff:.1f} %"
     return (f"| {name} | {s['outcome']} | {s['cycles']} | {s['ace_evaluations_mean']:.1f} | "
             f"{p['heuristic']:.3f} s | {p['ace']:.3f} s ({1e3 * per_eval:.2f} ms each) | "
             f"{p['ranking']:.3f} s | {t['mean']:.2f} / {t['p50']:.2f} / {t['p95']:.2f} / "
             f"{t['max']:.2f} s | {100 * s['overthink_rate_ace']:.0f} % / "
-            f"{100 * s['overthink_rate_time']:.0f} % | {100 * s['path_inefficiency']:.1f} % |")
+            f"{100 * s['overthink_rate_time']:.0f} % | {inefficiency} |")
 
 
 def main():
@@ -53,17 +63,31 @@ def main():
     print("| class | inference | ACE evaluations saved | ACE time saved | ranking added | "
           "planning time, net | overthink by time |")
     print("|---|---|---|---|---|---|---|")
+    pairs = [(h["none"], h["learned"]) for _, h in sorted(by.items())
+             if "none" in h and "learned" in h]
     for cls, h in sorted(by.items()):
-        if "none" not in h or "learned" not in h:
-            continue
-        n, l = h["none"], h["learned"]
-        pn, pl = n["phase_time_s"], l["phase_time_s"]
-        print(f"| {cls} | {pl['heuristic']:.3f} s | "
-              f"{n['ace_evaluations_mean'] - l['ace_evaluations_mean']:+.1f} | "
-              f"{pn['ace'] - pl['ace']:+.3f} s | {pl['ranking'] - pn['ranking']:+.3f} s | "
-              f"{l['planning_time_s']['mean'] - n['planning_time_s']['mean']:+.3f} s | "
-              f"{100 * n['overthink_rate_time']:.0f} % -> {100 * l['overthink_rate_time']:.0f} % |")
+        if "none" in h and "learned" in h:
+            print(comparison(cls, [h["none"]], [h["learned"]]))
+    if len(pairs) > 1:
+        print(comparison(f"all ({len(pairs)} pairs, by cycles)", [n for n, _ in pairs],
+                         [l for _, l in pairs]))
     return 0
+
+
+def comparison(name, nones, learneds):
+    inference = pooled(learneds, lambda s: s["phase_time_s"]["heuristic"])
+    saved = (pooled(nones, lambda s: s["ace_evaluations_mean"]) -
+             pooled(learneds, lambda s: s["ace_evaluations_mean"]))
+    ace_saved = (pooled(nones, lambda s: s["phase_time_s"]["ace"]) -
+                 pooled(learneds, lambda s: s["phase_time_s"]["ace"]))
+    ranking = (pooled(learneds, lambda s: s["phase_time_s"]["ranking"]) -
+               pooled(nones, lambda s: s["phase_time_s"]["ranking"]))
+    net = (pooled(learneds, lambda s: s["planning_time_s"]["mean"]) -
+           pooled(nones, lambda s: s["planning_time_s"]["mean"]))
+    over_n = pooled(nones, lambda s: s["overthink_rate_time"])
+    over_l = pooled(learneds, lambda s: s["overthink_rate_time"])
+    return (f"| {name} | {inference:.3f} s | {saved:+.1f} | {ace_saved:+.3f} s | {ranking:+.3f} s | "
+            f"{net:+.3f} s | {100 * over_n:.0f} % -> {100 * over_l:.0f} % |")
 
 
 if __name__ == "__main__":
