@@ -86,7 +86,7 @@ class Emulator::Impl final : public CpuEnvironment {
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
     FaultGuard guard(this);
     StopSignalGuard stop_signals(options_.stop_on_signals);
-    check_at_ = 0;  // the first block boundary polls
+    cpu_.poll_at = 0;  // the first block boundary polls
     if (sigsetjmp(fault_jump_, 1) == 0) {
       if (trace_) {
         model_ ? run_loop<true, true>() : run_loop<false, true>();
@@ -112,7 +112,7 @@ class Emulator::Impl final : public CpuEnvironment {
     if (model_) model_->system_call();
     _mm_setcsr(fpscr::host_csr_for(cpu_.fpscr));
     // A signal that interrupted a blocking host call stops the run now, not 4096 instructions on.
-    if (StopSignalGuard::pending()) check_at_ = 0;
+    if (StopSignalGuard::pending()) cpu_.poll_at = 0;
     if (process_.exited()) {
       cpu_.stop = true;
       reason_ = process_.fatal_signal() ? StopReason::Signalled : StopReason::Exited;
@@ -122,7 +122,7 @@ class Emulator::Impl final : public CpuEnvironment {
     return cycles_now() / options_.profile.cycles_per_timebase_tick();
   }
   uint64_t cycles_counted() override { return cycles_now(); }
-  uint64_t instructions_completed() override { return instructions_; }
+  uint64_t instructions_completed() override { return cpu_.instructions; }
   void trap(uint32_t pc) override {
     stop_with(StopReason::Trap, pc, memory_.read32(pc), "trap (tw/twi condition true: SIGTRAP)");
   }
@@ -216,7 +216,7 @@ class Emulator::Impl final : public CpuEnvironment {
     }, old_term_{};
   };
 
-  // Checked when instructions_ reaches check_at_: every kPollInstructions, or exactly at the
+  // Checked when cpu_.instructions reaches cpu_.poll_at: every kPollInstructions, or exactly at the
   // instruction limit. True when the run must stop.
   static constexpr uint64_t kPollInstructions = 4096;
   bool poll_limits() {
@@ -226,9 +226,9 @@ class Emulator::Impl final : public CpuEnvironment {
                       std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"));
     }
     const uint64_t max_i = options_.max_instructions;
-    if (max_i && instructions_ >= max_i) {
+    if (max_i && cpu_.instructions >= max_i) {
       return stop_now(StopReason::Limit,
-                      "instruction limit reached: " + std::to_string(instructions_) +
+                      "instruction limit reached: " + std::to_string(cpu_.instructions) +
                           " instructions (--max-instructions " + std::to_string(max_i) + ")");
     }
     const double max_s = options_.max_emulated_seconds;
@@ -238,11 +238,11 @@ class Emulator::Impl final : public CpuEnvironment {
       std::snprintf(buf, sizeof buf,
                     "emulated time limit reached: %.9f s (--max-seconds %g) after %" PRIu64
                     " instructions",
-                    now_s, max_s, instructions_);
+                    now_s, max_s, cpu_.instructions);
       return stop_now(StopReason::Limit, buf);
     }
-    check_at_ = instructions_ + kPollInstructions;
-    if (max_i) check_at_ = std::min(check_at_, max_i);
+    cpu_.poll_at = cpu_.instructions + kPollInstructions;
+    if (max_i) cpu_.poll_at = std::min(cpu_.poll_at, max_i);
     return false;
   }
   bool stop_now(StopReason reason, std::string message) {
@@ -259,7 +259,7 @@ class Emulator::Impl final : public CpuEnvironment {
     if (op && it != blocks_.end()) {
       const std::vector<DecodedOp>& ops = it->second->ops;
       if (op >= ops.data() && op < ops.data() + ops.size()) {
-        instructions_ -= static_cast<uint64_t>(ops.data() + ops.size() - op);
+        cpu_.instructions -= static_cast<uint64_t>(ops.data() + ops.size() - op);
         if (model_ && op != &ops.back()) model_->restore(checkpoint_);  // untimed block
       }
     }
@@ -274,7 +274,7 @@ class Emulator::Impl final : public CpuEnvironment {
 
   uint64_t cycles_now() const {
     // Without the model, time advances one cycle per instruction (docs/emulator.md).
-    return model_ ? model_->cycles() : instructions_;
+    return model_ ? model_->cycles() : cpu_.instructions;
   }
   uint64_t now_ns() const {
     const unsigned __int128 ns = static_cast<unsigned __int128>(cycles_now()) * 1000000000u;
@@ -316,9 +316,10 @@ class Emulator::Impl final : public CpuEnvironment {
     }
     block->ops.assign(ops.begin(), ops.end());
     // With the model, the run loop executes the last op itself (after handing back the
-    // dispatch state); without it, the last op's final form ends the threaded run.
+    // dispatch state); without it, the last op's final form ends the threaded run, or for a
+    // branch enters the successor's (unless function profiling counts each block in the loop).
     DecodedOp& last = block->ops.back();
-    last.thread = model_ ? thread_stop : threaded_final(last);
+    last.thread = model_ ? thread_stop : threaded_final(last, !options_.profile_functions);
     if (model_) block->time_branch = timing::branch_timer(last);
     block->end = a;
     extend_code_range(pc, a);
@@ -351,9 +352,7 @@ class Emulator::Impl final : public CpuEnvironment {
 
   // Successor through the block's own two-entry link cache, then the lookup table.
   Block* next_block(Block* from, uint32_t pc) {
-    for (auto& link : from->links) {
-      if (link.pc == pc) return link.block;
-    }
+    if (Block* linked = from->linked(pc)) return linked;
     Block* b = find_block(pc);
     from->links[1] = from->links[0];
     from->links[0] = {pc, b};
@@ -405,7 +404,7 @@ class Emulator::Impl final : public CpuEnvironment {
       const DecodedOp* ops = b->ops.data();
       const DecodedOp& last = b->ops.back();
       cpu_.next_pc = b->end;
-      instructions_ += (b->end - b->start) / 4;  // ops.size(), without the division by 40
+      cpu_.instructions += (b->end - b->start) / 4;  // ops.size(), without the division by 40
       timing::TimingModel::Dispatch d{};
       const DecodedOp* op = ops;
       bool scheduled = false;  // the whole block timed by its schedule
@@ -448,7 +447,11 @@ class Emulator::Impl final : public CpuEnvironment {
         }
       }
       if (!kTiming && !kTrace) {
-        ops->thread(cpu_, ops);  // the whole block threaded, its last op in its final form
+        // The whole block threaded, its last op in its final form, which may run successors
+        // too (threaded_final): b is then the last block that ran.
+        cpu_.block = b;
+        ops->thread(cpu_, ops);
+        b = cpu_.block;
       } else {
         if (!scheduled) {
           for (; op != &last; ++op) {
@@ -470,10 +473,10 @@ class Emulator::Impl final : public CpuEnvironment {
         b->cycles += cycles_now() - entered;  // includes a system call's kernel cycles
       }
       if (__builtin_expect(cpu_.stop, 0)) {
-        if (stopped_in_block_) instructions_ -= 1;  // the faulting instruction did not retire
+        if (stopped_in_block_) cpu_.instructions -= 1;  // the faulting instruction did not retire
         return;
       }
-      if (__builtin_expect(instructions_ >= check_at_, 0) && poll_limits()) return;
+      if (__builtin_expect(cpu_.instructions >= cpu_.poll_at, 0) && poll_limits()) return;
       if (__builtin_expect(cpu_.code_flush, 0)) {
         flush_code();
         b = find_block(cpu_.next_pc);
@@ -530,13 +533,13 @@ class Emulator::Impl final : public CpuEnvironment {
         r.exit_status = process_.exit_status();
     }
     RunStats& s = r.stats;
-    s.instructions = instructions_;
+    s.instructions = cpu_.instructions;
     s.cycles = cycles_now();
     s.emulated_seconds = static_cast<double>(now_ns()) * 1e-9;
     s.host_seconds = host_seconds;
     s.host_cpu_seconds = cpu_seconds;
-    s.mips_cpu = cpu_seconds > 0 ? static_cast<double>(instructions_) / cpu_seconds / 1e6 : 0;
-    s.mips = host_seconds > 0 ? static_cast<double>(instructions_) / host_seconds / 1e6 : 0;
+    s.mips_cpu = cpu_seconds > 0 ? static_cast<double>(cpu_.instructions) / cpu_seconds / 1e6 : 0;
+    s.mips = host_seconds > 0 ? static_cast<double>(cpu_.instructions) / host_seconds / 1e6 : 0;
     s.realtime_factor = host_seconds > 0 ? s.emulated_seconds / host_seconds : 0;
     if (model_) {
       const timing::TimingStats& t = model_->stats();
@@ -574,7 +577,6 @@ class Emulator::Impl final : public CpuEnvironment {
   std::vector<LookupSlot> lookup_;
   std::vector<DecodedOp> decode_scratch_;  // decode_block's
   std::vector<uint8_t> code_pages_;
-  uint64_t instructions_ = 0;
   uint64_t blocks_decoded_ = 0;
   FILE* trace_ = nullptr;
   StopReason reason_ = StopReason::Exited;
@@ -583,7 +585,6 @@ class Emulator::Impl final : public CpuEnvironment {
   sigjmp_buf fault_jump_;
   uint32_t fault_addr_ = 0;
   timing::TimingModel::Checkpoint checkpoint_{};  // the model at the current block's entry
-  uint64_t check_at_ = 0;  // instructions_ at which the loop next polls limits and signals
   int stop_signal_ = 0;
 };
 

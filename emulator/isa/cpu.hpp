@@ -8,6 +8,7 @@
 namespace rp::emu {
 
 struct DecodedOp;  // isa/op.hpp
+struct Block;      // isa/op.hpp
 
 // Services the instruction handlers reach outside the register file: the OS (sc), time (mftb) and
 // the run loop (stopping, flushing decoded code).
@@ -67,6 +68,14 @@ struct Cpu {
   // The instruction that may be accessing guest memory now: read by the run loop's fault report
   // when a host SIGSEGV lands in guest memory (volatile: stored before the access it names).
   const DecodedOp* volatile fault_op = nullptr;
+  // The run loop's per-block bookkeeping, here because without the model a block-ending
+  // branch's threaded form does it itself when it enters its successor straight away
+  // (threaded_final(), isa/semantics.cpp): the block being executed, the instructions counted
+  // so far (every block's, as it is entered), and the count at which the run loop next polls
+  // limits and signals.
+  Block* block = nullptr;
+  uint64_t instructions = 0;
+  uint64_t poll_at = 0;
 
   double fpr_d(int i) const {
     double d;

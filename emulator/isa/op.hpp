@@ -76,6 +76,10 @@ struct Block {
     uint32_t pc = 1;  // odd: never a valid instruction address
     Block* block = nullptr;
   } links[2];
+  // The successor at pc when the link cache has it, else null.
+  Block* linked(uint32_t pc) const {
+    return links[0].pc == pc ? links[0].block : links[1].pc == pc ? links[1].block : nullptr;
+  }
   // Counted only under --profile-functions (core/function_profile.hpp): times the block ran
   // and the model cycles that passed meanwhile.
   uint64_t executions = 0;

@@ -68,6 +68,27 @@ __attribute__((flatten)) const DecodedOp* threaded_last(Cpu& c, const DecodedOp*
   return op + 1;
 }
 
+// Without the model, the form of a block-ending branch when blocks chain: runs the branch and,
+// when its successor is in the block's link cache and the run loop has nothing to do at this
+// boundary (no stop or code flush pending, no poll due), does the loop's per-block bookkeeping
+// itself (Cpu::block, pc, next_pc, instructions) and enters the successor's threaded run, a
+// sibling call like the others. Otherwise it returns the op after it, as threaded_last does, and
+// the run loop goes on from Cpu::block. At most Cpu::poll_at's interval (4096 instructions) runs
+// before the loop polls, so the chain is bounded even where the calls are not compiled as jumps.
+template <Handler kExec>
+__attribute__((flatten)) const DecodedOp* threaded_chained(Cpu& c, const DecodedOp* op) {
+  kExec(c, *op);
+  if (__builtin_expect(c.stop | c.code_flush, 0) || c.instructions >= c.poll_at) return op + 1;
+  Block* next = c.block->linked(c.next_pc);
+  if (!next) return op + 1;
+  c.block = next;
+  c.pc = next->start;
+  c.next_pc = next->end;
+  c.instructions += (next->end - next->start) / 4;
+  const DecodedOp* first = next->ops.data();
+  return first->thread(c, first);
+}
+
 constexpr ThreadedHandler kFinalForms[] = {
 #define X(id, mnem, primary, xo, form, opnd) threaded_last<exec_##id, access_of(Operands::opnd)>,
 #include "emulator/isa/insn_list.def"
@@ -101,18 +122,33 @@ bool filters_access(Insn id) {
 }
 
 namespace {
-template <bool kToLr>
+template <bool kToLr, bool kChained>
 struct FinalBc {
   template <int kCr, int kCtr, bool kLk>
   static ThreadedHandler get() {
-    return threaded_last<exec_bc_fixed<kToLr, kCr, kCtr, kLk>, Access::None>;
+    constexpr Handler exec = exec_bc_fixed<kToLr, kCr, kCtr, kLk>;
+    return kChained ? threaded_chained<exec> : threaded_last<exec, Access::None>;
   }
 };
 }  // namespace
 
-ThreadedHandler threaded_final(const DecodedOp& op) {
-  if (op.id == Insn::bc) return bc_pick<FinalBc<false>>(op.rt, op.w.lk());
-  if (op.id == Insn::bclr) return bc_pick<FinalBc<true>>(op.rt, op.w.lk());
+ThreadedHandler threaded_final(const DecodedOp& op, bool chained) {
+  switch (op.id) {
+    case Insn::bc:
+      return chained ? bc_pick<FinalBc<false, true>>(op.rt, op.w.lk())
+                     : bc_pick<FinalBc<false, false>>(op.rt, op.w.lk());
+    case Insn::bclr:
+      return chained ? bc_pick<FinalBc<true, true>>(op.rt, op.w.lk())
+                     : bc_pick<FinalBc<true, false>>(op.rt, op.w.lk());
+    case Insn::b:
+      if (chained) return threaded_chained<exec_b>;
+      break;
+    case Insn::bcctr:
+      if (chained) return threaded_chained<exec_bcctr>;
+      break;
+    default:
+      break;
+  }
   return kFinalForms[static_cast<int>(op.id)];
 }
 

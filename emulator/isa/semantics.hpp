@@ -21,8 +21,10 @@ ThreadedHandler threaded_semantics(Insn id, bool filtered = false);
 // model relies on it for every instruction it times as a load or store (a unit test checks).
 bool filters_access(Insn id);
 // The final form of a block's last op: runs it and returns the op after it, ending the run
-// (for bc and bclr, the form of their fixed BO and LK).
-ThreadedHandler threaded_final(const DecodedOp& op);
+// (for bc and bclr, the form of their fixed BO and LK). chained: a branch's form enters its
+// successor's threaded run itself when the block's link cache has it (without the model, when
+// the run loop keeps no per-block counts of its own).
+ThreadedHandler threaded_final(const DecodedOp& op, bool chained);
 // Returns op without executing it: where a threaded run hands control back to the run loop.
 const DecodedOp* thread_stop(Cpu& c, const DecodedOp* op);
 
