@@ -88,6 +88,9 @@ struct Block {
   // and the timing of its last op when that is a branch (null otherwise).
   std::shared_ptr<timing::BlockSchedule> schedule;
   BranchTimer time_branch = nullptr;
+  // The timing model's I-cache generation in which all of this block's lines were last found
+  // to be their sets' most recently used (TimingModel::enter_block); ~0: never.
+  uint64_t icache_generation = ~uint64_t{0};
 };
 
 }  // namespace rp::emu

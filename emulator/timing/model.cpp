@@ -370,6 +370,7 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
 // interval boundaries, and each counts as a flush.
 void TimingModel::flush_caches() {
   icache_.invalidate_all();
+  ++icache_generation_;
   dcache_.invalidate_all();
   l2_.invalidate_all();
   const uint64_t interval = profile_.cache_flush_interval_cycles;
@@ -475,6 +476,7 @@ uint32_t TimingModel::miss_penalty(uint32_t line, bool castout, bool) {
 }
 
 void TimingModel::fetch_line(uint32_t line) {
+  ++icache_generation_;
   if (icache_.access(line, false).hit) return;
   ++stats_.icache_misses;
   cycle_ += miss_penalty(line, false, true);

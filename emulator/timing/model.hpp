@@ -160,13 +160,23 @@ class TimingModel {
     return 0;
   }
 
-  // Instruction fetch for a block about to execute (I-cache).
-  __attribute__((always_inline)) void enter_block(const Block& b) {
+  // Instruction fetch for a block about to execute (I-cache). A block whose lines were all its
+  // sets' MRU lines when the I-cache last changed (icache_generation_) still finds them so, and
+  // a fetch would leave the cache as it is: its lines are checked again only after a change.
+  __attribute__((always_inline)) void enter_block(Block& b) {
     if (__builtin_expect(cycle_ >= next_flush_, 0)) flush_caches();
+    if (b.icache_generation == icache_generation_) return;
     const uint32_t first = b.start >> 5, last = (b.end - 1) >> 5;
+    bool fetched = false;
     for (uint32_t line = first; line <= last; ++line) {
-      if (!icache_.is_mru(line, false)) fetch_line(line);
+      if (!icache_.is_mru(line, false)) {
+        fetch_line(line);
+        fetched = true;
+      }
     }
+    // (After a fetch, one of the block's lines may have left its set's MRU place in a cache
+    // with fewer sets than the block has lines: the next entry checks again.)
+    if (!fetched) b.icache_generation = icache_generation_;
   }
 
   // When each register (scoreboard resource) is ready, each unit free, each completion-queue
@@ -450,6 +460,9 @@ class TimingModel {
   uint64_t last_complete_ = 0;
   uint32_t completed_in_cycle_ = 0;
   Cache icache_, dcache_, l2_;
+  // Counts the changes to the I-cache (every fetch_line(), every flush): Block::
+  // icache_generation is compared with it.
+  uint64_t icache_generation_ = 0;
   uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
   uint64_t next_flush_;      // cycle of the next cache flush (never when the interval is 0)
   uint8_t bht_[512];         // 2-bit counters
