@@ -467,7 +467,7 @@ class Emulator::Impl final : public CpuEnvironment {
         last.exec(cpu_, last);
         if (kTrace) trace(last);
       }
-      if (kTiming && b->time_branch) b->time_branch(*model, last, cpu_.next_pc != b->end);
+      if (kTiming && b->time_branch) b->time_branch(*model, *b, cpu_.next_pc != b->end);
       if (kProfile) {
         ++b->executions;
         b->cycles += cycles_now() - entered;  // includes a system call's kernel cycles

@@ -17,8 +17,9 @@ class TimingModel;
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
-// Times the branch that ends a block (timing::branch_timer()): model, the branch, taken.
-using BranchTimer = void (*)(timing::TimingModel&, const DecodedOp&, bool);
+struct Block;
+// Times the branch that ends a block (timing::branch_timer()): model, the block, taken.
+using BranchTimer = void (*)(timing::TimingModel&, Block&, bool);
 // The threaded form of a handler (isa/semantics.cpp): runs op, then jumps straight to the next
 // op's threaded form (a tail call: no return to a loop, no second indirect call), until an op
 // whose threaded form is thread_stop; returns that op, not yet executed.
@@ -91,6 +92,9 @@ struct Block {
   // The timing model's I-cache generation in which all of this block's lines were last found
   // to be their sets' most recently used (TimingModel::enter_block); ~0: never.
   uint64_t icache_generation = ~uint64_t{0};
+  // The same for the BTIC: the generation in which this block's branch was last found in it or
+  // entered (TimingModel::taken_redirect).
+  uint64_t btic_generation = ~uint64_t{0};
 };
 
 }  // namespace rp::emu

@@ -483,10 +483,19 @@ void TimingModel::fetch_line(uint32_t line) {
   slot_ = 0;
 }
 
-// A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target.
-void TimingModel::taken_redirect(uint32_t pc) {
+// A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target. Only a
+// miss changes the BTIC (a hit leaves it as it is), so a branch found in it, or entered, since
+// its last change is found again without the lookup (inlined: most taken branches).
+inline void TimingModel::taken_redirect(Block& b) {
+  if (b.btic_generation != btic_generation_) btic_lookup(b);
+  cycle_ += 1;
+  slot_ = 0;
+}
+
+void TimingModel::btic_lookup(Block& b) {
+  const uint32_t pc = b.ops.back().pc;
   const uint32_t set = (pc >> 2) & 15;
-  // The set's four tags in one SSE2 compare (taken branches are a sixth of the instructions).
+  // The set's four tags in one SSE2 compare.
   const __m128i tags = _mm_loadu_si128(reinterpret_cast<const __m128i*>(btic_[set]));
   const bool hit =
       _mm_movemask_epi8(_mm_cmpeq_epi32(tags, _mm_set1_epi32(static_cast<int>(pc)))) != 0;
@@ -494,20 +503,22 @@ void TimingModel::taken_redirect(uint32_t pc) {
     ++stats_.btic_misses;
     btic_[set][btic_next_[set]] = pc;
     btic_next_[set] = (btic_next_[set] + 1) & 3;
+    ++btic_generation_;
+    cycle_ += profile_.btic_miss_cycles;
   }
-  cycle_ += 1 + (hit ? 0 : profile_.btic_miss_cycles);
-  slot_ = 0;
+  b.btic_generation = btic_generation_;
 }
 
 // The branch that ends a block, its kind and fields fixed when the block is decoded
 // (branch_timer()): kKind 0 b, 1 bc, 2 bclr, 3 bcctr; whether it waits for a CR field and for CTR
 // (BO), and LK.
 template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
-void TimingModel::branch(const DecodedOp& op, bool taken) {
+void TimingModel::branch(Block& b, bool taken) {
+  const DecodedOp& op = b.ops.back();
   ++stats_.branches;
   if (kLk) sb_.ready[kLr] = cycle_ + 1;
   if (kKind == 0) {
-    taken_redirect(op.pc);
+    taken_redirect(b);
     return;
   }
   const uint64_t condition_ready =
@@ -526,7 +537,7 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
   }
   if (!taken) return;
   if (kKind == 1) {
-    taken_redirect(op.pc);
+    taken_redirect(b);
     return;
   }
   // bclr / bcctr: the target comes from LR / CTR, once it is written.

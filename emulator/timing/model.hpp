@@ -321,8 +321,8 @@ class TimingModel {
   // A branch ending the block, after its semantics ran: taken or not (ignored for b). Through
   // the block's BranchTimer (branch_timer()), which fixes the branch's kind and fields.
   template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
-  static void time_branch(TimingModel& m, const DecodedOp& op, bool taken) {
-    m.branch<kKind, kUsesCr, kUsesCtr, kLk>(op, taken);
+  static void time_branch(TimingModel& m, Block& b, bool taken) {
+    m.branch<kKind, kUsesCr, kUsesCtr, kLk>(b, taken);
   }
 
   // The kernel's share of a system call (after sc issued).
@@ -435,9 +435,10 @@ class TimingModel {
               uint64_t start, uint32_t& latency, uint32_t& repeat);
   uint32_t miss_penalty(uint32_t line, bool castout, bool is_instruction);
   void fetch_line(uint32_t line);
-  void taken_redirect(uint32_t pc);
+  void taken_redirect(Block& b);
+  void btic_lookup(Block& b);
   template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
-  void branch(const DecodedOp& op, bool taken);
+  void branch(Block& b, bool taken);
   void flush_caches();
 
   TimingProfile profile_;
@@ -468,6 +469,7 @@ class TimingModel {
   uint8_t bht_[512];         // 2-bit counters
   uint32_t btic_[16][4];     // 64 entries, 4-way: the branch addresses (odd: empty)
   uint8_t btic_next_[16] = {};
+  uint64_t btic_generation_ = 0;  // counts the BTIC's changes (Block::btic_generation)
   TimingStats stats_;
 };
 
