@@ -411,8 +411,9 @@ class Emulator::Impl final : public CpuEnvironment {
       if (kTiming) {
         model->enter_block(*b);
         checkpoint_ = model->checkpoint();
-        d = model->dispatch_state();
-        if (const auto* schedule = model->schedule_for(*b, d)) {
+        // A schedule's replay updates the model's own dispatch state; the full model times op
+        // by op in the locals d.
+        if (const auto* schedule = model->schedule_for(*b)) {
           uint64_t latencies = 0;  // of the block's multiplies (TimingModel::note_slow)
           if (kTrace) {
             for (; op != &last && model->hits_dcache(*op, cpu_); ++op) {
@@ -440,10 +441,13 @@ class Emulator::Impl final : public CpuEnvironment {
             schedule = &model->resolve(*schedule, *b, latencies, static_cast<size_t>(op - ops));
           }
           if (scheduled) {
-            model->replay(*schedule, d);
+            model->replay(*schedule);
           } else {
+            d = model->dispatch_state();
             model->replay_prefix(*schedule, static_cast<size_t>(op - ops), d);
           }
+        } else {
+          d = model->dispatch_state();
         }
       }
       if (!kTiming && !kTrace) {
@@ -460,9 +464,11 @@ class Emulator::Impl final : public CpuEnvironment {
             op->exec(cpu_, *op);
             if (kTrace) trace(*op);
           }
-          if (kTiming) model->issue_next(d, last, cpu_);
+          if (kTiming) {
+            model->issue_next(d, last, cpu_);
+            model->set_dispatch_state(d);
+          }
         }
-        if (kTiming) model->set_dispatch_state(d);
         cpu_.fault_op = &last;
         last.exec(cpu_, last);
         if (kTrace) trace(last);

@@ -194,9 +194,10 @@ class TimingModel {
                     offsetof(Scoreboard, completion_queue) == kQueueTimes * sizeof(uint64_t),
                 "Scoreboard::times(): one array");
 
-  // The dispatch state, held by the run loop in locals while it times a block (so the model's
-  // members are not stored and reloaded around every call to the semantics) and handed back
-  // before the block's last instruction executes.
+  // The dispatch state, held by the run loop in locals while the full model times a block op
+  // by op (so the model's members are not stored and reloaded around every call to the
+  // semantics) and handed back before the block's last instruction executes. A schedule's
+  // replay updates the model's own (replay()): one copy fewer per block.
   struct Dispatch {
     uint64_t cycle;  // the cycle the most recent instruction dispatched in
     uint32_t slot;   // instructions dispatched in that cycle
@@ -234,13 +235,13 @@ class TimingModel {
   }
 
   // ---- Block schedules (above) ----
-  // The schedule for block b entered with dispatch state d, or null when the full model must
-  // time it.
-  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
+  // The schedule for block b entered in the model's dispatch state, or null when the full
+  // model must time it.
+  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b) {
     const ScheduleVariant* previous = chain_;
     chain_ = nullptr;  // until a replay runs to the end of this block
     if (previous) {
-      const uint32_t key = ScheduleVariant::next_key(d.cycle - chain_entry_, d.slot);
+      const uint32_t key = ScheduleVariant::next_key(cycle_ - chain_entry_, slot_);
       for (int i = 0; i < ScheduleVariant::kNext; ++i) {
         if (previous->next_keys[i] == key && previous->next_block[i] == &b) {
           chainable_ = true;
@@ -248,7 +249,7 @@ class TimingModel {
         }
       }
     }
-    return first_schedule_for(b, d, previous);
+    return first_schedule_for(b, dispatch_state(), previous);
   }
   // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
   // answer. A hit outside the set's MRU line updates the cache as issue() would.
@@ -281,22 +282,24 @@ class TimingModel {
   // the full model instead (never with the built-in profiles' latencies).
   static constexpr uint32_t kMaxScheduleTime = 0xFFFF;
 
-  // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
-  void replay(const ScheduleVariant& v, Dispatch& d) {
-    const uint64_t entry = d.cycle;
+  // Applies a whole schedule to the scoreboard and the dispatch state (the entry state): each
+  // time it writes, once.
+  void replay(const ScheduleVariant& v) {
+    const uint64_t entry = cycle_;
+    const int cq_pos = cq_pos_;
     chain_ = chainable_ ? &v : nullptr;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
-    const auto* w = v.writes.get() + v.writes_begin[d.cq_pos];
-    const auto* const end = v.writes.get() + v.writes_begin[d.cq_pos + 1];
+    const auto* w = v.writes.get() + v.writes_begin[cq_pos];
+    const auto* const end = v.writes.get() + v.writes_begin[cq_pos + 1];
 #pragma GCC unroll 4
     for (; w != end; ++w) times[w->index] = entry + w->time;
-    d.cq_pos = v.cq_pos_after[d.cq_pos];
+    cq_pos_ = v.cq_pos_after[cq_pos];
     if (!v.issues) return;
-    d.cycle = entry + v.exit.cycle;
-    d.slot = v.exit.slot;
-    d.last_complete = entry + v.exit.last_complete;
-    d.completed_in_cycle = v.exit.completed_in_cycle;
+    cycle_ = entry + v.exit.cycle;
+    slot_ = v.exit.slot;
+    last_complete_ = entry + v.exit.last_complete;
+    completed_in_cycle_ = v.exit.completed_in_cycle;
   }
   // Applies the first n ops of a schedule (an access among the rest missed), op by op.
   void replay_prefix(const ScheduleVariant& v, size_t n, Dispatch& d) {
