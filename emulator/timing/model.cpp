@@ -299,7 +299,8 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
       sb.unit_free[int(Unit::IU2)] = kEntry - 1;
     }
   }
-  const Cpu unused;  // issue<true> reads no register
+  const Scoreboard before = sb;  // the entry state, for the writes a chained replay leaves out
+  const Cpu unused;              // issue<true> reads no register
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
   auto rel16 = [](uint64_t t) { return static_cast<uint16_t>(t - kEntry); };  // time_span
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
@@ -333,28 +334,50 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
       completions[n++ % kCompletionQueue] = e.at;
       v.issues = true;
       v.exit = {e.cycle, e.slot, e.last_complete, e.completed_in_cycle};
+      v.effects.push_back(e);
     }
-    v.effects.push_back(e);
   }
+  // The writes a replay from a whole entry state (chained or drained) can leave out: a time at or
+  // before the block's last dispatch cycle that replaces another such time. Every later reader
+  // compares it with a dispatch cycle at least that late (a max, or branch()'s "ready by
+  // dispatch"), or keeps only the times after its entry (entry states), so either value reads
+  // the same. The integer units' free times are kept: which of the two is free first tells
+  // past times apart. (A live-in entry knows only what the block reads, so its replay writes
+  // every op's effects: replay().)
+  const uint64_t last_dispatch = d.cycle;
+  auto settled = [last_dispatch](uint64_t old_time, uint64_t new_time) {
+    return old_time <= last_dispatch && new_time <= last_dispatch;
+  };
   ScheduleVariant::Write times[kQueueTimes];
   size_t written_count = 0;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) times[written_count++] = {static_cast<uint8_t>(r), rel16(sb.ready[r])};
+    if (written[r] && !settled(before.ready[r], sb.ready[r])) {
+      times[written_count++] = {static_cast<uint8_t>(r), rel16(sb.ready[r])};
+    }
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) {
+    const bool integer_unit = u == int(Unit::IU1) || u == int(Unit::IU2);
+    if (used[u] && (integer_unit || !settled(before.unit_free[u], sb.unit_free[u]))) {
       times[written_count++] = {static_cast<uint8_t>(kResourceCount + u), rel16(sb.unit_free[u])};
     }
   }
   // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
-  // share an entry the last stays.
-  const size_t kept = std::min<size_t>(n, kCompletionQueue), per_pos = written_count + kept;
+  // share an entry the last stays (scratch entry i mod 6, whose entry-state time is before's).
+  size_t queue_kept[kCompletionQueue], kept = 0;
+  for (size_t i = n - std::min<size_t>(n, kCompletionQueue); i < n; ++i) {
+    const size_t scratch = i % kCompletionQueue;
+    if (!settled(before.completion_queue[scratch], kEntry + completions[scratch])) {
+      queue_kept[kept++] = i;
+    }
+  }
+  const size_t per_pos = written_count + kept;
   v.writes = std::make_unique<ScheduleVariant::Write[]>(kCompletionQueue * per_pos);
   auto* w = v.writes.get();
   for (int pos = 0; pos < kCompletionQueue; ++pos) {
     v.writes_begin[pos] = static_cast<uint16_t>(pos * per_pos);
     w = std::copy(times, times + written_count, w);
-    for (size_t i = n - kept; i < n; ++i) {
+    for (size_t k = 0; k < kept; ++k) {
+      const size_t i = queue_kept[k];
       const int entry = static_cast<int>((pos + i) % kCompletionQueue);
       *w++ = {static_cast<uint8_t>(kQueueTimes + entry),
               static_cast<uint16_t>(completions[i % kCompletionQueue])};

@@ -114,7 +114,9 @@ struct ScheduleVariant {
   // (EntryKey, value) in key order, and their hash.
   std::vector<std::pair<uint32_t, uint32_t>> entry;
   uint64_t entry_hash = 0;
-  std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
+  // Op by op (the branch that ends a block has none), for a replay cut short by a D-cache miss
+  // and for a live-in entry's.
+  std::vector<OpEffect> effects;
   mutable std::vector<std::pair<uint64_t, std::unique_ptr<ScheduleVariant>>> by_latency;
 };
 static_assert(offsetof(ScheduleVariant, next_block) == 64,
@@ -285,9 +287,17 @@ class TimingModel {
   // Applies a whole schedule to the scoreboard and the dispatch state (the entry state): each
   // time it writes, once.
   void replay(const ScheduleVariant& v) {
+    if (__builtin_expect(!chainable_, 0)) {
+      // A live-in entry: op by op, every effect (the lists leave out writes that only a whole
+      // entry state shows to be irrelevant: build_schedule()).
+      Dispatch d = dispatch_state();
+      replay_prefix(v, v.effects.size(), d);
+      set_dispatch_state(d);
+      return;
+    }
     const uint64_t entry = cycle_;
     const int cq_pos = cq_pos_;
-    chain_ = chainable_ ? &v : nullptr;
+    chain_ = &v;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
     const auto* w = v.writes.get() + v.writes_begin[cq_pos];
