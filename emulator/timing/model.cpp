@@ -179,6 +179,14 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
   return live_in_variant(b, *s, d);
 }
 
+// A live-in entry's replay: op by op, every effect. The write lists leave out writes that only
+// a whole entry state shows to be irrelevant (build_schedule()).
+void TimingModel::replay_live_in(const ScheduleVariant& v) {
+  Dispatch d = dispatch_state();
+  replay_prefix(v, v.effects.size(), d);
+  set_dispatch_state(d);
+}
+
 namespace {
 // The keys of a schedule's entry state: a resource's ready time, a unit's free time, the
 // completion queue from the next entry to use, the last completion and how many completed in

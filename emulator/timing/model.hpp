@@ -286,13 +286,9 @@ class TimingModel {
 
   // Applies a whole schedule to the scoreboard and the dispatch state (the entry state): each
   // time it writes, once.
-  void replay(const ScheduleVariant& v) {
+  __attribute__((always_inline)) void replay(const ScheduleVariant& v) {
     if (__builtin_expect(!chainable_, 0)) {
-      // A live-in entry: op by op, every effect (the lists leave out writes that only a whole
-      // entry state shows to be irrelevant: build_schedule()).
-      Dispatch d = dispatch_state();
-      replay_prefix(v, v.effects.size(), d);
-      set_dispatch_state(d);
+      replay_live_in(v);
       return;
     }
     const uint64_t entry = cycle_;
@@ -437,6 +433,7 @@ class TimingModel {
   }
   const ScheduleVariant* first_schedule_for(Block& b, const Dispatch& d,
                                             const ScheduleVariant* previous);
+  void replay_live_in(const ScheduleVariant& v);
   BlockSchedule* new_schedule(Block& b) const;
   const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d,
                                            bool live_in_only);
