@@ -20,6 +20,18 @@ grep -q "instruction limit reached: 100[0-9]* instructions (--max-instructions 1
 n=$(key "$tmp/i.json" instructions)
 # It stops at the first block boundary at or past the limit (a block has at most 128).
 [ "$n" -ge 100000 ] && [ "$n" -lt 100128 ] || fail "stopped after $n instructions"
+# Without the model, blocks chain inside the threaded code (docs/emulator.md, "Threaded
+# dispatch"); the limit stops the run at the same block boundary, also in the program's hot
+# loops (5 M instructions in), where every successor is linked.
+for limit in 100000 5000000; do
+  "$cli" emu --max-instructions $limit --stats "$tmp/t.json" "$prog" >/dev/null 2>&1
+  "$cli" emu --timing off --max-instructions $limit --stats "$tmp/o.json" "$prog" >/dev/null 2>&1
+  rc=$?
+  [ "$rc" = 124 ] || fail "--timing off --max-instructions $limit: exit $rc, expected 124"
+  timed=$(key "$tmp/t.json" instructions) untimed=$(key "$tmp/o.json" instructions)
+  [ "$timed" -ge $limit ] && [ "$untimed" = "$timed" ] ||
+    fail "--max-instructions $limit: stopped after $untimed instructions without the model, $timed with it"
+done
 
 "$cli" emu --max-seconds 0.002 --stats "$tmp/s.json" "$prog" >/dev/null 2>"$tmp/s.err"
 rc=$?
