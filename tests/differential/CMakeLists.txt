@@ -129,6 +129,11 @@ add_test(NAME emu.deterministic_cycles
          COMMAND ${RP_HERE}/same_cycles.sh ${RP_CLI} ${RP_GUEST_DIR}/clock_enosys)
 add_test(NAME emu.deterministic_cycles_stl
          COMMAND ${RP_HERE}/same_cycles.sh ${RP_CLI} ${RP_GUEST_DIR}/stl_containers)
+# Without the model blocks chain in the threaded code: the same instructions retire as with it.
+add_test(NAME emu.untimed_instruction_counts
+         COMMAND ${RP_HERE}/untimed_counts.sh ${RP_CLI} ${RP_GUEST_DIR}/segfault
+                 ${RP_GUEST_DIR}/self_modifying ${RP_GUEST_DIR}/setjmp_longjmp
+                 ${RP_GUEST_DIR}/cpp_exceptions ${RP_GUEST_DIR}/illegal ${RP_GUEST_DIR}/int_edge)
 add_test(NAME emu.profile_functions
          COMMAND ${RP_HERE}/function_profile.sh ${RP_CLI} ${RP_GUEST_DIR}/hot_function)
 # A shared CPU: caches emptied every 20 000 cycles (docs/timing-model.md, profiles).
