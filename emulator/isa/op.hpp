@@ -17,8 +17,9 @@ class TimingModel;
 
 struct DecodedOp;
 using Handler = void (*)(Cpu&, const DecodedOp&);
-// Times the branch that ends a block (timing::branch_timer()): model, the branch, taken.
-using BranchTimer = void (*)(timing::TimingModel&, const DecodedOp&, bool);
+struct Block;
+// Times the branch that ends a block (timing::branch_timer()): model, the block, taken.
+using BranchTimer = void (*)(timing::TimingModel&, Block&, bool);
 // The threaded form of a handler (isa/semantics.cpp): runs op, then jumps straight to the next
 // op's threaded form (a tail call: no return to a loop, no second indirect call), until an op
 // whose threaded form is thread_stop; returns that op, not yet executed.
@@ -76,6 +77,10 @@ struct Block {
     uint32_t pc = 1;  // odd: never a valid instruction address
     Block* block = nullptr;
   } links[2];
+  // The successor at pc when the link cache has it, else null.
+  Block* linked(uint32_t pc) const {
+    return links[0].pc == pc ? links[0].block : links[1].pc == pc ? links[1].block : nullptr;
+  }
   // Counted only under --profile-functions (core/function_profile.hpp): times the block ran
   // and the model cycles that passed meanwhile.
   uint64_t executions = 0;
@@ -84,6 +89,12 @@ struct Block {
   // and the timing of its last op when that is a branch (null otherwise).
   std::shared_ptr<timing::BlockSchedule> schedule;
   BranchTimer time_branch = nullptr;
+  // The timing model's I-cache generation in which all of this block's lines were last found
+  // to be their sets' most recently used (TimingModel::enter_block); ~0: never.
+  uint64_t icache_generation = ~uint64_t{0};
+  // The same for the BTIC: the generation in which this block's branch was last found in it or
+  // entered (TimingModel::taken_redirect).
+  uint64_t btic_generation = ~uint64_t{0};
 };
 
 }  // namespace rp::emu

@@ -179,6 +179,14 @@ const ScheduleVariant* TimingModel::first_schedule_for(Block& b, const Dispatch&
   return live_in_variant(b, *s, d);
 }
 
+// A live-in entry's replay: op by op, every effect. The write lists leave out writes that only
+// a whole entry state shows to be irrelevant (build_schedule()).
+void TimingModel::replay_live_in(const ScheduleVariant& v) {
+  Dispatch d = dispatch_state();
+  replay_prefix(v, v.effects.size(), d);
+  set_dispatch_state(d);
+}
+
 namespace {
 // The keys of a schedule's entry state: a resource's ready time, a unit's free time, the
 // completion queue from the next entry to use, the last completion and how many completed in
@@ -299,7 +307,8 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
       sb.unit_free[int(Unit::IU2)] = kEntry - 1;
     }
   }
-  const Cpu unused;  // issue<true> reads no register
+  const Scoreboard before = sb;  // the entry state, for the writes a chained replay leaves out
+  const Cpu unused;              // issue<true> reads no register
   auto rel = [](uint64_t t) { return static_cast<uint32_t>(t - kEntry); };
   auto rel16 = [](uint64_t t) { return static_cast<uint16_t>(t - kEntry); };  // time_span
   bool written[kResourceCount] = {}, used[kUnitCount] = {};
@@ -333,28 +342,50 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
       completions[n++ % kCompletionQueue] = e.at;
       v.issues = true;
       v.exit = {e.cycle, e.slot, e.last_complete, e.completed_in_cycle};
+      v.effects.push_back(e);
     }
-    v.effects.push_back(e);
   }
+  // The writes a replay from a whole entry state (chained or drained) can leave out: a time at or
+  // before the block's last dispatch cycle that replaces another such time. Every later reader
+  // compares it with a dispatch cycle at least that late (a max, or branch()'s "ready by
+  // dispatch"), or keeps only the times after its entry (entry states), so either value reads
+  // the same. The integer units' free times are kept: which of the two is free first tells
+  // past times apart. (A live-in entry knows only what the block reads, so its replay writes
+  // every op's effects: replay().)
+  const uint64_t last_dispatch = d.cycle;
+  auto settled = [last_dispatch](uint64_t old_time, uint64_t new_time) {
+    return old_time <= last_dispatch && new_time <= last_dispatch;
+  };
   ScheduleVariant::Write times[kQueueTimes];
   size_t written_count = 0;
   for (int r = 0; r < kNoDest; ++r) {
-    if (written[r]) times[written_count++] = {static_cast<uint8_t>(r), rel16(sb.ready[r])};
+    if (written[r] && !settled(before.ready[r], sb.ready[r])) {
+      times[written_count++] = {static_cast<uint8_t>(r), rel16(sb.ready[r])};
+    }
   }
   for (int u = 0; u < kUnitCount; ++u) {
-    if (used[u]) {
+    const bool integer_unit = u == int(Unit::IU1) || u == int(Unit::IU2);
+    if (used[u] && (integer_unit || !settled(before.unit_free[u], sb.unit_free[u]))) {
       times[written_count++] = {static_cast<uint8_t>(kResourceCount + u), rel16(sb.unit_free[u])};
     }
   }
   // The i-th of n completions takes the queue entry (entry position + i) mod 6; of those that
-  // share an entry the last stays.
-  const size_t kept = std::min<size_t>(n, kCompletionQueue), per_pos = written_count + kept;
+  // share an entry the last stays (scratch entry i mod 6, whose entry-state time is before's).
+  size_t queue_kept[kCompletionQueue], kept = 0;
+  for (size_t i = n - std::min<size_t>(n, kCompletionQueue); i < n; ++i) {
+    const size_t scratch = i % kCompletionQueue;
+    if (!settled(before.completion_queue[scratch], kEntry + completions[scratch])) {
+      queue_kept[kept++] = i;
+    }
+  }
+  const size_t per_pos = written_count + kept;
   v.writes = std::make_unique<ScheduleVariant::Write[]>(kCompletionQueue * per_pos);
   auto* w = v.writes.get();
   for (int pos = 0; pos < kCompletionQueue; ++pos) {
     v.writes_begin[pos] = static_cast<uint16_t>(pos * per_pos);
     w = std::copy(times, times + written_count, w);
-    for (size_t i = n - kept; i < n; ++i) {
+    for (size_t k = 0; k < kept; ++k) {
+      const size_t i = queue_kept[k];
       const int entry = static_cast<int>((pos + i) % kCompletionQueue);
       *w++ = {static_cast<uint8_t>(kQueueTimes + entry),
               static_cast<uint16_t>(completions[i % kCompletionQueue])};
@@ -370,6 +401,7 @@ void TimingModel::build_schedule(const Block& b, ScheduleVariant& v, uint64_t la
 // interval boundaries, and each counts as a flush.
 void TimingModel::flush_caches() {
   icache_.invalidate_all();
+  ++icache_generation_;
   dcache_.invalidate_all();
   l2_.invalidate_all();
   const uint64_t interval = profile_.cache_flush_interval_cycles;
@@ -475,16 +507,26 @@ uint32_t TimingModel::miss_penalty(uint32_t line, bool castout, bool) {
 }
 
 void TimingModel::fetch_line(uint32_t line) {
+  ++icache_generation_;
   if (icache_.access(line, false).hit) return;
   ++stats_.icache_misses;
   cycle_ += miss_penalty(line, false, true);
   slot_ = 0;
 }
 
-// A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target.
-void TimingModel::taken_redirect(uint32_t pc) {
+// A taken branch ends the dispatch group; a BTIC miss costs the fetch of the target. Only a
+// miss changes the BTIC (a hit leaves it as it is), so a branch found in it, or entered, since
+// its last change is found again without the lookup (inlined: most taken branches).
+inline void TimingModel::taken_redirect(Block& b) {
+  if (b.btic_generation != btic_generation_) btic_lookup(b);
+  cycle_ += 1;
+  slot_ = 0;
+}
+
+void TimingModel::btic_lookup(Block& b) {
+  const uint32_t pc = b.ops.back().pc;
   const uint32_t set = (pc >> 2) & 15;
-  // The set's four tags in one SSE2 compare (taken branches are a sixth of the instructions).
+  // The set's four tags in one SSE2 compare.
   const __m128i tags = _mm_loadu_si128(reinterpret_cast<const __m128i*>(btic_[set]));
   const bool hit =
       _mm_movemask_epi8(_mm_cmpeq_epi32(tags, _mm_set1_epi32(static_cast<int>(pc)))) != 0;
@@ -492,20 +534,22 @@ void TimingModel::taken_redirect(uint32_t pc) {
     ++stats_.btic_misses;
     btic_[set][btic_next_[set]] = pc;
     btic_next_[set] = (btic_next_[set] + 1) & 3;
+    ++btic_generation_;
+    cycle_ += profile_.btic_miss_cycles;
   }
-  cycle_ += 1 + (hit ? 0 : profile_.btic_miss_cycles);
-  slot_ = 0;
+  b.btic_generation = btic_generation_;
 }
 
 // The branch that ends a block, its kind and fields fixed when the block is decoded
 // (branch_timer()): kKind 0 b, 1 bc, 2 bclr, 3 bcctr; whether it waits for a CR field and for CTR
 // (BO), and LK.
 template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
-void TimingModel::branch(const DecodedOp& op, bool taken) {
+void TimingModel::branch(Block& b, bool taken) {
+  const DecodedOp& op = b.ops.back();
   ++stats_.branches;
   if (kLk) sb_.ready[kLr] = cycle_ + 1;
   if (kKind == 0) {
-    taken_redirect(op.pc);
+    taken_redirect(b);
     return;
   }
   const uint64_t condition_ready =
@@ -524,7 +568,7 @@ void TimingModel::branch(const DecodedOp& op, bool taken) {
   }
   if (!taken) return;
   if (kKind == 1) {
-    taken_redirect(op.pc);
+    taken_redirect(b);
     return;
   }
   // bclr / bcctr: the target comes from LR / CTR, once it is written.

@@ -114,7 +114,9 @@ struct ScheduleVariant {
   // (EntryKey, value) in key order, and their hash.
   std::vector<std::pair<uint32_t, uint32_t>> entry;
   uint64_t entry_hash = 0;
-  std::vector<OpEffect> effects;  // op by op, for a replay cut short by a D-cache miss
+  // Op by op (the branch that ends a block has none), for a replay cut short by a D-cache miss
+  // and for a live-in entry's.
+  std::vector<OpEffect> effects;
   mutable std::vector<std::pair<uint64_t, std::unique_ptr<ScheduleVariant>>> by_latency;
 };
 static_assert(offsetof(ScheduleVariant, next_block) == 64,
@@ -160,13 +162,23 @@ class TimingModel {
     return 0;
   }
 
-  // Instruction fetch for a block about to execute (I-cache).
-  __attribute__((always_inline)) void enter_block(const Block& b) {
+  // Instruction fetch for a block about to execute (I-cache). A block whose lines were all its
+  // sets' MRU lines when the I-cache last changed (icache_generation_) still finds them so, and
+  // a fetch would leave the cache as it is: its lines are checked again only after a change.
+  __attribute__((always_inline)) void enter_block(Block& b) {
     if (__builtin_expect(cycle_ >= next_flush_, 0)) flush_caches();
+    if (b.icache_generation == icache_generation_) return;
     const uint32_t first = b.start >> 5, last = (b.end - 1) >> 5;
+    bool fetched = false;
     for (uint32_t line = first; line <= last; ++line) {
-      if (!icache_.is_mru(line, false)) fetch_line(line);
+      if (!icache_.is_mru(line, false)) {
+        fetch_line(line);
+        fetched = true;
+      }
     }
+    // (After a fetch, one of the block's lines may have left its set's MRU place in a cache
+    // with fewer sets than the block has lines: the next entry checks again.)
+    if (!fetched) b.icache_generation = icache_generation_;
   }
 
   // When each register (scoreboard resource) is ready, each unit free, each completion-queue
@@ -184,9 +196,10 @@ class TimingModel {
                     offsetof(Scoreboard, completion_queue) == kQueueTimes * sizeof(uint64_t),
                 "Scoreboard::times(): one array");
 
-  // The dispatch state, held by the run loop in locals while it times a block (so the model's
-  // members are not stored and reloaded around every call to the semantics) and handed back
-  // before the block's last instruction executes.
+  // The dispatch state, held by the run loop in locals while the full model times a block op
+  // by op (so the model's members are not stored and reloaded around every call to the
+  // semantics) and handed back before the block's last instruction executes. A schedule's
+  // replay updates the model's own (replay()): one copy fewer per block.
   struct Dispatch {
     uint64_t cycle;  // the cycle the most recent instruction dispatched in
     uint32_t slot;   // instructions dispatched in that cycle
@@ -224,13 +237,13 @@ class TimingModel {
   }
 
   // ---- Block schedules (above) ----
-  // The schedule for block b entered with dispatch state d, or null when the full model must
-  // time it.
-  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b, const Dispatch& d) {
+  // The schedule for block b entered in the model's dispatch state, or null when the full
+  // model must time it.
+  __attribute__((always_inline)) const ScheduleVariant* schedule_for(Block& b) {
     const ScheduleVariant* previous = chain_;
     chain_ = nullptr;  // until a replay runs to the end of this block
     if (previous) {
-      const uint32_t key = ScheduleVariant::next_key(d.cycle - chain_entry_, d.slot);
+      const uint32_t key = ScheduleVariant::next_key(cycle_ - chain_entry_, slot_);
       for (int i = 0; i < ScheduleVariant::kNext; ++i) {
         if (previous->next_keys[i] == key && previous->next_block[i] == &b) {
           chainable_ = true;
@@ -238,7 +251,7 @@ class TimingModel {
         }
       }
     }
-    return first_schedule_for(b, d, previous);
+    return first_schedule_for(b, dispatch_state(), previous);
   }
   // True unless op is a load or store that misses the D-cache, the only case a schedule cannot
   // answer. A hit outside the set's MRU line updates the cache as issue() would.
@@ -271,22 +284,28 @@ class TimingModel {
   // the full model instead (never with the built-in profiles' latencies).
   static constexpr uint32_t kMaxScheduleTime = 0xFFFF;
 
-  // Applies a whole schedule to the scoreboard and d (the entry state): each time it writes, once.
-  void replay(const ScheduleVariant& v, Dispatch& d) {
-    const uint64_t entry = d.cycle;
-    chain_ = chainable_ ? &v : nullptr;
+  // Applies a whole schedule to the scoreboard and the dispatch state (the entry state): each
+  // time it writes, once.
+  __attribute__((always_inline)) void replay(const ScheduleVariant& v) {
+    if (__builtin_expect(!chainable_, 0)) {
+      replay_live_in(v);
+      return;
+    }
+    const uint64_t entry = cycle_;
+    const int cq_pos = cq_pos_;
+    chain_ = &v;
     chain_entry_ = entry;
     uint64_t* const times = sb_.times();
-    const auto* w = v.writes.get() + v.writes_begin[d.cq_pos];
-    const auto* const end = v.writes.get() + v.writes_begin[d.cq_pos + 1];
+    const auto* w = v.writes.get() + v.writes_begin[cq_pos];
+    const auto* const end = v.writes.get() + v.writes_begin[cq_pos + 1];
 #pragma GCC unroll 4
     for (; w != end; ++w) times[w->index] = entry + w->time;
-    d.cq_pos = v.cq_pos_after[d.cq_pos];
+    cq_pos_ = v.cq_pos_after[cq_pos];
     if (!v.issues) return;
-    d.cycle = entry + v.exit.cycle;
-    d.slot = v.exit.slot;
-    d.last_complete = entry + v.exit.last_complete;
-    d.completed_in_cycle = v.exit.completed_in_cycle;
+    cycle_ = entry + v.exit.cycle;
+    slot_ = v.exit.slot;
+    last_complete_ = entry + v.exit.last_complete;
+    completed_in_cycle_ = v.exit.completed_in_cycle;
   }
   // Applies the first n ops of a schedule (an access among the rest missed), op by op.
   void replay_prefix(const ScheduleVariant& v, size_t n, Dispatch& d) {
@@ -311,8 +330,8 @@ class TimingModel {
   // A branch ending the block, after its semantics ran: taken or not (ignored for b). Through
   // the block's BranchTimer (branch_timer()), which fixes the branch's kind and fields.
   template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
-  static void time_branch(TimingModel& m, const DecodedOp& op, bool taken) {
-    m.branch<kKind, kUsesCr, kUsesCtr, kLk>(op, taken);
+  static void time_branch(TimingModel& m, Block& b, bool taken) {
+    m.branch<kKind, kUsesCr, kUsesCtr, kLk>(b, taken);
   }
 
   // The kernel's share of a system call (after sc issued).
@@ -414,6 +433,7 @@ class TimingModel {
   }
   const ScheduleVariant* first_schedule_for(Block& b, const Dispatch& d,
                                             const ScheduleVariant* previous);
+  void replay_live_in(const ScheduleVariant& v);
   BlockSchedule* new_schedule(Block& b) const;
   const ScheduleVariant* variant_for_entry(const Block& b, BlockSchedule& s, const Dispatch& d,
                                            bool live_in_only);
@@ -425,9 +445,10 @@ class TimingModel {
               uint64_t start, uint32_t& latency, uint32_t& repeat);
   uint32_t miss_penalty(uint32_t line, bool castout, bool is_instruction);
   void fetch_line(uint32_t line);
-  void taken_redirect(uint32_t pc);
+  void taken_redirect(Block& b);
+  void btic_lookup(Block& b);
   template <int kKind, bool kUsesCr, bool kUsesCtr, bool kLk>
-  void branch(const DecodedOp& op, bool taken);
+  void branch(Block& b, bool taken);
   void flush_caches();
 
   TimingProfile profile_;
@@ -450,11 +471,15 @@ class TimingModel {
   uint64_t last_complete_ = 0;
   uint32_t completed_in_cycle_ = 0;
   Cache icache_, dcache_, l2_;
+  // Counts the changes to the I-cache (every fetch_line(), every flush): Block::
+  // icache_generation is compared with it.
+  uint64_t icache_generation_ = 0;
   uint64_t dside_free_ = 0;  // one outstanding miss per side (FACTS.md section 6)
   uint64_t next_flush_;      // cycle of the next cache flush (never when the interval is 0)
   uint8_t bht_[512];         // 2-bit counters
   uint32_t btic_[16][4];     // 64 entries, 4-way: the branch addresses (odd: empty)
   uint8_t btic_next_[16] = {};
+  uint64_t btic_generation_ = 0;  // counts the BTIC's changes (Block::btic_generation)
   TimingStats stats_;
 };
 
