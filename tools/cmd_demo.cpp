@@ -1,6 +1,6 @@
 // roverpil demo: the demo scenario as a processor-in-the-loop run — the ground in this process,
 // the flight (PowerPC build) under the emulated RAD750 in a second one, linked over DDS — then one
-// planning cycle with and without the gradient heuristic with the paper's Figure 2 panels.
+// planning cycle with each heuristic (none, gradient, learned) with the paper's Figure 2 panels.
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,7 +19,7 @@ int cmd_demo(int argc, char** argv) {
   rp::tools::Cli cli("demo",
                      "The demo scenario as a processor-in-the-loop run (ground here, the PowerPC "
                      "flight under the emulated RAD750 in a second process, over DDS), then one "
-                     "planning cycle with and without the gradient heuristic, with figures.");
+                     "planning cycle with each heuristic (none, gradient, learned), with figures.");
   cli.app().add_option("--out", out, "output folder")->type_name("DIR")->capture_default_str();
   if (const int rc = cli.parse(argc, argv); rc >= 0) return rc;
   try {
@@ -40,17 +40,17 @@ int cmd_demo(int argc, char** argv) {
     rp::tools::PlanOptions o;
     o.terrain = "random:cfa=0.12,slope=8,seed=9,clear=3";
     o.goal_x = 20.0;
-    for (const char* heuristic : {"none", "gradient"}) {
+    for (const std::string heuristic : {"none", "gradient", "learned"}) {
       o.heuristic = heuristic;
       o.figures_dir = out + "/" + heuristic;
       std::printf("== one planning cycle, terrain %s, goal (20, 0) m, heuristic %s ==\n",
-                  o.terrain.c_str(), heuristic);
+                  o.terrain.c_str(), heuristic.c_str());
       const int prc = rp::tools::run_plan(o, "demo");
       if (prc != rp::tools::kOk) return prc;
       std::printf(
-          "figures: "
-          "%s/{heightmap,gradient_map,rover_kernel,gradient_costmap,costmap_paths}.png\n\n",
-          o.figures_dir.c_str());
+          "figures: %s/{heightmap,gradient_map,rover_kernel,gradient_costmap,costmap_paths%s}"
+          ".png\n\n",
+          o.figures_dir.c_str(), heuristic == "learned" ? ",learned_map,learned_channels" : "");
     }
     return rc;
   } catch (const rp::tools::UsageError& e) {
