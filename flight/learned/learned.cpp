@@ -132,12 +132,13 @@ bool parse_model(const std::uint8_t* data, std::size_t size, const PlannerParams
   }
   char what[200];
   // A larger map is allowed: the network runs on its central window of the trained size, so it
-  // always sees the input it was trained on (a map of the deep tree's 9 m horizon is 24 m).
+  // always sees the input it was trained on (a map of the deep tree's 9 m horizon is 24 m). The
+  // margin is a multiple of 4 cells, so that the window's 2 x 2 label cells are the whole map's.
   if (m.cell_m != cell_m || m.shape.grid * 2 != m.map_cells || map_cells < m.map_cells ||
-      (map_cells - m.map_cells) % 2 != 0) {
+      (map_cells - m.map_cells) % 4 != 0) {
     std::snprintf(what, sizeof what,
                   "model trained on a %d-cell heightmap of %g m cells (grid %d); this flight maps "
-                  "%d cells of %g m (the same cells, and at least as many, an even number more)",
+                  "%d cells of %g m (the same cells, and as many or a multiple of 4 more)",
                   m.map_cells, m.cell_m, m.shape.grid, map_cells, cell_m);
     error = what;
     return false;

@@ -57,8 +57,8 @@ struct LearnedModel {
 };
 
 // Parses a model file for a flight planning with `params`. The cell size must be the model's
-// and the heightmap at least the model's (an even number of cells more: the network then sees
-// its central window). The model's ACE hash must be that of `params` on a map of the model's
+// and the heightmap the model's or a multiple of 4 cells larger (the network then sees its
+// central window, on the same label cells). The model's ACE hash must be that of `params` on a map of the model's
 // own size (the labels were made on such maps), and its ACE revision this flight's
 // kAceRevision. On any mismatch or damage, returns false and says what in `error`.
 bool parse_model(const std::uint8_t* data, std::size_t size, const PlannerParams& params,

@@ -266,7 +266,10 @@ TEST(Learned, ALargerMapRunsTheNetworkOnItsCentralWindow) {
   PlannerParams tiny_p;
   tiny_p.map.size_cells = 120;
   EXPECT_FALSE(parse_model(b.data(), b.size(), tiny_p, m3, error));
-  EXPECT_NE(error.find("at least"), std::string::npos) << error;
+  EXPECT_NE(error.find("multiple of 4"), std::string::npos) << error;
+  PlannerParams odd_p;
+  odd_p.map.size_cells = 162;  // a one-cell margin: the label cells would fall between the map's
+  EXPECT_FALSE(parse_model(b.data(), b.size(), odd_p, m3, error));
   small_layer.load(std::move(m1));
   large_layer.load(std::move(m2));
   small_layer.infer(small);
