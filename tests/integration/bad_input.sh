@@ -129,11 +129,17 @@ for c in run suite campaign flight plan emu drive terrain demo watch bench; do
 done
 
 # One run per output folder: the second is refused up front, the first completes.
-"$cli" run "$demo" --flight native --out "$work/same" --quiet >/dev/null 2>&1 &
+"$cli" run "$demo" --flight native --out "$work/same" --quiet >"$work/same.log" 2>&1 &
 first=$!
-for _ in $(seq 200); do [ -e "$work/same/.roverpil.lock" ] && break; sleep 0.05; done
+# The lock is taken once the terrain is made (seconds on a loaded machine): wait for it, for as
+# long as the first run lives (120 s at most), so that the second is the one to find it.
+for _ in $(seq 2400); do
+  [ -e "$work/same/.roverpil.lock" ] || ! kill -0 $first 2>/dev/null && break
+  sleep 0.05
+done
+[ -e "$work/same/.roverpil.lock" ] || fail "the first run on the shared folder never took its lock"
 expect 2 "^roverpil run: --out $work/same: another roverpil run is writing there" "$cli" run "$demo" --flight native --out "$work/same" --quiet
-wait $first || fail "the first run on the shared folder exited $?"
+wait $first || fail "the first run on the shared folder exited $?: $(tail -n 3 "$work/same.log")"
 [ -s "$work/same/summary.json" ] || fail "the first run on the shared folder left no summary"
 
 echo "bad_input: $((checks - fails)) of $checks checks passed"
