@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <stdexcept>
 
 namespace rp::ground {
@@ -33,6 +34,14 @@ FlightProcess::FlightProcess(const std::vector<std::string>& argv, int inherit_f
     _exit(127);
   }
 }
+double FlightProcess::runqueue_wait_s() const {
+  if (pid_ <= 0) return 0.0;
+  std::ifstream f("/proc/" + std::to_string(pid_) + "/schedstat");
+  unsigned long long on_cpu_ns = 0, waiting_ns = 0;
+  if (!(f >> on_cpu_ns >> waiting_ns)) return 0.0;
+  return 1e-9 * static_cast<double>(waiting_ns);
+}
+
 bool FlightProcess::alive() {
   if (pid_ <= 0) return false;
   int status = 0;

@@ -14,6 +14,10 @@ class FlightProcess {
   // (PR_SET_PDEATHSIG), so a killed ground never leaves a flight answering on its domain.
   FlightProcess(const std::vector<std::string>& argv, int inherit_fd);
   bool alive();
+  // Seconds the flight's main thread has spent runnable but waiting for a CPU
+  // (/proc/PID/schedstat), 0 where the kernel does not say. A watchdog adds it to its limit: a
+  // flight starved by the host's other work is slow, not unresponsive.
+  double runqueue_wait_s() const;
   // Waits up to timeout for a clean exit, then kills.
   void stop(double timeout_s);
   ~FlightProcess() { stop(0.0); }

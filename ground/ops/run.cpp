@@ -166,19 +166,40 @@ void progress(Run& r, double goal_x, double goal_y, double planning) {
                host_s > 0 ? r.t / host_s : 0.0);
 }
 
+// Host time within the watchdog: `watchdog_s` of it, plus whatever the flight spent waiting for a
+// CPU meanwhile (a background campaign's flight starved by other jobs is slow, not unresponsive;
+// a hung one sleeps and a looping one runs, and both still run out of it).
+class Watchdog {
+ public:
+  Watchdog(double watchdog_s, const FlightProcess& flight)
+      : flight_(flight),
+        start_(std::chrono::steady_clock::now()),
+        limit_s_(watchdog_s),
+        waited_at_start_s_(flight.runqueue_wait_s()) {}
+  bool expired() const {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return elapsed >= limit_s_ + (flight_.runqueue_wait_s() - waited_at_start_s_);
+  }
+
+ private:
+  const FlightProcess& flight_;
+  std::chrono::steady_clock::time_point start_;
+  double limit_s_, waited_at_start_s_;
+};
+
 // Waits (host-time watchdog) for the command and the report of row.cycle; "" when both came, in
 // order, else what went wrong.
 std::string await_answer(const Run& r, CycleRow& row, link::Reader& commands, link::Reader& reports,
                          FlightProcess& flight) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(r.sc.timing.watchdog_s);
+  const Watchdog watchdog(r.sc.timing.watchdog_s, flight);
   auto wait = [&](auto& reader, auto& message, const char* what) -> std::string {
     do {  // take before looking at the process: a flight may exit right after it answered
       if (!reader.take(message, 0.2)) continue;
       if (message.cycle == row.cycle) return "";
       return std::string(what) + " for cycle " + std::to_string(message.cycle) + " when cycle " +
              std::to_string(row.cycle) + " was due";
-    } while (std::chrono::steady_clock::now() < deadline && flight.alive());
+    } while (!watchdog.expired() && flight.alive());
     return "no " + std::string(what) + " for cycle " + std::to_string(row.cycle) +
            (flight.alive() ? " within the watchdog" : ": the flight process exited");
   };
@@ -326,10 +347,8 @@ void fly(Run& r, const Scenario& sc, const RunOptions& opt) {
       reports(participant, link::Topic::kCycleReport);
   FlightProcess flight(opt.flight_command, opt.inherit_fd);
   bool joined = false;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(sc.timing.watchdog_s);
-  while (!joined && flight.alive() && std::chrono::steady_clock::now() < deadline)
-    joined = frames.wait_for_readers(1, 0.2);
+  const Watchdog join(sc.timing.watchdog_s, flight);
+  while (!joined && flight.alive() && !join.expired()) joined = frames.wait_for_readers(1, 0.2);
   if (!joined) {
     r.outcome = "flight_unresponsive";
     r.detail = "the flight never joined DDS domain " + std::to_string(opt.domain);

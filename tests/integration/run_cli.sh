@@ -50,4 +50,24 @@ set -e
 [ $rc -eq 3 ] || fail "killed flight: run exited $rc"
 [ "$(field "$work/kill/summary.json" outcome)" = flight_unresponsive ] || fail "killed flight: outcome"
 [ "$(field "$work/kill/summary.json" complete)" = False ] || fail "killed flight: summary not marked incomplete"
-echo "run_cli: 4 checks passed"
+# 5. The flight stopped (SIGSTOP: alive, not running, not waiting for a CPU) is unresponsive once
+#    the watchdog (3 s here) has passed; the watchdog only stretches for a flight starved of CPU.
+sed 's/^timing: {/timing: {watchdog_s: 3, /' "$scenario" > "$work/stop.yaml"
+grep -q "watchdog_s: 3" "$work/stop.yaml" || fail "could not set the watchdog in $work/stop.yaml"
+"$cli" run "$work/stop.yaml" --flight native --out "$work/stop" --quiet >/dev/null 2>&1 &
+run=$!
+for _ in $(seq 100); do
+  pid=$(pgrep -f -- "$work/stop/flight_params.rpcy" || true)
+  [ -n "$pid" ] && break
+  sleep 0.05
+done
+[ -n "$pid" ] || fail "the flight process never started"
+sleep 0.3
+kill -STOP $pid
+set +e
+wait $run; rc=$?
+set -e
+kill -9 $pid 2>/dev/null || true
+[ $rc -eq 3 ] || fail "stopped flight: run exited $rc"
+[ "$(field "$work/stop/summary.json" outcome)" = flight_unresponsive ] || fail "stopped flight: outcome"
+echo "run_cli: 5 checks passed"
