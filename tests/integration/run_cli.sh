@@ -33,16 +33,23 @@ set -e
 echo "$err" | grep -q "bad.yaml:4: key 'autonav_to.tolerence': unknown key" || fail "message: $err"
 [ ! -e "$work/bad/summary.json" ] || fail "a malformed scenario left a summary"
 
+# start_native SCENARIO OUT: a native run in the background (its pid in $run), and its flight
+# process once started (in $pid).
+start_native() {
+  "$cli" run "$1" --flight native --out "$2" --quiet >/dev/null 2>&1 &
+  run=$!
+  pid=
+  for _ in $(seq 100); do
+    pid=$(pgrep -f -- "$2/flight_params.rpcy" || true)
+    [ -n "$pid" ] && break
+    sleep 0.05
+  done
+  [ -n "$pid" ] || fail "the flight process of $2 never started"
+  sleep 0.3
+}
+
 # 4. The flight killed mid-run: flight_unresponsive, exit 3, summary marked incomplete.
-"$cli" run "$scenario" --flight native --out "$work/kill" --quiet >/dev/null 2>&1 &
-run=$!
-for _ in $(seq 100); do
-  pid=$(pgrep -f -- "$work/kill/flight_params.rpcy" || true)
-  [ -n "$pid" ] && break
-  sleep 0.05
-done
-[ -n "$pid" ] || fail "the flight process never started"
-sleep 0.3
+start_native "$scenario" "$work/kill"
 kill -9 $pid
 set +e
 wait $run; rc=$?
@@ -54,15 +61,7 @@ set -e
 #    the watchdog (3 s here) has passed; the watchdog only stretches for a flight starved of CPU.
 sed 's/^timing: {/timing: {watchdog_s: 3, /' "$scenario" > "$work/stop.yaml"
 grep -q "watchdog_s: 3" "$work/stop.yaml" || fail "could not set the watchdog in $work/stop.yaml"
-"$cli" run "$work/stop.yaml" --flight native --out "$work/stop" --quiet >/dev/null 2>&1 &
-run=$!
-for _ in $(seq 100); do
-  pid=$(pgrep -f -- "$work/stop/flight_params.rpcy" || true)
-  [ -n "$pid" ] && break
-  sleep 0.05
-done
-[ -n "$pid" ] || fail "the flight process never started"
-sleep 0.3
+start_native "$work/stop.yaml" "$work/stop"
 kill -STOP $pid
 set +e
 wait $run; rc=$?
