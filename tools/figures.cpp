@@ -149,13 +149,6 @@ void draw_paths(cv::Mat& img, const flight::Planner& p, const flight::Pose2& sta
                     g.tolerance_m / hm.cell_m() * kScale, g.x, g.y, cv::Scalar(255, 255, 255));
 }
 
-// The first heightmap cell (both axes) of the learned layer's window: 0 unless the flight maps
-// more than the model was trained on (the deep tree's 24 m map).
-int network_window_first(const flight::Planner& p) {
-  const flight::Heightmap& hm = p.heightmap();
-  return static_cast<int>(std::lround((p.learned().grid_min_x() - hm.min_x()) / hm.cell_m()));
-}
-
 // Images joined side by side (top-aligned, padded white to the tallest) or, with `rows`, stacked
 // (left-aligned, padded white to the widest).
 cv::Mat joined(const std::vector<cv::Mat>& images, bool rows) {
@@ -195,7 +188,7 @@ cv::Mat learned_channels(const flight::Planner& p) {
   ground::ColourBar ace_bar = net_bar;
   ace_bar.label = "1 infeasible, 0 safe";
   // The labeller covers the whole map; the network its central window (label cell offset w).
-  const int m = hm.size() / 2, w = network_window_first(p) / 2;
+  const int m = hm.size() / 2, w = p.learned().window_first_cell() / 2;
   const std::size_t plane = static_cast<std::size_t>(g) * g, map_plane = std::size_t(m) * m;
   std::vector<cv::Mat> ace_row, net_row;
   std::vector<float> ace(map_plane), net(map_plane);
@@ -292,7 +285,7 @@ std::string write_plan_figures(const std::string& dir, const flight::Planner& p,
     // The learned layer as ranking saw it: P(ACE infeasible), mean of the 8 headings, on the
     // heightmap's cells (each 0.2 m label cell covers 2 x 2), grey where the cell is unmapped.
     const flight::LearnedLayer& l = p.learned();
-    const int g = l.grid(), first = network_window_first(p);
+    const int g = l.grid(), first = l.window_first_cell();
     std::vector<float> mean(static_cast<std::size_t>(n) * n, NAN);
     for (int iy = first; iy < first + 2 * g; ++iy)
       for (int ix = first; ix < first + 2 * g; ++ix) {

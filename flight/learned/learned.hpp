@@ -58,8 +58,8 @@ struct LearnedModel {
 
 // Parses a model file for a flight planning with `params`. The cell size must be the model's
 // and the heightmap the model's or a multiple of 4 cells larger (the network then sees its
-// central window, on the same label cells). The model's ACE hash must be that of `params` on a map of the model's
-// own size (the labels were made on such maps), and its ACE revision this flight's
+// central window, on the same label cells). The model's ACE hash must be that of `params` on a map
+// of the model's own size (the labels were made on such maps), and its ACE revision this flight's
 // kAceRevision. On any mismatch or damage, returns false and says what in `error`.
 bool parse_model(const std::uint8_t* data, std::size_t size, const PlannerParams& params,
                  LearnedModel& out, std::string& error);
@@ -101,6 +101,9 @@ class LearnedLayer {
   const float* logits() const { return logits_.data(); }
   const float* probabilities() const { return prob_.data(); }
   int grid() const { return grid_; }
+  // First heightmap cell (both axes) of the network's window: 0 unless the flight maps more
+  // than the model was trained on.
+  int window_first_cell() const { return window_first_; }
   double grid_cell_m() const { return 2 * cell_; }
   double grid_min_x() const { return x0_; }
   double grid_min_y() const { return y0_; }
