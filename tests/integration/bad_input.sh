@@ -18,7 +18,7 @@ expect() {
   err=$("$@" 2>&1 >/dev/null)
   rc=$?
   [ $rc -eq "$code" ] || { fail "$* exited $rc, not $code: $err"; return; }
-  echo "$err" | grep -qE -- "$pattern" || fail "$*: message '$err' lacks /$pattern/"
+  grep -qE -- "$pattern" <<<"$err" || fail "$*: message '$err' lacks /$pattern/"
   case "$err" in *"%f"*|*"000000"*|*"stoi"*|*"stod"*|*terminate*|*basic_filebuf*) fail "$*: unfriendly message '$err'" ;; esac
 }
 
@@ -125,7 +125,7 @@ for c in run suite campaign flight plan emu drive terrain demo watch bench; do
   checks=$((checks + 1))
   out=$("$cli" "$c" --help 2>&1)
   rc=$?
-  [ $rc -eq 0 ] && echo "$out" | grep -q -- "--help" || fail "$c --help exited $rc: $out"
+  [ $rc -eq 0 ] && grep -q -- "--help" <<<"$out" || fail "$c --help exited $rc: $out"
 done
 
 # One run per output folder: the second is refused up front, the first completes.

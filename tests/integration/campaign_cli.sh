@@ -81,7 +81,7 @@ set +e
 err=$("$cli" campaign "$work/bad.yaml" --out "$work/bad" 2>&1 >/dev/null); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "malformed campaign exited $rc"
-echo "$err" | grep -q "bad.yaml:5: key 'gaol': unknown key" || fail "message: $err"
+grep -q "bad.yaml:5: key 'gaol': unknown key" <<<"$err" || fail "message: $err"
 [ ! -e "$work/bad/campaign.json" ] || fail "a malformed campaign left results"
 # 4. A class whose ranges hold none of its paper class: exit 2 at the class.
 sed 's/complex: {class: complex, cfa: \[0.0, 0.12\], slope_deg: \[0, 25\]}/complex: {class: complex, cfa: [0.0, 0.05], slope_deg: [0, 10]}/' \
@@ -90,7 +90,7 @@ set +e
 err=$("$cli" campaign "$work/noclass.yaml" --out "$work/noclass" 2>&1 >/dev/null); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "impossible class exited $rc"
-echo "$err" | grep -q "hold no complex terrain" || fail "message: $err"
+grep -q "hold no complex terrain" <<<"$err" || fail "message: $err"
 # 5. Duplicate names are errors at their line (yaml-cpp keeps both entries of a duplicated key;
 #    the strict reader refuses the second): a variant, a class, and two trials that would share a
 #    folder (class "a_0_x" with variant "v" against class "a" with variant "x_0_v").
@@ -99,7 +99,7 @@ expect_bad() {  # FILE MESSAGE
   err=$("$cli" campaign "$1" --out "$work/dup" 2>&1 >/dev/null); rc=$?
   set -e
   [ $rc -eq 2 ] || fail "$1 exited $rc"
-  echo "$err" | grep -qF "$2" || fail "message for $1: $err"
+  grep -qF "$2" <<<"$err" || fail "message for $1: $err"
 }
 sed 's/^  gradient: {heuristic: gradient}/  baseline: {heuristic: gradient}/' "$work/mini.yaml" > "$work/dupv.yaml"
 expect_bad "$work/dupv.yaml" "dupv.yaml:11: key 'variants.baseline': given twice"
@@ -114,6 +114,6 @@ printf 'version: 1\nname: twice\nscenarios:\n  - %s\n  - %s\n' "$work/a/trials/b
 set +e
 err=$("$cli" suite "$work/twice.yaml" --out "$work/twice" 2>&1 >/dev/null); rc=$?
 set -e
-[ $rc -eq 2 ] && echo "$err" | grep -q "twice.yaml:5: key 'scenarios': two entries named 'benign_0_baseline'" ||
+[ $rc -eq 2 ] && grep -q "twice.yaml:5: key 'scenarios': two entries named 'benign_0_baseline'" <<<"$err" ||
   fail "suite duplicate: $rc $err"
 echo "campaign_cli: 6 checks passed"

@@ -104,7 +104,7 @@ wait_for() {  # FILE SECONDS
 # 2. Submit: 4 trials, one a task, on the partition named; cancel the array once one finished.
 out=$("$cli" campaign "$work/mini.yaml" --out "$work/s" --slurm --partition campaigns --chunk 1) ||
   fail "submission exited $?: $out"
-echo "$out" | grep -Eq "4 trials as job array [0-9]+ \(4 tasks" || fail "submission: $out"
+grep -Eq "4 trials as job array [0-9]+ \(4 tasks" <<<"$out" || fail "submission: $out"
 array=$(echo "$out" | sed -E 's/.*job array ([0-9]+).*/\1/')
 for _ in $(seq 300); do
   [ -n "$(ls "$work"/s/trials/*/exit_code 2>/dev/null)" ] && break
@@ -130,14 +130,14 @@ done
 out=$("$cli" campaign "$work/mini.yaml" --out "$work/s" --slurm --chunk 1) ||
   fail "resubmission exited $?: $out"
 missing=$((4 - done_before))
-echo "$out" | grep -Eq "$missing trials as job array" || fail "resubmitted $out, expected $missing"
+grep -Eq "$missing trials as job array" <<<"$out" || fail "resubmitted $out, expected $missing"
 [ "$(wc -w < "$work/s/slurm/submit-2/tasks.txt")" -eq "$missing" ] || fail "tasks of submit-2"
 # A second submission while this one is queued is refused: it would run the trials twice.
 set +e
 err=$("$cli" campaign "$work/mini.yaml" --out "$work/s" --slurm 2>&1 >/dev/null); rc=$?
 set -e
 # (the collect job waits on the array, so the submission is queued until its trials finished)
-[ $rc -eq 2 ] && echo "$err" | grep -q "still queued or running" || fail "double submission: $rc $err"
+[ $rc -eq 2 ] && grep -q "still queued or running" <<<"$err" || fail "double submission: $rc $err"
 wait_for "$work/s/campaign.json" 120 || fail "the second collect job wrote no campaign.json"
 grep -q '"complete": true' "$work/s/campaign.json" || fail "campaign incomplete after resubmission"
 

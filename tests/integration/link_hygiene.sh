@@ -72,5 +72,5 @@ set +e
 err=$("$cli" emu --pil-domain 97 --pil-partition nobody --pil-watchdog 1 "$nav" "$params" 2>&1); rc=$?
 set -e
 [ $rc -eq 3 ] || fail "PIL flight without a ground exited $rc"
-echo "$err" | grep -q "no frame from the ground within the watchdog" || fail "PIL message: $err"
+grep -q "no frame from the ground within the watchdog" <<<"$err" || fail "PIL message: $err"
 echo "link_hygiene: all checks passed"

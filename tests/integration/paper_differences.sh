@@ -81,5 +81,5 @@ PY
 set +e
 err=$(/usr/bin/python3 "$script" "$work/nowhere" 2>&1 >/dev/null); rc=$?
 set -e
-[ $rc -eq 2 ] && echo "$err" | grep -q "nowhere/trials.csv" || fail "no campaign: $rc $err"
+[ $rc -eq 2 ] && grep -q "nowhere/trials.csv" <<<"$err" || fail "no campaign: $rc $err"
 echo "paper_differences: 3 checks passed"

@@ -34,5 +34,5 @@ PY
 set +e
 err=$("$cli" report "$work/nowhere" 2>&1 >/dev/null); rc=$?
 set -e
-[ $rc -eq 2 ] && echo "$err" | grep -q "nowhere/campaign.json: no such file" || fail "no campaign: $rc $err"
+[ $rc -eq 2 ] && grep -q "nowhere/campaign.json: no such file" <<<"$err" || fail "no campaign: $rc $err"
 echo "report_cli: 3 checks passed"

@@ -24,13 +24,13 @@ set +e
 err=$("$cli" run "$scenario" --out "$work/dom" --quiet --domain 150 2>&1 >/dev/null); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "--domain 150 exited $rc"
-echo "$err" | grep -q "outside \[1, 100\]" || fail "--domain message: $err"
+grep -q "outside \[1, 100\]" <<<"$err" || fail "--domain message: $err"
 printf 'version: 1\nterrain: flat\nsequence:\n  - autonav_to: {x: 5, y: 0, tolerence: 1}\n' > "$work/bad.yaml"
 set +e
 err=$("$cli" run "$work/bad.yaml" --out "$work/bad" --quiet 2>&1 >/dev/null); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "malformed scenario exited $rc"
-echo "$err" | grep -q "bad.yaml:4: key 'autonav_to.tolerence': unknown key" || fail "message: $err"
+grep -q "bad.yaml:4: key 'autonav_to.tolerence': unknown key" <<<"$err" || fail "message: $err"
 [ ! -e "$work/bad/summary.json" ] || fail "a malformed scenario left a summary"
 
 # start_native SCENARIO OUT: a native run in the background (its pid in $run), and its flight
